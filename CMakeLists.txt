@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.18)
+project(matgrasp VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(MATGRASP_BUILD_PYTHON "Build the matgrasp._core pybind11 extension" ON)
+option(MATGRASP_BUILD_TESTS "Build the GoogleTest suite and register it with CTest" OFF)
+option(MATGRASP_BUILD_BENCHMARKS "Build the C++ benchmark programs" OFF)
+
+# Eigen first: CGAL ships its own FindEigen3 module, and if it wins no Eigen3::Eigen target
+# exists and FCL's imported target fails to resolve (reference/build-facts.md).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(assimp REQUIRED)
+find_package(fcl REQUIRED)
+find_package(Qhull REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(Threads REQUIRED)
+
+# One static library holds the whole engine; the extension, tests and benchmarks link it.
+file(GLOB MATGRASP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/*.cpp)
+add_library(matgrasp STATIC ${MATGRASP_SOURCES})
+target_include_directories(matgrasp
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(matgrasp
+  PUBLIC Eigen3::Eigen Threads::Threads
+  PRIVATE CGAL::CGAL assimp::assimp fcl Qhull::qhull_r ${urdfdom_LIBRARIES})
+target_compile_options(matgrasp PRIVATE -Wall -Wextra -Wno-unused-parameter)
+target_compile_definitions(matgrasp PRIVATE MATGRASP_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+if(MATGRASP_BUILD_PYTHON)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG REQUIRED)
+  file(GLOB MATGRASP_BINDINGS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/*.cpp)
+  pybind11_add_module(_core ${MATGRASP_BINDINGS})
+  target_link_libraries(_core PRIVATE matgrasp)
+  install(TARGETS _core DESTINATION matgrasp)
+endif()
+
+if(MATGRASP_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  file(GLOB MATGRASP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/cpp/*.cpp)
+  add_executable(matgrasp_tests ${MATGRASP_TESTS})
+  target_link_libraries(matgrasp_tests PRIVATE matgrasp GTest::gtest GTest::gtest_main)
+  target_compile_definitions(matgrasp_tests PRIVATE
+    MATGRASP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  gtest_discover_tests(matgrasp_tests DISCOVERY_TIMEOUT 60)
+endif()
+
+if(MATGRASP_BUILD_BENCHMARKS)
+  file(GLOB MATGRASP_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/*.cpp)
+  foreach(bench ${MATGRASP_BENCHES})
+    get_filename_component(name ${bench} NAME_WE)
+    add_executable(${name} ${bench})
+    target_link_libraries(${name} PRIVATE matgrasp)
+  endforeach()
+endif()

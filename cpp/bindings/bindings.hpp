@@ -1,0 +1,12 @@
+// Shared declarations of the binding files: one bind_x per public header.
+#pragma once
+
+#include <pybind11/eigen.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+namespace py = pybind11;
+
+void bind_mesh(py::module_& m);
+void bind_medial_axis(py::module_& m);
+void bind_sphere_grid(py::module_& m);

@@ -1,0 +1,61 @@
+// The medial axis transform of a solid: inscribed spheres of maximal radius, each with the
+// surface samples it touches and its object angle (paper Sec. II-D).
+#pragma once
+
+#include <vector>
+
+#include "matgrasp/mesh.hpp"
+
+namespace matgrasp {
+
+struct MedialAxisOptions {
+  // Surface samples the MAT is computed from (area-uniform, seeded).
+  int samples = 20000;
+  std::uint64_t seed = 0;
+  // A sample counts as touching a sphere of radius r if it lies within r (1 + tau) of the
+  // centre (reference/medial-axis-facts.md, "Medialness").
+  double touch_tolerance = 0.02;
+  // Poles whose ball pokes out of the mesh by more than this fraction of the bounding-box
+  // diagonal are dropped (the sliver guard).
+  double protrusion_tolerance = 2e-4;
+  // The exact protrusion check (an AABB closest-point query, slow at the centres of round
+  // shapes) runs on poles where a touching sample's normal deviates from the radial direction
+  // by more than this angle (radians): slivers, balls past sharp edges or through thin walls.
+  double tangency_tolerance = 0.35;  // 20 deg
+  // Run the exact check on every pole (slow on round shapes; for validation).
+  bool check_all = false;
+};
+
+struct MedialAxisStats {
+  int samples = 0;
+  int poles = 0;                 // distinct Voronoi poles before filtering
+  int rejected_outside = 0;      // centre outside the object
+  int rejected_protruding = 0;   // ball pokes out by more than the tolerance
+  int protrusion_checked = 0;    // poles that got the exact check
+  double seconds_sampling = 0, seconds_delaunay = 0, seconds_poles = 0, seconds_filter = 0;
+};
+
+struct MedialAxis {
+  Points centers;       // (N, 3) metres
+  Vector radii;         // (N,) metres
+  Vector object_angles; // (N,) radians, the largest angle between two touching points
+  // Touching samples of sphere i: touching_indices[touching_offsets[i] .. touching_offsets[i+1]).
+  IndexVector touching_offsets;  // (N + 1,)
+  IndexVector touching_indices;  // into samples
+  SurfaceSamples samples;
+  double diagonal = 0;  // of the mesh's bounding box
+  MedialAxisStats stats;
+
+  Eigen::Index size() const { return radii.size(); }
+};
+
+// Voronoi poles of dense surface samples on a CGAL Delaunay triangulation (Amenta et al.'s
+// PowerCrust poles; the paper used Tight Cocone, close to it). The shrinking-ball method was
+// measured 50-100x slower on round shapes (reference/medial-axis-facts.md) and is not offered.
+MedialAxis medial_axis(const TriangleMesh& mesh, const MedialAxisOptions& options = {});
+
+// Object angle of a sphere: the largest angle between two vectors from the centre to the
+// given points (radians, 0 for fewer than two points).
+double object_angle(const Vec3& center, const std::vector<Vec3>& touching);
+
+}  // namespace matgrasp

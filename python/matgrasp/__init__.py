@@ -1,0 +1,17 @@
+"""matgrasp: grasp planning for known objects from the medial axis transform.
+
+After Przybylski, Asfour and Dillmann, "A Skeleton-Based Approach to Grasp Known Objects
+with a Humanoid Robot" (Humanoids 2012). Units are metres and radians throughout.
+"""
+
+from matgrasp._core import MeshError, SphereGrid, TriangleMesh, MeshReport, MedialAxis, SurfaceSamples
+from matgrasp.mesh import load_mesh, validate_mesh, sample_surface, points_inside, closest_points
+from matgrasp.medial import medial_axis
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "MeshError", "TriangleMesh", "MeshReport", "SurfaceSamples", "MedialAxis", "SphereGrid",
+    "load_mesh", "validate_mesh", "sample_surface", "points_inside", "closest_points",
+    "medial_axis",
+]

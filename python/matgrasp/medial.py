@@ -1,0 +1,61 @@
+"""The medial axis transform: inscribed spheres with touching points and object angles."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from matgrasp import _core
+from matgrasp.mesh import MeshLike, as_mesh
+
+#: The only route offered; see the README for why the shrinking ball is not.
+METHODS = ("voronoi_poles",)
+
+
+def medial_axis(
+    mesh: MeshLike,
+    samples: int = 20000,
+    seed: int = 0,
+    method: str = "voronoi_poles",
+    *,
+    touch_tolerance: float = 0.02,
+    protrusion_tolerance: float = 2e-4,
+    tangency_tolerance: float = np.deg2rad(20.0),
+    check_all: bool = False,
+) -> _core.MedialAxis:
+    """Medial spheres of a closed mesh from ``samples`` area-uniform surface samples.
+
+    Returns a MedialAxis with ``.centers`` (N, 3) metres, ``.radii`` (N,) metres,
+    ``.object_angles`` (N,) radians (largest angle between two touching points, paper
+    Sec. II-D), the touching samples of each sphere (``touching_points(i)``,
+    ``touching_offsets``/``touching_indices``), the ``samples`` themselves and ``stats``.
+
+    touch_tolerance: a sample within r (1 + tau) of a centre touches it.
+    protrusion_tolerance: balls poking out of the mesh by more than this fraction of the
+        bounding-box diagonal are dropped (Delaunay slivers near sharp edges).
+    tangency_tolerance, check_all: which poles get the exact protrusion check (radians).
+    Same mesh, samples and seed give the same spheres, bit for bit.
+    """
+    if method not in METHODS:
+        raise ValueError(f"medial_axis: method must be one of {METHODS}, got {method!r}")
+    if int(samples) < 8:
+        raise ValueError(f"medial_axis: samples must be at least 8, got {samples}")
+    if int(seed) < 0:
+        raise ValueError(f"medial_axis: seed must be >= 0, got {seed}")
+    o = _core.MedialAxisOptions()
+    o.samples = int(samples)
+    o.seed = int(seed)
+    o.touch_tolerance = float(touch_tolerance)
+    o.protrusion_tolerance = float(protrusion_tolerance)
+    o.tangency_tolerance = float(tangency_tolerance)
+    o.check_all = bool(check_all)
+    return _core._medial_axis(as_mesh(mesh), o)
+
+
+def touching_points(ma: _core.MedialAxis, i: int) -> np.ndarray:
+    """(k, 3) surface samples touching sphere i."""
+    off = ma.touching_offsets
+    idx = ma.touching_indices[off[i]:off[i + 1]]
+    return ma.samples.points[idx]
+
+
+_core.MedialAxis.touching_points = touching_points
