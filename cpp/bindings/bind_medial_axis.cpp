@@ -8,9 +8,12 @@ void bind_medial_axis(py::module_& m) {
       .def(py::init<>())
       .def_readwrite("samples", &MedialAxisOptions::samples)
       .def_readwrite("seed", &MedialAxisOptions::seed)
+      .def_readwrite("smooth", &MedialAxisOptions::smooth)
+      .def_readwrite("crease_angle", &MedialAxisOptions::crease_angle)
       .def_readwrite("touch_tolerance", &MedialAxisOptions::touch_tolerance)
       .def_readwrite("protrusion_tolerance", &MedialAxisOptions::protrusion_tolerance)
       .def_readwrite("tangency_tolerance", &MedialAxisOptions::tangency_tolerance)
+      .def_readwrite("thin_radius", &MedialAxisOptions::thin_radius)
       .def_readwrite("check_all", &MedialAxisOptions::check_all);
 
   py::class_<MedialAxisStats>(m, "MedialAxisStats")

@@ -63,7 +63,13 @@ void bind_mesh(py::module_& m) {
       .def_readonly("points", &SurfaceSamples::points, "(N, 3) float64, metres")
       .def_readonly("normals", &SurfaceSamples::normals, "(N, 3) float64 unit outward normals")
       .def_readonly("face_ids", &SurfaceSamples::face_ids, "(N,) int32 face of each sample");
-  m.def("_sample_surface", &sample_surface, py::arg("mesh"), py::arg("count"), py::arg("seed"),
+  py::class_<SamplingOptions>(m, "SamplingOptions")
+      .def(py::init<>())
+      .def_readwrite("seed", &SamplingOptions::seed)
+      .def_readwrite("smooth", &SamplingOptions::smooth)
+      .def_readwrite("crease_angle", &SamplingOptions::crease_angle)
+      .def_readwrite("phong_alpha", &SamplingOptions::phong_alpha);
+  m.def("_sample_surface", &sample_surface, py::arg("mesh"), py::arg("count"), py::arg("options"),
         py::call_guard<py::gil_scoped_release>());
 
   m.def("_points_inside", &points_inside, py::arg("mesh"), py::arg("points"),

@@ -96,7 +96,11 @@ MedialAxis medial_axis(const TriangleMesh& mesh, const MedialAxisOptions& o) {
   MedialAxisStats& st = ma.stats;
 
   auto t = Clock::now();
-  ma.samples = sample_surface(mesh, o.samples, o.seed);
+  SamplingOptions so;
+  so.seed = o.seed;
+  so.smooth = o.smooth;
+  so.crease_angle = o.crease_angle;
+  ma.samples = sample_surface(mesh, o.samples, so);
   const SurfaceSamples& s = ma.samples;
   st.samples = o.samples;
   st.seconds_sampling = seconds_since(t);
@@ -141,11 +145,12 @@ MedialAxis medial_axis(const TriangleMesh& mesh, const MedialAxisOptions& o) {
     for (int k = 0; k < 4; ++k) pts.push_back(s.points.row(p.samples[k]).transpose());
     // A medial ball is tangent to the surface where it touches it: the sample normals point
     // radially. Slivers and balls slipping past sharp edges or through thin walls break that,
-    // and only those pay for the exact (closest-point) protrusion check.
+    // and only those pay for the exact (closest-point) protrusion check; so do balls barely
+    // wider than the sample spacing, which the samples cannot pin down.
     double min_cos = 1;
     for (int k = 0; k < 4; ++k)
       min_cos = std::min(min_cos, s.normals.row(p.samples[k]).dot((pts[k] - p.center).transpose()) / p.radius);
-    if (o.check_all || min_cos < check_cos) {
+    if (o.check_all || min_cos < check_cos || p.radius < o.thin_radius * spacing) {
       ++st.protrusion_checked;
       const std::int32_t h = p.samples[0];
       if (p.radius - queries.closest(p.center, s.points.row(h).transpose(), s.face_ids[h]).distance > protrusion) {

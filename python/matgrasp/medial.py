@@ -17,9 +17,12 @@ def medial_axis(
     seed: int = 0,
     method: str = "voronoi_poles",
     *,
+    smooth: bool = False,
+    crease_angle: float = np.deg2rad(30.0),
     touch_tolerance: float = 0.02,
-    protrusion_tolerance: float = 2e-4,
-    tangency_tolerance: float = np.deg2rad(20.0),
+    protrusion_tolerance: float = 1e-3,
+    tangency_tolerance: float = np.deg2rad(15.0),
+    thin_radius: float = 4.0,
     check_all: bool = False,
 ) -> _core.MedialAxis:
     """Medial spheres of a closed mesh from ``samples`` area-uniform surface samples.
@@ -29,6 +32,8 @@ def medial_axis(
     Sec. II-D), the touching samples of each sphere (``touching_points(i)``,
     ``touching_offsets``/``touching_indices``), the ``samples`` themselves and ``stats``.
 
+    smooth, crease_angle: sample the smooth surface the mesh tessellates (Phong patches) so
+        facets do not grow medial sheets of their own; edges sharper than crease_angle stay.
     touch_tolerance: a sample within r (1 + tau) of a centre touches it.
     protrusion_tolerance: balls poking out of the mesh by more than this fraction of the
         bounding-box diagonal are dropped (Delaunay slivers near sharp edges).
@@ -44,9 +49,12 @@ def medial_axis(
     o = _core.MedialAxisOptions()
     o.samples = int(samples)
     o.seed = int(seed)
+    o.smooth = bool(smooth)
+    o.crease_angle = float(crease_angle)
     o.touch_tolerance = float(touch_tolerance)
     o.protrusion_tolerance = float(protrusion_tolerance)
     o.tangency_tolerance = float(tangency_tolerance)
+    o.thin_radius = float(thin_radius)
     o.check_all = bool(check_all)
     return _core._medial_axis(as_mesh(mesh), o)
 

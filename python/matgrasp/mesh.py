@@ -131,12 +131,21 @@ def as_mesh(mesh: MeshLike, **kwargs) -> TriangleMesh:
     return mesh if isinstance(mesh, TriangleMesh) else load_mesh(mesh, **kwargs)
 
 
-def sample_surface(mesh: MeshLike, count: int, seed: int = 0) -> _core.SurfaceSamples:
+def sample_surface(mesh: MeshLike, count: int, seed: int = 0, *, smooth: bool = False,
+                   crease_angle: float = np.deg2rad(30.0)) -> _core.SurfaceSamples:
     """Area-uniform random points on the surface with outward normals and face ids:
-    ``.points`` (N, 3), ``.normals`` (N, 3), ``.face_ids`` (N,). Same seed, same samples."""
+    ``.points`` (N, 3), ``.normals`` (N, 3), ``.face_ids`` (N,). Same seed, same samples.
+
+    smooth: lift the points onto the Phong patches of the triangles (the smooth surface the
+        mesh tessellates), with interpolated normals; edges sharper than crease_angle
+        (radians) stay sharp."""
     if int(count) <= 0:
         raise ValueError(f"sample_surface: count must be positive, got {count}")
-    return _core._sample_surface(as_mesh(mesh), int(count), int(seed))
+    o = _core.SamplingOptions()
+    o.seed = int(seed)
+    o.smooth = bool(smooth)
+    o.crease_angle = float(crease_angle)
+    return _core._sample_surface(as_mesh(mesh), int(count), o)
 
 
 def _points(points, name="points") -> np.ndarray:

@@ -12,16 +12,21 @@ struct MedialAxisOptions {
   // Surface samples the MAT is computed from (area-uniform, seeded).
   int samples = 20000;
   std::uint64_t seed = 0;
+  // Samples on the smooth (Phong) surface the mesh tessellates; see SamplingOptions.
+  bool smooth = false;
+  double crease_angle = 0.5235987755982988;  // 30 deg
   // A sample counts as touching a sphere of radius r if it lies within r (1 + tau) of the
   // centre (reference/medial-axis-facts.md, "Medialness").
   double touch_tolerance = 0.02;
   // Poles whose ball pokes out of the mesh by more than this fraction of the bounding-box
   // diagonal are dropped (the sliver guard).
-  double protrusion_tolerance = 2e-4;
+  double protrusion_tolerance = 1e-3;
   // The exact protrusion check (an AABB closest-point query, slow at the centres of round
   // shapes) runs on poles where a touching sample's normal deviates from the radial direction
   // by more than this angle (radians): slivers, balls past sharp edges or through thin walls.
-  double tangency_tolerance = 0.35;  // 20 deg
+  double tangency_tolerance = 0.26;  // 15 deg
+  // ... and on balls with radius below this many sample spacings sqrt(area / samples).
+  double thin_radius = 4.0;
   // Run the exact check on every pole (slow on round shapes; for validation).
   bool check_all = false;
 };

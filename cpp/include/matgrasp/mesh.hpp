@@ -73,8 +73,23 @@ struct SurfaceSamples {
   IndexVector face_ids;  // (N,)
 };
 
-// Area-uniform random points on the surface; same mesh + seed -> same samples, bit for bit.
-SurfaceSamples sample_surface(const TriangleMesh& mesh, int count, std::uint64_t seed = 0);
+struct SamplingOptions {
+  std::uint64_t seed = 0;
+  // Treat the mesh as a tessellation of a smooth surface: lift each sample onto the Phong
+  // patch of its triangle (Boubekeur & Alexa 2008) with interpolated normals. Without it the
+  // samples resolve the facets and every mesh edge grows its own medial sheet
+  // (reference/medial-axis-facts.md). Edges sharper than crease_angle stay sharp.
+  bool smooth = false;
+  double crease_angle = 0.5235987755982988;  // 30 deg
+  double phong_alpha = 0.75;
+};
+
+// Area-uniform random points on the surface; same mesh + options -> same samples, bit for bit.
+SurfaceSamples sample_surface(const TriangleMesh& mesh, int count, const SamplingOptions& options = {});
+
+// Per face corner (F, 3 rows of 3): angle-weighted normals of the faces around each corner's
+// vertex that meet this face at less than crease_angle. Row 3f + k is corner k of face f.
+Points corner_normals(const TriangleMesh& mesh, double crease_angle);
 
 // Per-face unit normals (F, 3) and areas (F,).
 Points face_normals(const TriangleMesh& mesh);
