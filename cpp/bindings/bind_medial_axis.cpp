@@ -14,7 +14,8 @@ void bind_medial_axis(py::module_& m) {
       .def_readwrite("protrusion_tolerance", &MedialAxisOptions::protrusion_tolerance)
       .def_readwrite("tangency_tolerance", &MedialAxisOptions::tangency_tolerance)
       .def_readwrite("thin_radius", &MedialAxisOptions::thin_radius)
-      .def_readwrite("check_all", &MedialAxisOptions::check_all);
+      .def_readwrite("check_all", &MedialAxisOptions::check_all)
+      .def_readwrite("threads", &MedialAxisOptions::threads);
 
   py::class_<MedialAxisStats>(m, "MedialAxisStats")
       .def_readonly("samples", &MedialAxisStats::samples)

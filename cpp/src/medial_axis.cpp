@@ -13,6 +13,7 @@
 
 #include "matgrasp/mesh_queries.hpp"
 #include "matgrasp/sphere_grid.hpp"
+#include "parallel.hpp"
 
 namespace matgrasp {
 
@@ -121,9 +122,10 @@ MedialAxis medial_axis(const TriangleMesh& mesh, const MedialAxisOptions& o) {
   const Vec3 lo = mesh.vertices.colwise().minCoeff().transpose();
   const Vec3 hi = mesh.vertices.colwise().maxCoeff().transpose();
   ma.diagonal = (hi - lo).norm();
-  // No inscribed ball is wider than the box's smallest extent: a cheap first sliver guard.
-  const double max_radius = 0.5 * (hi - lo).minCoeff() * (1 + 1e-9);
   const double protrusion = o.protrusion_tolerance * ma.diagonal;
+  // No inscribed ball is wider than the box's smallest extent (up to the protrusion we
+  // tolerate): a cheap first sliver guard.
+  const double max_radius = 0.5 * (hi - lo).minCoeff() + protrusion;
   const double check_cos = std::cos(o.tangency_tolerance);
 
   // Nearest-sample grid for the antipodal touching points; h = mean sample spacing.
@@ -131,48 +133,70 @@ MedialAxis medial_axis(const TriangleMesh& mesh, const MedialAxisOptions& o) {
   const double spacing = std::sqrt(area / o.samples);
   const SphereGrid sample_grid(s.points, 2 * spacing);
 
+  // Each pole is judged on its own (in parallel), then the kept ones are gathered in order.
+  enum class Verdict : std::uint8_t { kept, outside, protruding };
+  struct Judged {
+    Verdict verdict = Verdict::outside;
+    bool checked = false;
+    int count = 0;
+    std::int32_t touching[8];
+    double angle = 0;
+  };
+  std::vector<Judged> judged(poles.size());
+  detail::parallel_chunks(poles.size(), o.threads, [&](std::size_t begin, std::size_t end) {
+    std::vector<Vec3> pts;
+    for (std::size_t i = begin; i < end; ++i) {
+      const Pole& p = poles[i];
+      Judged& j = judged[i];
+      if (p.radius > max_radius || (p.center.array() < lo.array()).any() ||
+          (p.center.array() > hi.array()).any() || !queries.inside(p.center))
+        continue;
+      pts.clear();
+      for (int k = 0; k < 4; ++k) pts.push_back(s.points.row(p.samples[k]).transpose());
+      // A medial ball is tangent to the surface where it touches it: the sample normals point
+      // radially. Slivers and balls slipping past sharp edges or through thin walls break that,
+      // and only those pay for the exact (closest-point) protrusion check; so do balls barely
+      // wider than the sample spacing, which the samples cannot pin down.
+      double min_cos = 1;
+      for (int k = 0; k < 4; ++k)
+        min_cos = std::min(min_cos, s.normals.row(p.samples[k]).dot((pts[k] - p.center).transpose()) / p.radius);
+      if (o.check_all || min_cos < check_cos || p.radius < o.thin_radius * spacing) {
+        j.checked = true;
+        const std::int32_t h = p.samples[0];
+        if (p.radius - queries.closest(p.center, s.points.row(h).transpose(), s.face_ids[h]).distance > protrusion) {
+          j.verdict = Verdict::protruding;
+          continue;
+        }
+      }
+      // The cell's samples lie on the ball; add the sample opposite each of them when it
+      // touches too, so a ball pinched between two sides gets its object angle near 180 deg.
+      for (int k = 0; k < 4; ++k) j.touching[j.count++] = p.samples[k];
+      const double reach = p.radius * (1 + o.touch_tolerance);
+      for (int k = 0; k < 4; ++k) {
+        const std::int32_t q = sample_grid.nearest(2 * p.center - pts[k], 2 * spacing);
+        if (q < 0 || (s.points.row(q).transpose() - p.center).norm() > reach) continue;
+        if (std::find(j.touching, j.touching + j.count, q) != j.touching + j.count) continue;
+        j.touching[j.count++] = q;
+        pts.push_back(s.points.row(q).transpose());
+      }
+      j.angle = object_angle(p.center, pts);
+      j.verdict = Verdict::kept;
+    }
+  });
+
   std::vector<Vec3> centers;
   std::vector<double> radii, angles;
   std::vector<std::int32_t> offsets{0}, touching;
-  std::vector<Vec3> pts;
-  for (const Pole& p : poles) {
-    if (p.radius > max_radius || (p.center.array() < lo.array()).any() || (p.center.array() > hi.array()).any() ||
-        !queries.inside(p.center)) {
-      ++st.rejected_outside;
-      continue;
-    }
-    pts.clear();
-    for (int k = 0; k < 4; ++k) pts.push_back(s.points.row(p.samples[k]).transpose());
-    // A medial ball is tangent to the surface where it touches it: the sample normals point
-    // radially. Slivers and balls slipping past sharp edges or through thin walls break that,
-    // and only those pay for the exact (closest-point) protrusion check; so do balls barely
-    // wider than the sample spacing, which the samples cannot pin down.
-    double min_cos = 1;
-    for (int k = 0; k < 4; ++k)
-      min_cos = std::min(min_cos, s.normals.row(p.samples[k]).dot((pts[k] - p.center).transpose()) / p.radius);
-    if (o.check_all || min_cos < check_cos || p.radius < o.thin_radius * spacing) {
-      ++st.protrusion_checked;
-      const std::int32_t h = p.samples[0];
-      if (p.radius - queries.closest(p.center, s.points.row(h).transpose(), s.face_ids[h]).distance > protrusion) {
-        ++st.rejected_protruding;
-        continue;
-      }
-    }
-    // The cell's samples lie on the ball; add the sample opposite each of them when it touches
-    // too, so a ball pinched between two sides gets its true object angle near 180 deg.
-    const size_t first = touching.size();
-    for (int k = 0; k < 4; ++k) touching.push_back(p.samples[k]);
-    const double reach = p.radius * (1 + o.touch_tolerance);
-    for (int k = 0; k < 4; ++k) {
-      const std::int32_t q = sample_grid.nearest(2 * p.center - pts[k], 2 * spacing);
-      if (q < 0 || (s.points.row(q).transpose() - p.center).norm() > reach) continue;
-      if (std::find(touching.begin() + first, touching.end(), q) != touching.end()) continue;
-      touching.push_back(q);
-      pts.push_back(s.points.row(q).transpose());
-    }
-    centers.push_back(p.center);
-    radii.push_back(p.radius);
-    angles.push_back(object_angle(p.center, pts));
+  for (std::size_t i = 0; i < poles.size(); ++i) {
+    const Judged& j = judged[i];
+    st.protrusion_checked += j.checked;
+    if (j.verdict == Verdict::outside) ++st.rejected_outside;
+    if (j.verdict == Verdict::protruding) ++st.rejected_protruding;
+    if (j.verdict != Verdict::kept) continue;
+    centers.push_back(poles[i].center);
+    radii.push_back(poles[i].radius);
+    angles.push_back(j.angle);
+    touching.insert(touching.end(), j.touching, j.touching + j.count);
     offsets.push_back(static_cast<std::int32_t>(touching.size()));
   }
   const Eigen::Index m = static_cast<Eigen::Index>(centers.size());

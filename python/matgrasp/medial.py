@@ -24,6 +24,7 @@ def medial_axis(
     tangency_tolerance: float = np.deg2rad(15.0),
     thin_radius: float = 4.0,
     check_all: bool = False,
+    threads: int = 0,
 ) -> _core.MedialAxis:
     """Medial spheres of a closed mesh from ``samples`` area-uniform surface samples.
 
@@ -38,6 +39,7 @@ def medial_axis(
     protrusion_tolerance: balls poking out of the mesh by more than this fraction of the
         bounding-box diagonal are dropped (Delaunay slivers near sharp edges).
     tangency_tolerance, check_all: which poles get the exact protrusion check (radians).
+    threads: worker threads (0 = all cores); the result does not depend on it.
     Same mesh, samples and seed give the same spheres, bit for bit.
     """
     if method not in METHODS:
@@ -56,6 +58,7 @@ def medial_axis(
     o.tangency_tolerance = float(tangency_tolerance)
     o.thin_radius = float(thin_radius)
     o.check_all = bool(check_all)
+    o.threads = int(threads)
     return _core._medial_axis(as_mesh(mesh), o)
 
 

@@ -29,6 +29,8 @@ struct MedialAxisOptions {
   double thin_radius = 4.0;
   // Run the exact check on every pole (slow on round shapes; for validation).
   bool check_all = false;
+  // Worker threads for the pole filter; 0 = all cores. Results do not depend on it.
+  int threads = 0;
 };
 
 struct MedialAxisStats {

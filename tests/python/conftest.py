@@ -1,0 +1,24 @@
+import os
+import pathlib
+import sys
+
+import pytest
+
+sys.path.insert(0, os.path.dirname(__file__))  # the analytic shapes module
+
+# Real meshes made by others live beside the checkout for developers and CI only.
+SHARED_MESHES = pathlib.Path(__file__).resolve().parents[2].parent / "shared" / "meshes"
+
+
+def shared_mesh_paths():
+    if not SHARED_MESHES.is_dir():
+        return []
+    return sorted(p for p in SHARED_MESHES.iterdir() if p.suffix in (".obj", ".off"))
+
+
+@pytest.fixture
+def shared_meshes():
+    paths = shared_mesh_paths()
+    if not paths:
+        pytest.skip("../shared/meshes is not present (developer and CI machines only)")
+    return paths
