@@ -15,6 +15,8 @@ void bind_medial_axis(py::module_& m) {
       .def_readwrite("tangency_tolerance", &MedialAxisOptions::tangency_tolerance)
       .def_readwrite("thin_radius", &MedialAxisOptions::thin_radius)
       .def_readwrite("check_all", &MedialAxisOptions::check_all)
+      .def_readwrite("pole_candidates", &MedialAxisOptions::pole_candidates)
+      .def_readwrite("exact_fallback", &MedialAxisOptions::exact_fallback)
       .def_readwrite("threads", &MedialAxisOptions::threads);
 
   py::class_<MedialAxisStats>(m, "MedialAxisStats")
@@ -23,6 +25,7 @@ void bind_medial_axis(py::module_& m) {
       .def_readonly("rejected_outside", &MedialAxisStats::rejected_outside)
       .def_readonly("rejected_protruding", &MedialAxisStats::rejected_protruding)
       .def_readonly("protrusion_checked", &MedialAxisStats::protrusion_checked)
+      .def_readonly("exact_fallbacks", &MedialAxisStats::exact_fallbacks)
       .def_readonly("seconds_sampling", &MedialAxisStats::seconds_sampling)
       .def_readonly("seconds_delaunay", &MedialAxisStats::seconds_delaunay)
       .def_readonly("seconds_poles", &MedialAxisStats::seconds_poles)

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numeric>
 #include <unordered_map>
 
 #include "matgrasp/mesh_queries.hpp"
@@ -35,13 +36,31 @@ struct Pole {
   std::int32_t samples[4];
 };
 
-// For every sample, the farthest circumcentre of its incident cells on the inner (-n) side:
-// the inner Voronoi pole (Amenta, Choi, Kolluri: The power crust). Cells chosen by several
-// samples become one pole, numbered in order of their first sample (deterministic).
-std::vector<Pole> inner_poles(const Delaunay& dt, const SurfaceSamples& s) {
-  const Eigen::Index n = s.points.rows();
-  std::vector<double> best_d2(n, -1.0);
-  std::vector<Delaunay::Cell_handle> best_cell(n);
+// The few farthest circumcentres of a sample's incident cells on its inner (-n) side, farthest
+// first. The first is the inner Voronoi pole (Amenta, Choi, Kolluri: The power crust); the
+// others stand in when it is a sliver that the guards reject.
+template <int K>
+struct PoleCandidates {
+  double d2[K];
+  Delaunay::Cell_handle cell[K];
+  int count = 0;
+
+  void offer(double dist2, Delaunay::Cell_handle c) {
+    if (count == K && dist2 <= d2[K - 1]) return;
+    int i = count < K ? count++ : K - 1;
+    while (i > 0 && d2[i - 1] < dist2) {
+      d2[i] = d2[i - 1];
+      cell[i] = cell[i - 1];
+      --i;
+    }
+    d2[i] = dist2;
+    cell[i] = c;
+  }
+};
+constexpr int kMaxCandidates = 4;
+
+std::vector<PoleCandidates<kMaxCandidates>> pole_candidates(const Delaunay& dt, const SurfaceSamples& s) {
+  std::vector<PoleCandidates<kMaxCandidates>> cand(static_cast<size_t>(s.points.rows()));
   for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
     const Vec3 cc = to_vec(CGAL::circumcenter(c->vertex(0)->point(), c->vertex(1)->point(),
                                               c->vertex(2)->point(), c->vertex(3)->point()));
@@ -49,42 +68,27 @@ std::vector<Pole> inner_poles(const Delaunay& dt, const SurfaceSamples& s) {
       const std::int32_t i = c->vertex(k)->info();
       const Vec3 d = cc - s.points.row(i).transpose();
       if (d.dot(s.normals.row(i).transpose()) >= 0) continue;
-      const double d2 = d.squaredNorm();
-      if (d2 > best_d2[i]) {
-        best_d2[i] = d2;
-        best_cell[i] = c;
-      }
+      cand[i].offer(d.squaredNorm(), c);
     }
   }
-  std::vector<Pole> poles;
-  std::unordered_map<const void*, std::int32_t> seen;
-  seen.reserve(static_cast<size_t>(n));
-  for (Eigen::Index i = 0; i < n; ++i) {
-    if (best_d2[i] < 0) continue;
-    const auto c = best_cell[i];
-    if (!seen.emplace(&*c, static_cast<std::int32_t>(poles.size())).second) continue;
-    Pole p;
-    p.center = to_vec(CGAL::circumcenter(c->vertex(0)->point(), c->vertex(1)->point(),
-                                         c->vertex(2)->point(), c->vertex(3)->point()));
-    p.radius = std::sqrt(best_d2[i]);
-    for (int k = 0; k < 4; ++k) p.samples[k] = c->vertex(k)->info();
-    poles.push_back(p);
-  }
-  return poles;
+  return cand;
+}
+
+Pole make_pole(Delaunay::Cell_handle c, double d2) {
+  Pole p;
+  p.center = to_vec(CGAL::circumcenter(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(),
+                                       c->vertex(3)->point()));
+  p.radius = std::sqrt(d2);
+  for (int k = 0; k < 4; ++k) p.samples[k] = c->vertex(k)->info();
+  return p;
 }
 
 }  // namespace
 
-double object_angle(const Vec3& center, const std::vector<Vec3>& touching) {
+double largest_angle(const std::vector<Vec3>& directions) {
   double min_cos = 1.0;
-  std::vector<Vec3> u;
-  u.reserve(touching.size());
-  for (const Vec3& t : touching) {
-    const double len = (t - center).norm();
-    if (len > 0) u.push_back((t - center) / len);
-  }
-  for (size_t a = 0; a < u.size(); ++a)
-    for (size_t b = a + 1; b < u.size(); ++b) min_cos = std::min(min_cos, u[a].dot(u[b]));
+  for (size_t a = 0; a < directions.size(); ++a)
+    for (size_t b = a + 1; b < directions.size(); ++b) min_cos = std::min(min_cos, directions[a].dot(directions[b]));
   return std::acos(std::clamp(min_cos, -1.0, 1.0));
 }
 
@@ -92,7 +96,11 @@ MedialAxis medial_axis(const TriangleMesh& mesh, const MedialAxisOptions& o) {
   if (o.samples < 8) throw std::invalid_argument("medial_axis: samples must be >= 8, got " + std::to_string(o.samples));
   if (!(o.touch_tolerance >= 0) || !(o.protrusion_tolerance >= 0))
     throw std::invalid_argument("medial_axis: touch_tolerance and protrusion_tolerance must be >= 0");
-  const MeshQueries queries(mesh);  // refuses meshes that are not manifold
+  const MeshReport report = validate_mesh(mesh);
+  if (!report.closed)
+    throw MeshError("medial_axis needs a closed mesh (a solid); this one has " + std::to_string(report.boundary_edges) +
+                    " boundary and " + std::to_string(report.non_manifold_edges) + " non-manifold edge(s)");
+  const MeshQueries queries(mesh);
   MedialAxis ma;
   MedialAxisStats& st = ma.stats;
 
@@ -114,8 +122,7 @@ MedialAxis medial_axis(const TriangleMesh& mesh, const MedialAxisOptions& o) {
   st.seconds_delaunay = seconds_since(t);
 
   t = Clock::now();
-  const std::vector<Pole> poles = inner_poles(dt, s);
-  st.poles = static_cast<int>(poles.size());
+  const auto candidates = pole_candidates(dt, s);
   st.seconds_poles = seconds_since(t);
 
   t = Clock::now();
@@ -133,7 +140,6 @@ MedialAxis medial_axis(const TriangleMesh& mesh, const MedialAxisOptions& o) {
   const double spacing = std::sqrt(area / o.samples);
   const SphereGrid sample_grid(s.points, 2 * spacing);
 
-  // Each pole is judged on its own (in parallel), then the kept ones are gathered in order.
   enum class Verdict : std::uint8_t { kept, outside, protruding };
   struct Judged {
     Verdict verdict = Verdict::outside;
@@ -142,47 +148,129 @@ MedialAxis medial_axis(const TriangleMesh& mesh, const MedialAxisOptions& o) {
     std::int32_t touching[8];
     double angle = 0;
   };
-  std::vector<Judged> judged(poles.size());
-  detail::parallel_chunks(poles.size(), o.threads, [&](std::size_t begin, std::size_t end) {
-    std::vector<Vec3> pts;
-    for (std::size_t i = begin; i < end; ++i) {
-      const Pole& p = poles[i];
-      Judged& j = judged[i];
-      if (p.radius > max_radius || (p.center.array() < lo.array()).any() ||
-          (p.center.array() > hi.array()).any() || !queries.inside(p.center))
-        continue;
-      pts.clear();
-      for (int k = 0; k < 4; ++k) pts.push_back(s.points.row(p.samples[k]).transpose());
-      // A medial ball is tangent to the surface where it touches it: the sample normals point
-      // radially. Slivers and balls slipping past sharp edges or through thin walls break that,
-      // and only those pay for the exact (closest-point) protrusion check; so do balls barely
-      // wider than the sample spacing, which the samples cannot pin down.
-      double min_cos = 1;
-      for (int k = 0; k < 4; ++k)
-        min_cos = std::min(min_cos, s.normals.row(p.samples[k]).dot((pts[k] - p.center).transpose()) / p.radius);
-      if (o.check_all || min_cos < check_cos || p.radius < o.thin_radius * spacing) {
-        j.checked = true;
-        const std::int32_t h = p.samples[0];
-        if (p.radius - queries.closest(p.center, s.points.row(h).transpose(), s.face_ids[h]).distance > protrusion) {
-          j.verdict = Verdict::protruding;
-          continue;
+  // Where a ball touches the surface it is tangent to it, so the direction from the centre to
+  // the true foot point is the surface normal there. A touching sample sits up to a sample
+  // spacing off the foot, which biases the angle between centre-to-sample vectors upward by
+  // ~h / r; its normal does not move on a flat face. So: the normal where the sample is
+  // tangent within the tolerance, the centre-to-sample direction elsewhere.
+  auto foot_directions = [&](const Vec3& center, const Judged& j) {
+    std::vector<Vec3> dirs;
+    for (int k = 0; k < j.count; ++k) {
+      const Vec3 u = (s.points.row(j.touching[k]).transpose() - center).normalized();
+      const Vec3 n = s.normals.row(j.touching[k]).transpose();
+      dirs.push_back(n.dot(u) >= check_cos ? n : u);
+    }
+    return dirs;
+  };
+  // Inside test, protrusion guard, touching samples and object angle of one pole.
+  auto judge = [&](const Pole& p, Judged& j, std::vector<Vec3>& pts) {
+    if (p.radius > max_radius || (p.center.array() < lo.array()).any() || (p.center.array() > hi.array()).any() ||
+        !queries.inside(p.center))
+      return;
+    pts.clear();
+    for (int k = 0; k < 4; ++k) pts.push_back(s.points.row(p.samples[k]).transpose());
+    // A medial ball is tangent to the surface where it touches it: the sample normals point
+    // radially. Slivers and balls slipping past sharp edges or through thin walls break that,
+    // and only those pay for the exact (closest-point) protrusion check; so do balls barely
+    // wider than the sample spacing, which the samples cannot pin down.
+    double min_cos = 1;
+    for (int k = 0; k < 4; ++k)
+      min_cos = std::min(min_cos, s.normals.row(p.samples[k]).dot((pts[k] - p.center).transpose()) / p.radius);
+    if (o.check_all || min_cos < check_cos || p.radius < o.thin_radius * spacing) {
+      j.checked = true;
+      const std::int32_t h = p.samples[0];
+      if (p.radius - queries.closest(p.center, s.points.row(h).transpose(), s.face_ids[h]).distance > protrusion) {
+        j.verdict = Verdict::protruding;
+        return;
+      }
+    }
+    // The cell's samples lie on the ball; add the sample opposite each of them when it
+    // touches too, so a ball pinched between two sides gets its object angle near 180 deg.
+    for (int k = 0; k < 4; ++k) j.touching[j.count++] = p.samples[k];
+    const double reach = p.radius * (1 + o.touch_tolerance);
+    for (int k = 0; k < 4; ++k) {
+      const std::int32_t q = sample_grid.nearest(2 * p.center - pts[k], 2 * spacing);
+      if (q < 0 || (s.points.row(q).transpose() - p.center).norm() > reach) continue;
+      if (std::find(j.touching, j.touching + j.count, q) != j.touching + j.count) continue;
+      j.touching[j.count++] = q;
+    }
+    j.angle = largest_angle(foot_directions(p.center, j));
+    j.verdict = Verdict::kept;
+  };
+
+  // Rounds: every sample offers its farthest candidate; samples whose pole was rejected offer
+  // their next one, up to pole_candidates rounds. Poles are numbered by (round, first sample),
+  // and each is judged once, in parallel, so the result is deterministic.
+  const int rounds = std::clamp(o.pole_candidates, 1, kMaxCandidates);
+  std::vector<Pole> poles;
+  std::vector<Judged> judged;
+  std::unordered_map<const void*, std::int32_t> pole_of_cell;
+  pole_of_cell.reserve(static_cast<size_t>(o.samples) * 2);
+  std::vector<std::int32_t> waiting(static_cast<size_t>(o.samples));
+  std::iota(waiting.begin(), waiting.end(), 0);
+  std::vector<std::int32_t> offered(waiting.size());
+  for (int r = 0; r < rounds && !waiting.empty(); ++r) {
+    const size_t first_new = poles.size();
+    for (size_t w = 0; w < waiting.size(); ++w) {
+      const auto& c = candidates[waiting[w]];
+      offered[w] = -1;
+      if (r >= c.count) continue;
+      auto [it, fresh] = pole_of_cell.try_emplace(&*c.cell[r], static_cast<std::int32_t>(poles.size()));
+      if (fresh) poles.push_back(make_pole(c.cell[r], c.d2[r]));
+      offered[w] = it->second;
+    }
+    judged.resize(poles.size());
+    detail::parallel_chunks(poles.size() - first_new, o.threads, [&](size_t begin, size_t end) {
+      std::vector<Vec3> pts;
+      for (size_t i = first_new + begin; i < first_new + end; ++i) judge(poles[i], judged[i], pts);
+    });
+    size_t still = 0;
+    for (size_t w = 0; w < waiting.size(); ++w)
+      if (offered[w] >= 0 && judged[offered[w]].verdict != Verdict::kept) waiting[still++] = waiting[w];
+    waiting.resize(still);
+  }
+  st.poles = static_cast<int>(poles.size());
+
+  // Samples left without a pole (sharp edges, thin walls) get the largest ball tangent to the
+  // mesh at the sample: balls tangent at one point along one normal are nested, so the
+  // radius is found by bisection on "still inside" against the exact triangles.
+  std::vector<Pole> exact(o.exact_fallback ? waiting.size() : 0);
+  std::vector<Judged> exact_judged(exact.size());
+  detail::parallel_chunks(exact.size(), o.threads, [&](size_t begin, size_t end) {
+    for (size_t w = begin; w < end; ++w) {
+      const std::int32_t i = waiting[w];
+      const Vec3 p = s.points.row(i).transpose(), n = s.normals.row(i).transpose();
+      const std::int32_t face = s.face_ids[i];
+      auto inside = [&](double r) {
+        return queries.closest(p - r * n, p, face).distance >= r * (1 - 1e-9) - 1e-12 * ma.diagonal;
+      };
+      double a = 0, b = max_radius;
+      if (!inside(b)) {
+        while (b - a > 0.02 * spacing) {
+          const double mid = 0.5 * (a + b);
+          (inside(mid) ? a : b) = mid;
         }
       }
-      // The cell's samples lie on the ball; add the sample opposite each of them when it
-      // touches too, so a ball pinched between two sides gets its object angle near 180 deg.
-      for (int k = 0; k < 4; ++k) j.touching[j.count++] = p.samples[k];
-      const double reach = p.radius * (1 + o.touch_tolerance);
-      for (int k = 0; k < 4; ++k) {
-        const std::int32_t q = sample_grid.nearest(2 * p.center - pts[k], 2 * spacing);
-        if (q < 0 || (s.points.row(q).transpose() - p.center).norm() > reach) continue;
-        if (std::find(j.touching, j.touching + j.count, q) != j.touching + j.count) continue;
+      Pole& ball = exact[w];
+      ball.center = p - a * n;
+      ball.radius = a;
+      // Touching: the sample, and the samples nearest where the ball meets the mesh again.
+      const Vec3 other = queries.closest(p - b * n, p, face).point;
+      const std::int32_t q = sample_grid.nearest(other, 2 * spacing);
+      ball.samples[0] = ball.samples[1] = i;
+      ball.samples[2] = ball.samples[3] = q >= 0 ? q : i;
+      Judged& j = exact_judged[w];
+      if (a < 0.02 * spacing) continue;  // no room: a sample on a sharp edge
+      j.touching[j.count++] = i;
+      if (q >= 0 && q != i && (s.points.row(q).transpose() - ball.center).norm() <= a * (1 + o.touch_tolerance))
         j.touching[j.count++] = q;
-        pts.push_back(s.points.row(q).transpose());
-      }
-      j.angle = object_angle(p.center, pts);
+      j.angle = largest_angle(foot_directions(ball.center, j));
       j.verdict = Verdict::kept;
     }
   });
+  st.exact_fallbacks = static_cast<int>(exact.size());
+  poles.insert(poles.end(), exact.begin(), exact.end());
+  judged.insert(judged.end(), exact_judged.begin(), exact_judged.end());
 
   std::vector<Vec3> centers;
   std::vector<double> radii, angles;

@@ -24,6 +24,8 @@ def medial_axis(
     tangency_tolerance: float = np.deg2rad(15.0),
     thin_radius: float = 4.0,
     check_all: bool = False,
+    pole_candidates: int = 3,
+    exact_fallback: bool = True,
     threads: int = 0,
 ) -> _core.MedialAxis:
     """Medial spheres of a closed mesh from ``samples`` area-uniform surface samples.
@@ -39,6 +41,10 @@ def medial_axis(
     protrusion_tolerance: balls poking out of the mesh by more than this fraction of the
         bounding-box diagonal are dropped (Delaunay slivers near sharp edges).
     tangency_tolerance, check_all: which poles get the exact protrusion check (radians).
+    pole_candidates: a sample whose farthest pole is rejected falls back to its next farthest
+        circumcentre, up to this many (1 = the plain inner pole).
+    exact_fallback: samples left without a pole get the largest ball tangent to the exact
+        mesh there (sharp edges, thin walls).
     threads: worker threads (0 = all cores); the result does not depend on it.
     Same mesh, samples and seed give the same spheres, bit for bit.
     """
@@ -58,6 +64,8 @@ def medial_axis(
     o.tangency_tolerance = float(tangency_tolerance)
     o.thin_radius = float(thin_radius)
     o.check_all = bool(check_all)
+    o.pole_candidates = int(pole_candidates)
+    o.exact_fallback = bool(exact_fallback)
     o.threads = int(threads)
     return _core._medial_axis(as_mesh(mesh), o)
 

@@ -29,23 +29,32 @@ struct MedialAxisOptions {
   double thin_radius = 4.0;
   // Run the exact check on every pole (slow on round shapes; for validation).
   bool check_all = false;
+  // A sample whose farthest pole is rejected falls back to its next farthest incident
+  // circumcentre, up to this many (1..4); 1 is the plain inner pole.
+  int pole_candidates = 3;
+  // Samples left without a pole then get the largest ball tangent to the exact mesh there.
+  bool exact_fallback = true;
   // Worker threads for the pole filter; 0 = all cores. Results do not depend on it.
   int threads = 0;
 };
 
 struct MedialAxisStats {
   int samples = 0;
-  int poles = 0;                 // distinct Voronoi poles before filtering
+  int poles = 0;                 // distinct candidate poles judged
   int rejected_outside = 0;      // centre outside the object
   int rejected_protruding = 0;   // ball pokes out by more than the tolerance
   int protrusion_checked = 0;    // poles that got the exact check
+  int exact_fallbacks = 0;       // balls fitted to the exact mesh for samples without a pole
   double seconds_sampling = 0, seconds_delaunay = 0, seconds_poles = 0, seconds_filter = 0;
 };
 
 struct MedialAxis {
   Points centers;       // (N, 3) metres
   Vector radii;         // (N,) metres
-  Vector object_angles; // (N,) radians, the largest angle between two touching points
+  // (N,) radians: the largest angle between the directions from the centre to two touching
+  // points (paper Sec. II-D); each direction is the sample's surface normal where the ball is
+  // tangent there (the exact foot direction), else the centre-to-sample vector.
+  Vector object_angles;
   // Touching samples of sphere i: touching_indices[touching_offsets[i] .. touching_offsets[i+1]).
   IndexVector touching_offsets;  // (N + 1,)
   IndexVector touching_indices;  // into samples
@@ -61,8 +70,8 @@ struct MedialAxis {
 // measured 50-100x slower on round shapes (reference/medial-axis-facts.md) and is not offered.
 MedialAxis medial_axis(const TriangleMesh& mesh, const MedialAxisOptions& options = {});
 
-// Object angle of a sphere: the largest angle between two vectors from the centre to the
-// given points (radians, 0 for fewer than two points).
-double object_angle(const Vec3& center, const std::vector<Vec3>& touching);
+// The largest angle between two of the given unit vectors (radians; 0 for fewer than two).
+// A sphere's object angle is this over the directions from its centre to its foot points.
+double largest_angle(const std::vector<Vec3>& directions);
 
 }  // namespace matgrasp
