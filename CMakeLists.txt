@@ -21,6 +21,9 @@ find_package(fcl REQUIRED)
 find_package(Qhull REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
+# urdfdom parses with TinyXML (its header includes tinyxml.h); the hand loader uses it directly
+# for XML errors with line numbers and the document order of joints.
+find_library(TINYXML_LIBRARY NAMES tinyxml REQUIRED)
 
 # One static library holds the whole engine; the extension, tests and benchmarks link it.
 file(GLOB MATGRASP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/*.cpp)
@@ -30,9 +33,12 @@ target_include_directories(matgrasp
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(matgrasp
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE CGAL::CGAL assimp::assimp fcl Qhull::qhull_r ${urdfdom_LIBRARIES})
+  PRIVATE CGAL::CGAL assimp::assimp fcl Qhull::qhull_r ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY})
 target_compile_options(matgrasp PRIVATE -Wall -Wextra -Wno-unused-parameter)
 target_compile_definitions(matgrasp PRIVATE MATGRASP_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+# Hand URDFs live inside the Python package so they ship in the wheel (data/README.md).
+target_compile_definitions(matgrasp PRIVATE
+  MATGRASP_HANDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/python/matgrasp/data/hands")
 
 if(MATGRASP_BUILD_PYTHON)
   find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)

@@ -1,0 +1,471 @@
+// HandModel: URDF (through urdfdom) -> an immutable kinematic tree; forward kinematics.
+#include "matgrasp/hand.hpp"
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <sstream>
+
+namespace matgrasp {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+[[noreturn]] void fail(const std::string& source, const std::string& what) {
+  throw std::invalid_argument(source + ": " + what);
+}
+
+// urdfdom reports why a file does not parse only through console_bridge's log and then
+// returns null. Catch the log so the exception can say why, and so tests and notebooks do
+// not get stray stderr lines. console_bridge's handler is process-global, hence the lock.
+class CaptureLog : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR) return;
+    if (!messages.empty()) messages += "; ";
+    messages += text;
+  }
+  std::string messages;
+};
+
+urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& source) {
+  static std::mutex log_mutex;
+  CaptureLog capture;
+  urdf::ModelInterfaceSharedPtr model;
+  std::string thrown;
+  {
+    std::lock_guard<std::mutex> lock(log_mutex);
+    console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
+    console_bridge::useOutputHandler(&capture);
+    try {
+      model = urdf::parseURDF(xml);
+    } catch (const std::exception& e) {
+      thrown = e.what();
+    }
+    console_bridge::useOutputHandler(previous);
+  }
+  if (!model) {
+    std::string why = !thrown.empty() ? thrown : capture.messages;
+    fail(source, "not a valid URDF" + (why.empty() ? std::string() : " (urdfdom: " + why + ")"));
+  }
+  return model;
+}
+
+// What urdfdom does not keep: the document order of the joints (DoFs are numbered in the order
+// the URDF lists them, as a reader expects, not urdfdom's alphabetical child order), and a
+// clear message for XML that is not well formed or for collision meshes (which we reject
+// before urdfdom would complain about, say, a missing filename).
+struct XmlScan {
+  std::vector<std::string> joint_order;
+};
+
+XmlScan scan_xml(const std::string& xml, const std::string& source) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error()) {
+    std::ostringstream o;
+    o << "not well-formed XML: " << doc.ErrorDesc() << " (line " << doc.ErrorRow() << ", column "
+      << doc.ErrorCol() << ")";
+    fail(source, o.str());
+  }
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (!robot) fail(source, "not a URDF: no <robot> element");
+  XmlScan scan;
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint"))
+    if (const char* n = j->Attribute("name")) scan.joint_order.emplace_back(n);
+  for (const TiXmlElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
+    const char* link = l->Attribute("name");
+    for (const TiXmlElement* c = l->FirstChildElement("collision"); c; c = c->NextSiblingElement("collision")) {
+      const TiXmlElement* g = c->FirstChildElement("geometry");
+      const TiXmlElement* mesh = g ? g->FirstChildElement("mesh") : nullptr;
+      if (!mesh) continue;
+      const char* file = mesh->Attribute("filename");
+      fail(source, "link '" + std::string(link ? link : "?") + "': collision geometry is a mesh (" +
+                       (file ? "'" + std::string(file) + "'" : std::string("no filename given")) +
+                       "); matgrasp hand models accept only box, cylinder and sphere primitives "
+                       "(approximate the mesh by primitives)");
+    }
+  }
+  return scan;
+}
+
+Eigen::Isometry3d to_isometry(const urdf::Pose& p) {
+  Eigen::Quaterniond q(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z);
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = q.normalized().toRotationMatrix();
+  t.translation() = Vec3(p.position.x, p.position.y, p.position.z);
+  return t;
+}
+
+bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }
+
+}  // namespace
+
+// Builds a HandModel step by step; a friend so HandModel itself stays without setters.
+struct HandModelBuilder {
+  HandModel m;
+  const std::string& src;
+
+  std::vector<std::string> order;  // joint names in document order
+
+  HandModelBuilder(const std::string& source, std::vector<std::string> joint_order)
+      : src(source), order(std::move(joint_order)) {
+    m.source_ = source;
+  }
+
+  size_t position(const std::string& joint) const {
+    return static_cast<size_t>(std::find(order.begin(), order.end(), joint) - order.begin());
+  }
+
+  void add_shapes(const urdf::Link& link, int index) {
+    for (const auto& c : link.collision_array) {
+      if (!c || !c->geometry) fail(src, "link '" + link.name + "': collision without geometry");
+      CollisionShape s;
+      s.link = index;
+      s.local = to_isometry(c->origin);
+      switch (c->geometry->type) {
+        case urdf::Geometry::BOX: {
+          const auto& d = static_cast<const urdf::Box&>(*c->geometry).dim;
+          s.type = ShapeType::Box;
+          s.size = Vec3(d.x, d.y, d.z);
+          if (!(finite_positive(d.x) && finite_positive(d.y) && finite_positive(d.z)))
+            fail(src, "link '" + link.name + "': box sizes must be positive");
+          break;
+        }
+        case urdf::Geometry::CYLINDER: {
+          const auto& g = static_cast<const urdf::Cylinder&>(*c->geometry);
+          s.type = ShapeType::Cylinder;
+          s.size = Vec3(g.radius, g.length, 0.0);
+          if (!(finite_positive(g.radius) && finite_positive(g.length)))
+            fail(src, "link '" + link.name + "': cylinder radius and length must be positive");
+          break;
+        }
+        case urdf::Geometry::SPHERE: {
+          const auto& g = static_cast<const urdf::Sphere&>(*c->geometry);
+          s.type = ShapeType::Sphere;
+          s.size = Vec3(g.radius, 0.0, 0.0);
+          if (!finite_positive(g.radius))
+            fail(src, "link '" + link.name + "': sphere radius must be positive");
+          break;
+        }
+        case urdf::Geometry::MESH: {
+          const auto& g = static_cast<const urdf::Mesh&>(*c->geometry);
+          fail(src, "link '" + link.name + "': collision geometry is a mesh ('" + g.filename +
+                        "'); matgrasp hand models accept only box, cylinder and sphere "
+                        "primitives (approximate the mesh by primitives)");
+        }
+        default:
+          fail(src, "link '" + link.name + "': unsupported collision geometry type");
+      }
+      m.shapes_.push_back(s);
+    }
+  }
+
+  void add_joint(const urdf::Joint& j, int parent, int child) {
+    HandJoint h;
+    h.name = j.name;
+    h.parent_link = parent;
+    h.child_link = child;
+    h.origin = to_isometry(j.parent_to_joint_origin_transform);
+    switch (j.type) {
+      case urdf::Joint::FIXED: h.type = JointType::Fixed; break;
+      case urdf::Joint::REVOLUTE: h.type = JointType::Revolute; break;
+      case urdf::Joint::CONTINUOUS: h.type = JointType::Continuous; break;
+      case urdf::Joint::PRISMATIC: h.type = JointType::Prismatic; break;
+      default:
+        fail(src, "joint '" + j.name + "': only fixed, revolute, continuous and prismatic "
+                  "joints are supported (floating and planar are not)");
+    }
+    if (h.type != JointType::Fixed) {
+      Vec3 a(j.axis.x, j.axis.y, j.axis.z);
+      if (!a.allFinite() || a.norm() < 1e-12) fail(src, "joint '" + j.name + "': zero axis");
+      h.axis = a.normalized();
+      if (h.type == JointType::Continuous) {
+        h.lower = -M_PI;
+        h.upper = M_PI;
+      } else {
+        if (!j.limits) fail(src, "joint '" + j.name + "': no <limit>");
+        h.lower = j.limits->lower;
+        h.upper = j.limits->upper;
+        if (!std::isfinite(h.lower) || !std::isfinite(h.upper) || h.lower > h.upper) {
+          std::ostringstream o;
+          o << "joint '" << j.name << "': limits must be finite with lower <= upper, got "
+            << h.lower << " .. " << h.upper;
+          fail(src, o.str());
+        }
+      }
+      h.mimic = j.mimic != nullptr;
+    }
+    m.joints_.push_back(h);
+  }
+
+  // Depth first from the root, so a parent link always precedes its children and joint i
+  // moves link i + 1: forward kinematics is then a single pass.
+  void add_tree(const urdf::Link& link, int parent_joint) {
+    const int index = static_cast<int>(m.links_.size());
+    m.links_.push_back(HandLink{link.name, parent_joint});
+    add_shapes(link, index);
+    std::vector<urdf::JointSharedPtr> children = link.child_joints;
+    std::stable_sort(children.begin(), children.end(),
+                     [&](const urdf::JointSharedPtr& a, const urdf::JointSharedPtr& b) {
+                       return position(a->name) < position(b->name);
+                     });
+    for (const auto& j : children) {
+      auto child = std::find_if(link.child_links.begin(), link.child_links.end(),
+                                [&](const urdf::LinkSharedPtr& l) { return l->name == j->child_link_name; });
+      if (child == link.child_links.end())
+        fail(src, "joint '" + j->name + "': child link '" + j->child_link_name + "' not found");
+      const int joint_index = static_cast<int>(m.joints_.size());
+      add_joint(*j, index, static_cast<int>(m.links_.size()));
+      add_tree(**child, joint_index);
+    }
+  }
+
+  // Every mimic joint, through any chain of mimics, ends at an actuated joint; loops and
+  // missing or fixed targets are errors.
+  void resolve_mimics(const urdf::ModelInterface& model) {
+    std::vector<int> actuated;
+    for (int i = 0; i < static_cast<int>(m.joints_.size()); ++i)
+      if (m.joints_[i].type != JointType::Fixed && !m.joints_[i].mimic) actuated.push_back(i);
+    std::stable_sort(actuated.begin(), actuated.end(), [&](int a, int b) {
+      return position(m.joints_[a].name) < position(m.joints_[b].name);
+    });
+    for (int i : actuated) {
+      HandJoint& h = m.joints_[i];
+      h.dof = static_cast<int>(m.dofs_.size());
+      m.dofs_.push_back(HandDof{h.name, i, h.lower, h.upper});
+    }
+    if (m.dofs_.empty())
+      fail(src, "no actuated joint: every joint is fixed or a <mimic> (a hand needs at least one "
+                "revolute, continuous or prismatic joint without <mimic>)");
+    for (HandJoint& h : m.joints_) {
+      if (h.type == JointType::Fixed || !h.mimic) continue;
+      std::vector<std::string> chain{h.name};
+      double mult = 1.0, off = 0.0;
+      const HandJoint* cur = &h;
+      while (cur->mimic) {
+        const urdf::JointMimic& mim = *model.getJoint(cur->name)->mimic;
+        const int t = m.joint_index(mim.joint_name);
+        if (t < 0)
+          fail(src, "joint '" + cur->name + "' mimics '" + mim.joint_name + "', which does not exist");
+        const HandJoint& target = m.joints_[t];
+        if (target.type == JointType::Fixed)
+          fail(src, "joint '" + cur->name + "' mimics '" + mim.joint_name + "', a fixed joint");
+        // q_cur = mult_cur * q_target + off_cur, composed into q_h = mult * q_target + off.
+        off += mult * mim.offset;
+        mult *= mim.multiplier;
+        if (std::find(chain.begin(), chain.end(), target.name) != chain.end()) {
+          std::string loop;
+          for (const auto& n : chain) loop += n + " -> ";
+          fail(src, "<mimic> loop: " + loop + target.name);
+        }
+        chain.push_back(target.name);
+        cur = &target;
+      }
+      h.dof = cur->dof;
+      h.multiplier = mult;
+      h.offset = off;
+    }
+  }
+
+  // A DoF value is only valid if every joint it drives stays inside that joint's limits.
+  void narrow_dof_limits() {
+    for (const HandJoint& h : m.joints_) {
+      if (h.type == JointType::Fixed || h.type == JointType::Continuous || !h.mimic) continue;
+      HandDof& d = m.dofs_[h.dof];
+      if (h.multiplier == 0.0) {
+        if (h.offset < h.lower || h.offset > h.upper)
+          fail(src, "joint '" + h.name + "': its <mimic> holds it at its offset, outside its limits");
+        continue;
+      }
+      double lo = (h.lower - h.offset) / h.multiplier;
+      double hi = (h.upper - h.offset) / h.multiplier;
+      if (lo > hi) std::swap(lo, hi);
+      d.lower = std::max(d.lower, lo);
+      d.upper = std::min(d.upper, hi);
+      // Tolerate rounding in limits written as decimals (J1 = 2 x J0 with both in radians).
+      if (d.lower > d.upper + 1e-12) {
+        std::ostringstream o;
+        o << "DoF '" << d.name << "': no value keeps every joint it drives inside its limits "
+          << "(joint '" << h.name << "' allows DoF values " << lo << " .. " << hi << ")";
+        fail(src, o.str());
+      }
+      d.upper = std::max(d.upper, d.lower);
+    }
+  }
+
+  void find_frames() {
+    m.gcp_ = m.link_index("gcp");
+    m.tcp_ = m.link_index("tcp");
+    if (m.gcp_ < 0)
+      fail(src, "no 'gcp' link: a hand model needs a grasp centre point frame named 'gcp' "
+                "(a fixed link whose z axis is the approach direction)");
+  }
+
+  HandModel build(const urdf::ModelInterface& model) {
+    m.name_ = model.getName();
+    if (!model.getRoot()) fail(src, "no root link");
+    add_tree(*model.getRoot(), -1);
+    resolve_mimics(model);
+    narrow_dof_limits();
+    find_frames();
+    return std::move(m);
+  }
+};
+
+HandModel HandModel::from_urdf_string(const std::string& xml, const std::string& source) {
+  XmlScan scan = scan_xml(xml, source);
+  auto model = parse(xml, source);
+  return HandModelBuilder(source, std::move(scan.joint_order)).build(*model);
+}
+
+HandModel HandModel::from_urdf_file(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) fail(path, "no such URDF file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, "cannot open the URDF file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return from_urdf_string(text.str(), path);
+}
+
+std::vector<std::string> HandModel::dof_names() const {
+  std::vector<std::string> names;
+  for (const auto& d : dofs_) names.push_back(d.name);
+  return names;
+}
+
+Vector HandModel::lower_limits() const {
+  Vector v(num_dofs());
+  for (int i = 0; i < num_dofs(); ++i) v[i] = dofs_[i].lower;
+  return v;
+}
+
+Vector HandModel::upper_limits() const {
+  Vector v(num_dofs());
+  for (int i = 0; i < num_dofs(); ++i) v[i] = dofs_[i].upper;
+  return v;
+}
+
+Vector HandModel::open_preshape() const { return clamp(Vector::Zero(num_dofs())); }
+
+Vector HandModel::closed_preshape() const { return upper_limits(); }
+
+Vector HandModel::close_direction() const {
+  const Vector open = open_preshape();
+  Vector v(num_dofs());
+  for (int i = 0; i < num_dofs(); ++i) v[i] = dofs_[i].upper > open[i] ? 1.0 : 0.0;
+  return v;
+}
+
+Vector HandModel::clamp(const Vector& dofs) const {
+  if (dofs.size() != num_dofs())
+    throw std::invalid_argument("clamp: expected " + std::to_string(num_dofs()) +
+                                " DoF values, got " + std::to_string(dofs.size()));
+  return dofs.cwiseMax(lower_limits()).cwiseMin(upper_limits());
+}
+
+int HandModel::link_index(const std::string& name) const {
+  for (int i = 0; i < num_links(); ++i)
+    if (links_[i].name == name) return i;
+  return -1;
+}
+
+int HandModel::joint_index(const std::string& name) const {
+  for (int i = 0; i < static_cast<int>(joints_.size()); ++i)
+    if (joints_[i].name == name) return i;
+  return -1;
+}
+
+Vector HandModel::joint_positions(const Vector& dofs) const {
+  if (dofs.size() != num_dofs())
+    throw std::invalid_argument("hand '" + name_ + "': expected " + std::to_string(num_dofs()) +
+                                " DoF values, got " + std::to_string(dofs.size()));
+  if (!dofs.allFinite())
+    throw std::invalid_argument("hand '" + name_ + "': DoF values must be finite");
+  Vector q = Vector::Zero(static_cast<Eigen::Index>(joints_.size()));
+  for (size_t i = 0; i < joints_.size(); ++i) {
+    const HandJoint& j = joints_[i];
+    if (j.dof >= 0) q[i] = j.multiplier * dofs[j.dof] + j.offset;
+  }
+  return q;
+}
+
+std::vector<Eigen::Isometry3d> HandModel::link_poses(const Vector& dofs) const {
+  const Vector q = joint_positions(dofs);
+  std::vector<Eigen::Isometry3d> poses(links_.size(), Eigen::Isometry3d::Identity());
+  for (size_t i = 0; i < joints_.size(); ++i) {
+    const HandJoint& j = joints_[i];
+    Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+    switch (j.type) {
+      case JointType::Revolute:
+      case JointType::Continuous:
+        motion.linear() = Eigen::AngleAxisd(q[i], j.axis).toRotationMatrix();
+        break;
+      case JointType::Prismatic:
+        motion.translation() = q[i] * j.axis;
+        break;
+      case JointType::Fixed:
+        break;
+    }
+    poses[j.child_link] = poses[j.parent_link] * j.origin * motion;
+  }
+  return poses;
+}
+
+Eigen::Isometry3d HandModel::frame_pose(const std::string& name, const Vector& dofs) const {
+  const int i = link_index(name);
+  if (i < 0) {
+    std::string known;
+    for (const auto& l : links_) known += (known.empty() ? "" : ", ") + l.name;
+    throw std::invalid_argument("hand '" + name_ + "': no frame (link) named '" + name +
+                                "'; frames: " + known);
+  }
+  return link_poses(dofs)[i];
+}
+
+std::string default_hands_dir() {
+#ifdef MATGRASP_HANDS_DIR
+  return MATGRASP_HANDS_DIR;
+#else
+  return "";
+#endif
+}
+
+std::vector<std::string> bundled_hands(const std::string& hands_dir) {
+  const fs::path dir = hands_dir.empty() ? fs::path(default_hands_dir()) : fs::path(hands_dir);
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    if (it->is_regular_file() && it->path().extension() == ".urdf")
+      names.push_back(it->path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::shared_ptr<const HandModel> load_hand(const std::string& name_or_path,
+                                           const std::string& hands_dir) {
+  const bool is_path = name_or_path.find('/') != std::string::npos ||
+                       fs::path(name_or_path).extension() == ".urdf";
+  if (is_path) return std::make_shared<const HandModel>(HandModel::from_urdf_file(name_or_path));
+  const fs::path dir = hands_dir.empty() ? fs::path(default_hands_dir()) : fs::path(hands_dir);
+  const fs::path file = dir / (name_or_path + ".urdf");
+  std::error_code ec;
+  if (name_or_path.empty() || !fs::is_regular_file(file, ec)) {
+    std::string known;
+    for (const auto& n : bundled_hands(dir.string())) known += (known.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("load_hand: '" + name_or_path + "' is neither a bundled hand (" +
+                                (known.empty() ? "none found in " + dir.string() : known) +
+                                ") nor a path to a .urdf file");
+  }
+  return std::make_shared<const HandModel>(HandModel::from_urdf_file(file.string()));
+}
+
+}  // namespace matgrasp
