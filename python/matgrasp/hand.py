@@ -1,0 +1,57 @@
+"""Hand models: URDF hands with primitive collision shapes, forward kinematics, frames."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Union
+
+import numpy as np
+
+from matgrasp import _core
+from matgrasp._core import CollisionShape, HandJoint, HandLink, HandModel, JointType, ShapeType
+
+#: The bundled hand URDFs, shipped inside the package (the C++ library's compiled-in source
+#: tree path would not exist in an installed wheel).
+HANDS_DIR = Path(__file__).resolve().parent / "data" / "hands"
+
+
+def bundled_hands() -> list:
+    """Names accepted by ``load_hand``: the URDF files shipped with matgrasp."""
+    return _core._bundled_hands(str(HANDS_DIR))
+
+
+def load_hand(name_or_path: Union[str, os.PathLike]) -> HandModel:
+    """A hand model: a bundled hand by name (``"armar3_right"``, ``"parallel_jaw"``, see
+    ``bundled_hands()``) or any URDF file by path.
+
+    The URDF must use box, cylinder and sphere collision geometry only, have at least one
+    movable joint without ``<mimic>``, and a link named ``gcp`` (grasp centre point).
+    Convention: q = 0 is the open hand, +q closes. The returned HandModel is immutable:
+    ``dof_names``, ``lower_limits``/``upper_limits`` (num_dofs,), ``link_poses(dofs)``
+    (L, 4, 4), ``frame_pose(name, dofs)`` (4, 4), ``collision_shapes``; metres, radians.
+    Raises ValueError naming the file and the problem.
+    """
+    if isinstance(name_or_path, os.PathLike):
+        name_or_path = os.fspath(name_or_path)
+    if not isinstance(name_or_path, str):
+        raise ValueError(f"load_hand: expected a hand name or a URDF path, got {type(name_or_path).__name__}")
+    return _core._load_hand(name_or_path, str(HANDS_DIR))
+
+
+def shape_poses(hand: HandModel, dofs=None) -> np.ndarray:
+    """(S, 4, 4) pose of every collision shape in the hand base frame, ordered as
+    ``hand.collision_shapes``."""
+    links = hand.link_poses(dofs)
+    shapes = hand.collision_shapes
+    if not shapes:
+        return np.zeros((0, 4, 4))
+    return np.stack([links[s.link] @ s.local for s in shapes])
+
+
+HandModel.shape_poses = shape_poses
+
+__all__ = [
+    "HandModel", "HandLink", "HandJoint", "CollisionShape", "JointType", "ShapeType",
+    "HANDS_DIR", "bundled_hands", "load_hand",
+]
