@@ -11,6 +11,8 @@
 #include <limits>
 #include <mutex>
 #include <sstream>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace matgrasp {
 
@@ -118,10 +120,14 @@ struct HandModelBuilder {
   HandModelBuilder(const std::string& source, std::vector<std::string> joint_order)
       : src(source), order(std::move(joint_order)) {
     m.source_ = source;
+    for (size_t i = 0; i < order.size(); ++i) order_index.emplace(order[i], i);
   }
 
+  std::unordered_map<std::string, size_t> order_index;
+
   size_t position(const std::string& joint) const {
-    return static_cast<size_t>(std::find(order.begin(), order.end(), joint) - order.begin());
+    auto it = order_index.find(joint);
+    return it == order_index.end() ? order.size() : it->second;
   }
 
   void add_shapes(const urdf::Link& link, int index) {
@@ -207,24 +213,39 @@ struct HandModelBuilder {
   }
 
   // Depth first from the root, so a parent link always precedes its children and joint i
-  // moves link i + 1: forward kinematics is then a single pass.
-  void add_tree(const urdf::Link& link, int parent_joint) {
-    const int index = static_cast<int>(m.links_.size());
-    m.links_.push_back(HandLink{link.name, parent_joint});
-    add_shapes(link, index);
-    std::vector<urdf::JointSharedPtr> children = link.child_joints;
-    std::stable_sort(children.begin(), children.end(),
-                     [&](const urdf::JointSharedPtr& a, const urdf::JointSharedPtr& b) {
-                       return position(a->name) < position(b->name);
-                     });
-    for (const auto& j : children) {
-      auto child = std::find_if(link.child_links.begin(), link.child_links.end(),
-                                [&](const urdf::LinkSharedPtr& l) { return l->name == j->child_link_name; });
-      if (child == link.child_links.end())
-        fail(src, "joint '" + j->name + "': child link '" + j->child_link_name + "' not found");
-      const int joint_index = static_cast<int>(m.joints_.size());
-      add_joint(*j, index, static_cast<int>(m.links_.size()));
-      add_tree(**child, joint_index);
+  // moves link i + 1: forward kinematics is then a single pass. An explicit stack, not
+  // recursion, so a pathologically deep URDF cannot overflow the call stack.
+  void add_tree(const urdf::Link& root) {
+    struct Pending {
+      const urdf::Link* link;
+      const urdf::Joint* joint;  // null for the root
+      int parent_link;
+    };
+    std::vector<Pending> stack{{&root, nullptr, -1}};
+    while (!stack.empty()) {
+      const Pending p = stack.back();
+      stack.pop_back();
+      const int index = static_cast<int>(m.links_.size());
+      int parent_joint = -1;
+      if (p.joint) {
+        parent_joint = static_cast<int>(m.joints_.size());
+        add_joint(*p.joint, p.parent_link, index);
+      }
+      m.links_.push_back(HandLink{p.link->name, parent_joint});
+      add_shapes(*p.link, index);
+      std::vector<urdf::JointSharedPtr> children = p.link->child_joints;
+      // Reverse document order on the stack pops the first-listed child first.
+      std::stable_sort(children.begin(), children.end(),
+                       [&](const urdf::JointSharedPtr& a, const urdf::JointSharedPtr& b) {
+                         return position(a->name) > position(b->name);
+                       });
+      for (const auto& j : children) {
+        auto child = std::find_if(p.link->child_links.begin(), p.link->child_links.end(),
+                                  [&](const urdf::LinkSharedPtr& l) { return l->name == j->child_link_name; });
+        if (child == p.link->child_links.end())
+          fail(src, "joint '" + j->name + "': child link '" + j->child_link_name + "' not found");
+        stack.push_back(Pending{child->get(), j.get(), index});
+      }
     }
   }
 
@@ -242,26 +263,26 @@ struct HandModelBuilder {
       h.dof = static_cast<int>(m.dofs_.size());
       m.dofs_.push_back(HandDof{h.name, i, h.lower, h.upper});
     }
-    if (m.dofs_.empty())
-      fail(src, "no actuated joint: every joint is fixed or a <mimic> (a hand needs at least one "
-                "revolute, continuous or prismatic joint without <mimic>)");
+    std::unordered_map<std::string, int> joint_of;
+    for (int i = 0; i < static_cast<int>(m.joints_.size()); ++i) joint_of.emplace(m.joints_[i].name, i);
     for (HandJoint& h : m.joints_) {
       if (h.type == JointType::Fixed || !h.mimic) continue;
       std::vector<std::string> chain{h.name};
+      std::unordered_set<std::string> seen{h.name};
       double mult = 1.0, off = 0.0;
       const HandJoint* cur = &h;
       while (cur->mimic) {
         const urdf::JointMimic& mim = *model.getJoint(cur->name)->mimic;
-        const int t = m.joint_index(mim.joint_name);
-        if (t < 0)
+        const auto found = joint_of.find(mim.joint_name);
+        if (found == joint_of.end())
           fail(src, "joint '" + cur->name + "' mimics '" + mim.joint_name + "', which does not exist");
-        const HandJoint& target = m.joints_[t];
+        const HandJoint& target = m.joints_[found->second];
         if (target.type == JointType::Fixed)
           fail(src, "joint '" + cur->name + "' mimics '" + mim.joint_name + "', a fixed joint");
         // q_cur = mult_cur * q_target + off_cur, composed into q_h = mult * q_target + off.
         off += mult * mim.offset;
         mult *= mim.multiplier;
-        if (std::find(chain.begin(), chain.end(), target.name) != chain.end()) {
+        if (!seen.insert(target.name).second) {
           std::string loop;
           for (const auto& n : chain) loop += n + " -> ";
           fail(src, "<mimic> loop: " + loop + target.name);
@@ -273,6 +294,10 @@ struct HandModelBuilder {
       h.multiplier = mult;
       h.offset = off;
     }
+    // Checked after the walk so that a URDF whose joints all mimic each other reports the loop.
+    if (m.dofs_.empty())
+      fail(src, "no actuated joint: every joint is fixed or a <mimic> (a hand needs at least one "
+                "revolute, continuous or prismatic joint without <mimic>)");
   }
 
   // A DoF value is only valid if every joint it drives stays inside that joint's limits.
@@ -312,7 +337,7 @@ struct HandModelBuilder {
   HandModel build(const urdf::ModelInterface& model) {
     m.name_ = model.getName();
     if (!model.getRoot()) fail(src, "no root link");
-    add_tree(*model.getRoot(), -1);
+    add_tree(*model.getRoot());
     resolve_mimics(model);
     narrow_dof_limits();
     find_frames();

@@ -316,6 +316,10 @@ TEST(HandErrors, MimicLoop) {
   const std::string self = load_error("selfloop", robot(revolute("j0", "base", "l0") +
                                                         revolute("j1", "l0", "l1", mimic("j1"))));
   EXPECT_NE(self.find("<mimic> loop"), std::string::npos) << self;
+  // With no actuated joint at all, the loop is still what is reported.
+  const std::string only = load_error("onlyloop", robot(revolute("j1", "base", "l1", mimic("j2")) +
+                                                        revolute("j2", "l1", "l2", mimic("j1"))));
+  EXPECT_NE(only.find("<mimic> loop"), std::string::npos) << only;
 }
 
 TEST(HandErrors, MimicOfMissingOrFixedJoint) {
@@ -400,4 +404,53 @@ TEST(HandFcl, ShapesMatchTheModelAndMeasureGaps) {
     nearest = std::min(nearest, result.min_distance);
   }
   EXPECT_NEAR(nearest, 0.005, 1e-5);
+}
+
+TEST(Hand, RotatedJointOriginsPrimitivesAndVisualMeshes) {
+  // A joint frame turned 90 deg about z: its x axis is the base's y. A visual mesh is fine
+  // (only collision geometry must be primitive); cylinders and spheres are kept as such.
+  const std::string xml = robot(R"(
+    <link name="arm">
+      <visual><geometry><mesh filename="package://somewhere/arm.dae"/></geometry></visual>
+      <collision><origin xyz="0 0 0.05"/><geometry><cylinder radius="0.01" length="0.1"/></geometry></collision>
+      <collision><origin xyz="0 0 0.1"/><geometry><sphere radius="0.02"/></geometry></collision>
+    </link>
+    <joint name="turn" type="revolute"><parent link="base"/><child link="arm"/>
+      <origin xyz="0.1 0 0" rpy="0 0 1.5707963267948966"/><axis xyz="1 0 0"/>
+      <limit lower="-2" upper="2" effort="1" velocity="1"/></joint>
+    <link name="tip"/>
+    <joint name="tip_fixed" type="fixed"><parent link="arm"/><child link="tip"/><origin xyz="0 0 0.05"/></joint>
+    <link name="wheel"/>
+    <joint name="spin" type="continuous"><parent link="base"/><child link="wheel"/><axis xyz="0 0 1"/></joint>)");
+  const HandModel h = HandModel::from_urdf_string(xml);
+  ASSERT_EQ(h.num_dofs(), 2);
+  EXPECT_NEAR(h.lower_limits()[1], -M_PI, 1e-12);  // continuous: one turn either way
+  EXPECT_NEAR(h.upper_limits()[1], M_PI, 1e-12);
+  Vector q(2);
+  q << M_PI / 2, 0.0;
+  // About the base's y by 90 deg, (0, 0, 0.05) becomes (0.05, 0, 0); plus the origin's 0.1.
+  EXPECT_LT((h.frame_pose("tip", q).translation() - Vec3(0.15, 0, 0)).norm(), 1e-12);
+  ASSERT_EQ(h.collision_shapes().size(), 2u);
+  EXPECT_EQ(h.collision_shapes()[0].type, ShapeType::Cylinder);
+  EXPECT_LT((h.collision_shapes()[0].size - Vec3(0.01, 0.1, 0)).norm(), 1e-15);
+  EXPECT_EQ(h.collision_shapes()[1].type, ShapeType::Sphere);
+  // FCL sees the same primitives: a point-like probe 30 mm beyond the sphere's far side
+  // (sphere centre at (0.1, 0, 0.1) in the base frame at q = 0, radius 20 mm).
+  const auto shapes = make_fcl_shapes(h);
+  auto objects = make_fcl_objects(shapes);
+  place_fcl_objects(shapes, h.link_poses(Vector::Zero(2)), Eigen::Isometry3d::Identity(), objects);
+  Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+  at.translation() = Vec3(0.1, 0, 0.1 + 0.02 + 0.03 + 0.001);
+  fcl::CollisionObjectd probe(std::make_shared<fcl::Sphered>(0.001), at);
+  fcl::DistanceRequestd request;
+  fcl::DistanceResultd result;
+  fcl::distance(objects[1].get(), &probe, request, result);
+  EXPECT_NEAR(result.min_distance, 0.03, 1e-6);
+  // The cylinder (radius 10 mm, axis z, from z = 0 to 0.1 around x = 0.1) at the side.
+  at.translation() = Vec3(0.1 + 0.01 + 0.02 + 0.001, 0, 0.05);
+  probe.setTransform(at);
+  probe.computeAABB();
+  fcl::DistanceResultd side;
+  fcl::distance(objects[0].get(), &probe, request, side);
+  EXPECT_NEAR(side.min_distance, 0.02, 1e-5);
 }
