@@ -24,6 +24,12 @@ namespace fs = std::filesystem;
   throw std::invalid_argument(source + ": " + what);
 }
 
+[[noreturn]] void fail_mesh(const std::string& source, const std::string& link, const std::string& file) {
+  fail(source, "link '" + link + "': collision geometry is a mesh (" + file +
+                   "); matgrasp hand models accept only box, cylinder and sphere primitives "
+                   "(approximate the mesh by primitives)");
+}
+
 // urdfdom reports why a file does not parse only through console_bridge's log and then
 // returns null. Catch the log so the exception can say why, and so tests and notebooks do
 // not get stray stderr lines. console_bridge's handler is process-global, hence the lock.
@@ -89,10 +95,7 @@ XmlScan scan_xml(const std::string& xml, const std::string& source) {
       const TiXmlElement* mesh = g ? g->FirstChildElement("mesh") : nullptr;
       if (!mesh) continue;
       const char* file = mesh->Attribute("filename");
-      fail(source, "link '" + std::string(link ? link : "?") + "': collision geometry is a mesh (" +
-                       (file ? "'" + std::string(file) + "'" : std::string("no filename given")) +
-                       "); matgrasp hand models accept only box, cylinder and sphere primitives "
-                       "(approximate the mesh by primitives)");
+      fail_mesh(source, link ? link : "?", file ? "'" + std::string(file) + "'" : "no filename given");
     }
   }
   return scan;
@@ -162,10 +165,8 @@ struct HandModelBuilder {
           break;
         }
         case urdf::Geometry::MESH: {
-          const auto& g = static_cast<const urdf::Mesh&>(*c->geometry);
-          fail(src, "link '" + link.name + "': collision geometry is a mesh ('" + g.filename +
-                        "'); matgrasp hand models accept only box, cylinder and sphere "
-                        "primitives (approximate the mesh by primitives)");
+          // scan_xml rejects collision meshes first; kept in case urdfdom finds one it missed.
+          fail_mesh(src, link.name, "'" + static_cast<const urdf::Mesh&>(*c->geometry).filename + "'");
         }
         default:
           fail(src, "link '" + link.name + "': unsupported collision geometry type");
