@@ -47,6 +47,9 @@ if(MATGRASP_BUILD_PYTHON)
   pybind11_add_module(_core ${MATGRASP_BINDINGS})
   target_link_libraries(_core PRIVATE matgrasp)
   install(TARGETS _core DESTINATION matgrasp)
+  # The project's own test objects ship inside the package so `matgrasp demo` needs no checkout.
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/data/objects/ DESTINATION matgrasp/data/objects
+          OPTIONAL FILES_MATCHING PATTERN "*.obj")
 endif()
 
 if(MATGRASP_BUILD_TESTS)
