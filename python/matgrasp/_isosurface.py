@@ -418,14 +418,16 @@ def self_intersections(V, faces, eps=1e-9):
     have an edge of one piercing the other)."""
     E = unique_edges(faces)
     A, B = V[E[:, 0]], V[E[:, 1]]
-    cell = float(np.linalg.norm(B - A, axis=1).max()) * 1.0001
+    cell = float(np.median(np.linalg.norm(B - A, axis=1)))
     lo = V.min(0)
 
     def cells(pmin, pmax):
+        """(index, cell key) for every grid cell each box [pmin, pmax] overlaps."""
         i0 = np.floor((pmin - lo) / cell).astype(np.int64)
         i1 = np.floor((pmax - lo) / cell).astype(np.int64)
+        span = int((i1 - i0).max()) + 1
         out = []
-        for o in itertools.product((0, 1), repeat=3):
+        for o in itertools.product(range(span), repeat=3):
             c = i0 + np.array(o)
             ok = np.all(c <= i1, axis=1)
             out.append((np.nonzero(ok)[0], (c[ok, 0] * 100003 + c[ok, 1]) * 100003 + c[ok, 2]))
@@ -434,7 +436,8 @@ def self_intersections(V, faces, eps=1e-9):
         return idx, key
 
     T0, T1, T2 = V[faces[:, 0]], V[faces[:, 1]], V[faces[:, 2]]
-    ti, tk = cells(np.minimum(np.minimum(T0, T1), T2), np.maximum(np.maximum(T0, T1), T2))
+    tmin, tmax = np.minimum(np.minimum(T0, T1), T2), np.maximum(np.maximum(T0, T1), T2)
+    ti, tk = cells(tmin, tmax)
     ei, ek = cells(np.minimum(A, B), np.maximum(A, B))
     order = np.argsort(tk, kind="stable")
     ti, tk = ti[order], tk[order]
@@ -457,7 +460,10 @@ def self_intersections(V, faces, eps=1e-9):
         fv = faces[pt]
         ev = E[pe]
         touch = (fv == ev[:, :1]).any(1) | (fv == ev[:, 1:]).any(1)
-        pe, pt = pe[~touch], pt[~touch]
+        # Bounding boxes must overlap (cheap, drops most pairs sharing a cell).
+        overlap = np.all((np.minimum(A[pe], B[pe]) <= tmax[pt]) & (np.maximum(A[pe], B[pe]) >= tmin[pt]), axis=1)
+        keep = overlap & ~touch
+        pe, pt = pe[keep], pt[keep]
         if len(pe):
             key = np.unique(pe.astype(np.int64) * len(faces) + pt)
             pe, pt = key // len(faces), key % len(faces)
@@ -523,22 +529,25 @@ def _tilt_cos(tri, Nv):
 _FLOOR_COS = 0.1
 
 
-DEBUG = False
-
-
-def _collapse_round(f, V, N, faces, lmin, lmax, min_cos, min_area2, passes=5):
+def _collapse_round(f, V, N, S, faces, min_cos, passes=4):
     """One round of simultaneous short-edge collapses. In each pass the shortest candidate edge
     of every neighbourhood is checked against the current mesh; accepted edges are two or more
     edges apart from each other, so their collapses touch disjoint faces and read no vertex
     another one moves, and all go at once at the end. Returns V, N, faces (not renumbered) and
     how many collapsed."""
     nv = len(V)
-    E = unique_edges(faces)
+    # Closed and oriented: every edge runs once each way, so its a < b half-edge names it.
+    he = edges_of(faces)
+    K = np.sort(he[he[:, 0] < he[:, 1], 0] * nv + he[he[:, 0] < he[:, 1], 1])
+    E = np.stack([K // nv, K % nv], axis=1)
     L = np.linalg.norm(V[E[:, 0]] - V[E[:, 1]], axis=1)
-    K = E[:, 0] * nv + E[:, 1]  # sorted
-    cand = np.nonzero(L < lmin)[0]
+    # Edge (a, b) is short below 0.8 of the smaller target size at its ends; the merged vertex
+    # takes that size, and no edge it makes may exceed 4/3 of it.
+    se = np.minimum(S[E[:, 0]], S[E[:, 1]])
+    cand = np.nonzero(L < 0.8 * se)[0]
     if len(cand) == 0:
-        return V, N, faces, 0
+        return V, N, S, faces, 0
+    min_area2 = (1e-3 * 0.64 * S.min() ** 2) ** 2
     nptr, nidx = _csr(np.concatenate([E[:, 0], E[:, 1]]), np.concatenate([E[:, 1], E[:, 0]]), nv)
     fptr, fidx = _csr(faces.ravel(), np.repeat(np.arange(len(faces)), 3), nv)
 
@@ -560,13 +569,15 @@ def _collapse_round(f, V, N, faces, lmin, lmax, min_cos, min_area2, passes=5):
             # projects exactly later.
             Nm = _unit(N[a] + N[b])
             m = 0.5 * (V[a] + V[b])
-            m = m - np.clip(f(m), -0.25 * lmin, 0.25 * lmin)[:, None] * Nm
+            lim = 0.2 * se[e]
+            m = m - np.clip(f(m), -lim, lim)[:, None] * Nm
         else:
             m = V[b] if where else V[a]
             Nm = N[b] if where else N[a]
         own_b, xb = _expand(nptr, nidx, b)
         own2 = np.concatenate([own, own_b])
         x2 = np.concatenate([x, xb])
+        lmax = 4.0 / 3.0 * np.minimum(se[e][own2], S[x2])
         far = ((m[own2] - V[x2]) ** 2).sum(1) > lmax * lmax
         ok &= np.bincount(own2, weights=far, minlength=ns) == 0
         oa, fa = _expand(fptr, fidx, a)
@@ -588,8 +599,6 @@ def _collapse_round(f, V, N, faces, lmin, lmax, min_cos, min_area2, passes=5):
         # never past the floor), nor become a needle.
         need = np.maximum(np.minimum(min_cos, worst_old), _FLOOR_COS)
         good = (cos_new > need[of]) & (area2 > np.minimum(min_area2, area_old)[of])
-        if DEBUG:
-            print(' check', where, ns, 'link', ok.sum(), 'far', (np.bincount(own2, weights=far, minlength=ns) == 0).sum(), 'tilt', (np.bincount(of, weights=~(cos_new > need[of]), minlength=ns) == 0).sum(), 'area', (np.bincount(of, weights=~(area2 > np.minimum(min_area2, area_old)[of]), minlength=ns) == 0).sum())
         ok &= np.bincount(of, weights=~good, minlength=ns) == 0
         return ok, m, Nm
 
@@ -597,7 +606,7 @@ def _collapse_round(f, V, N, faces, lmin, lmax, min_cos, min_area2, passes=5):
     # fixed order, else index order makes long chains with few local minima.
     tie = np.random.default_rng(len(cand)).random(len(cand))
     key = np.full(len(E), np.inf)
-    key[cand[np.lexsort((tie, np.round(L[cand] / lmin, 3)))]] = np.arange(len(cand))
+    key[cand[np.lexsort((tie, np.round(L[cand] / se[cand], 3)))]] = np.arange(len(cand))
     avail = cand
     taken = np.zeros(nv, bool)
     acc_e, acc_m, acc_n = [], [], []
@@ -612,7 +621,7 @@ def _collapse_round(f, V, N, faces, lmin, lmax, min_cos, min_area2, passes=5):
         np.minimum.at(m2, E[:, 1], m1[E[:, 0]])
         win = avail[(key[avail] == m2[E[avail, 0]]) & (key[avail] == m2[E[avail, 1]])]
         ok, m, Nm = check(win, 0.5)
-        for where in (1, 0):
+        for where in (1,):
             if ok.all():
                 break
             rest = np.nonzero(~ok)[0]
@@ -636,11 +645,13 @@ def _collapse_round(f, V, N, faces, lmin, lmax, min_cos, min_area2, passes=5):
     N = N.copy()
     V[a] = np.concatenate(acc_m)
     N[a] = np.concatenate(acc_n)
+    S = S.copy()
+    S[a] = np.minimum(S[a], S[b])
     remap = np.arange(nv)
     remap[b] = a
     faces = remap[faces]
     faces = faces[(faces[:, 0] != faces[:, 1]) & (faces[:, 1] != faces[:, 2]) & (faces[:, 2] != faces[:, 0])]
-    return V, N, faces, len(a)
+    return V, N, S, faces, len(a)
 
 
 def _flip_round(V, N, faces, min_cos):
@@ -728,29 +739,56 @@ def _relax(f: Implicit, V, N, faces, step_max, min_cos, rounds=2):
     return V, N
 
 
-def remesh(f: Implicit, V, faces, target: float, rounds: int = 2, max_tilt_deg: float = 60.0):
-    """Isotropic remeshing towards edge length ``target``: collapses, flips, relaxation.
+def sizing(V, N, faces, tol, min_edge, max_edge):
+    """Target edge length per vertex from curvature: an edge of length l on a surface of
+    curvature k strays l^2 k / 8 from it, so l = sqrt(8 tol / k), clamped. Curvature per vertex
+    is the largest |n_a - n_b| / |p_a - p_b| over its edges and its neighbours' (the normals
+    are the exact surface normals of f, so this is reliable even on short edges)."""
+    E = unique_edges(faces)
+    dl = np.linalg.norm(V[E[:, 0]] - V[E[:, 1]], axis=1)
+    k = np.linalg.norm(N[E[:, 0]] - N[E[:, 1]], axis=1) / np.maximum(dl, 1e-9)
+    kv = np.zeros(len(V))
+    np.maximum.at(kv, E[:, 0], k)
+    np.maximum.at(kv, E[:, 1], k)
+    k2 = kv.copy()
+    np.maximum.at(k2, E[:, 0], kv[E[:, 1]])
+    np.maximum.at(k2, E[:, 1], kv[E[:, 0]])
+    return np.clip(np.sqrt(8.0 * tol / np.maximum(k2, 1e-9)), min_edge, max_edge)
+
+
+def remesh(f: Implicit, V, faces, tol: float, min_edge: float, max_edge: float,
+           max_faces: int = 0, rounds: int = 2, max_tilt_deg: float = 60.0):
+    """Curvature-adaptive remeshing: collapses, flips, relaxation, with target edge lengths
+    from ``sizing`` (chordal tolerance ``tol``), scaled up if the estimate exceeds max_faces.
     Returns compacted (V, faces)."""
-    lmin, lmax = 0.8 * target, 4.0 / 3.0 * target
     min_cos = np.cos(np.radians(max_tilt_deg))
-    min_area2 = (1e-3 * lmin * lmin) ** 2
     N = _surface_normals(f, V)
+    scale = 1.0
     for r in range(rounds):
+        S = sizing(V, N, faces, tol, min_edge, max_edge)
+        if max_faces:
+            # An equilateral mesh with edge s has 4 / (sqrt(3) s^2) ~ 2.3 / s^2 faces per area.
+            fa = 0.5 * np.linalg.norm(face_normals(V, faces), axis=1)
+            est = (fa * 2.3 / S[faces].mean(1) ** 2).sum()
+            scale = max(scale, np.sqrt(est / max_faces))
+        S = S * scale
         for _sweep in range(3):
             total = 0
             for _it in range(12):
-                V, N, faces, done = _collapse_round(f, V, N, faces, lmin, lmax, min_cos, min_area2)
+                V, N, S, faces, done = _collapse_round(f, V, N, S, faces, min_cos)
                 total += done
-                if done <= max(10, 0.002 * len(faces)):
+                if done <= max(10, 0.005 * len(faces)):
                     break
             for _it in range(6):
                 faces, done = _flip_round(V, N, faces, min_cos)
-                if done <= max(5, 0.001 * len(faces)):
+                if done <= max(5, 0.002 * len(faces)):
                     break
-            if total <= max(10, 0.002 * len(faces)):
+            if total <= max(10, 0.005 * len(faces)):
                 break
-        V, N = _relax(f, V, N, faces, 0.25 * target, min_cos)
-    used = np.unique(faces)
-    remap = np.full(len(V), -1, np.int64)
-    remap[used] = np.arange(len(used))
-    return V[used], remap[faces]
+        step = 0.25 * S.min()
+        V, N = _relax(f, V, N, faces, step, min_cos)
+        used = np.unique(faces)
+        remap = np.full(len(V), -1, np.int64)
+        remap[used] = np.arange(len(used))
+        V, N, faces = V[used], N[used], remap[faces]
+    return V, faces

@@ -8,8 +8,9 @@ bottle, box).
 
 Every function here returns ``(vertices, faces)``: vertices (V, 3) float64 in metres, faces
 (F, 3) int64, a closed, outward-oriented, manifold, self-intersection-free single surface,
-checked before it is returned. Frame: z up, the object resting on z = 0, roughly centred on
-the z axis; figurines face -y.
+checked before it is returned. Frame: z up, the object resting on z = 0, its bounding box
+centred on the z axis (the mug: its cup's axis is the z axis, the handle points to +x);
+figurines face -y, the dog +x.
 
 ``generate_all(out_dir)`` writes ``<name>.obj`` for every object (6 decimals, atomic).
 Deterministic: no randomness anywhere, so the committed ``data/objects`` can be compared
@@ -40,13 +41,17 @@ from matgrasp._isosurface import (
 
 Mesh = Tuple[np.ndarray, np.ndarray]
 
-#: Grid spacing of the marching tetrahedra (m): resolves features down to ~4 mm.
-GRID = 0.0015
-#: Remeshing aims at this many triangles at most; edges are never made shorter than MIN_EDGE.
-MAX_TRIANGLES = 24000
-MIN_EDGE = 0.002
+#: Grid spacing of the marching tetrahedra (m). The thinnest designed part (the mug wall,
+#: 4.5 mm) spans two or more grid steps; remeshing then puts vertices on the exact surface.
+GRID = 0.002
+#: Remeshing: edges as long as a chordal error of TOLERANCE allows, between MIN_EDGE and
+#: MAX_EDGE, made longer everywhere if that would give more than MAX_TRIANGLES.
+TOLERANCE = 0.00008
+MIN_EDGE = 0.001
+MAX_EDGE = 0.005
+MAX_TRIANGLES = 25000
 
-#: Nominal bounding-box size (x, y, z) in metres, as designed. Generated meshes match to ~1 mm.
+#: Bounding-box size (x, y, z) in metres, as designed (to the millimetre); meshes match to ~1 mm.
 SIZES: Dict[str, Tuple[float, float, float]] = {}
 #: Genus of each surface (handles): 0 for all but the mug (its handle makes a torus).
 GENUS: Dict[str, int] = {}
@@ -56,9 +61,7 @@ DESCRIPTIONS: Dict[str, str] = {}
 
 def _polish(f, lo, hi, genus: int, name: str) -> Mesh:
     V, F = iso.marching_tetrahedra(f, lo, hi, GRID)
-    area = 0.5 * np.linalg.norm(iso.face_normals(V, F), axis=1).sum()
-    target = max(MIN_EDGE, float(np.sqrt(2.3 * area / MAX_TRIANGLES)))
-    V, F = iso.remesh(f, V, F, target)
+    V, F = iso.remesh(f, V, F, TOLERANCE, MIN_EDGE, MAX_EDGE, MAX_TRIANGLES)
     rep = iso.topology_report(V, F)
     expect = dict(boundary_edges=0, nonmanifold_edges=0, misoriented_edges=0, duplicate_faces=0,
                   singular_vertices=0, components=1, euler=2 - 2 * genus)
@@ -130,8 +133,8 @@ def _mirror_profile(half):
     return full[keep]
 
 
-#: Raster step for 2D outlines (m): interpolation error ~ step^2 / (8 * corner radius) < 2 um.
-RASTER = 0.0002
+#: Raster step for 2D outlines (m): interpolation error ~ step^2 / (8 * corner radius) < 4 um.
+RASTER = 0.0003
 
 
 def _outline_sdf(poly):
@@ -152,8 +155,9 @@ def _revolved(profile):
 # The paper's figures, as look-alikes.
 
 
-@_register("moon", (0.080, 0.100, 0.023), 0,
-           "Crescent moon lying flat: a thick tapered arc, 10 cm tip to tip direction, 2.3 cm thick, rounded tips.")
+@_register("moon", (0.080, 0.101, 0.023), 0,
+           "Crescent moon lying flat: a thick tapered arc opening towards +x, 10 cm tall (y), 8 cm wide, "
+           "2.3 cm thick in the middle, rounded tips.")
 def crescent_moon() -> Mesh:
     Rc, phi_max = 0.040, 2.1
     w_tip, w_mid = 0.004, 0.016
@@ -199,7 +203,7 @@ def _star_outline(r_tip=0.05, ratio=0.5, tip_round=0.003, notch_round=0.004):
     return out * (r_tip / np.linalg.norm(out, axis=1).max())
 
 
-@_register("star", (0.0951, 0.0905, 0.025), 0,
+@_register("star", (0.095, 0.091, 0.025), 0,
            "Five-pointed star lying flat: tips on a 10 cm circle, 2.5 cm thick, rounded tips, notches and edges.")
 def star() -> Mesh:
     outline = _outline_sdf(_star_outline())
@@ -215,7 +219,7 @@ def star() -> Mesh:
     return _recentre(V), F
 
 
-@_register("clown", (0.125, 0.054, 0.140), 0,
+@_register("clown", (0.124, 0.056, 0.140), 0,
            "Clown figurine 14 cm tall: big shoes, short legs, round body with a ruff collar, arms out, "
            "head with nose, cone hat with a pompom.")
 def clown() -> Mesh:
@@ -223,11 +227,11 @@ def clown() -> Mesh:
         body = union([
             sd_ellipsoid(p, [0, 0, 0.058], [0.030, 0.024, 0.030]),       # torso
             sd_torus(p, [0, 0, 0.087], 0.016, 0.0065),                  # ruff collar
-            sd_sphere(p, [0, 0, 0.104], 0.017),                         # head
+            sd_sphere(p, [0, 0, 0.1035], 0.0185),                       # head
         ], 0.004)
-        face = smin(body, sd_sphere(p, [0, -0.0175, 0.103], 0.005), 0.002)  # nose
-        hat = smin(sd_round_cone(p, [0, 0, 0.117], [0, 0, 0.1335], 0.0115, 0.0025),
-                   sd_sphere(p, [0, 0, 0.1355], 0.0045), 0.002)
+        face = smin(body, sd_sphere(p, [0, -0.019, 0.102], 0.005), 0.002)  # nose
+        hat = smin(sd_round_cone(p, [0, 0.001, 0.1195], [0, 0.001, 0.1335], 0.0095, 0.0025),
+                   sd_sphere(p, [0, 0.001, 0.1355], 0.0045), 0.002)
         limbs = []
         for sx in (-1.0, 1.0):
             limbs += [
@@ -239,20 +243,20 @@ def clown() -> Mesh:
         return union([smin(face, hat, 0.003)] + limbs, 0.004)
 
     V, F = _polish(f, [-0.07, -0.04, -0.005], [0.07, 0.035, 0.145], 0, "clown")
-    return V, F
+    return _recentre(V), F
 
 
-@_register("gnome", (0.104, 0.082, 0.180), 0,
+@_register("gnome", (0.107, 0.075, 0.180), 0,
            "Lawn gnome 18 cm tall: boots, stout body with arms, round head, nose, pointed beard, "
            "tall bent pointed hat.")
 def gnome() -> Mesh:
     def f(p):
         parts = [
             sd_ellipsoid(p, [0, 0, 0.056], [0.038, 0.034, 0.046]),        # body
-            sd_sphere(p, [0, -0.003, 0.107], 0.024),                      # head
-            sd_round_cone(p, [0, -0.019, 0.103], [0, -0.036, 0.058], 0.017, 0.005),  # beard
-            sd_round_cone(p, [0, 0.0, 0.117], [0, 0.005, 0.150], 0.028, 0.013),      # hat
-            sd_round_cone(p, [0, 0.005, 0.150], [0, 0.017, 0.176], 0.013, 0.004),    # hat tip
+            sd_sphere(p, [0, -0.004, 0.106], 0.023),                      # head
+            sd_round_cone(p, [0, -0.018, 0.098], [0, -0.036, 0.058], 0.016, 0.005),  # beard
+            sd_round_cone(p, [0, 0.004, 0.124], [0, 0.008, 0.152], 0.025, 0.012),    # hat
+            sd_round_cone(p, [0, 0.008, 0.152], [0, 0.019, 0.176], 0.012, 0.004),    # hat tip
         ]
         for sx in (-1.0, 1.0):
             parts += [
@@ -260,14 +264,14 @@ def gnome() -> Mesh:
                 sd_capsule(p, [sx * 0.030, -0.002, 0.085], [sx * 0.043, -0.012, 0.054], 0.010),  # arm
                 sd_sphere(p, [sx * 0.041, -0.016, 0.050], 0.011),          # hand
             ]
-        head = smin(parts[1], sd_sphere(p, [0, -0.027, 0.108], 0.007), 0.002)  # nose
+        head = smin(parts[1], sd_sphere(p, [0, -0.028, 0.107], 0.007), 0.002)  # nose
         return union([parts[0], head] + parts[2:], 0.005)
 
     V, F = _polish(f, [-0.065, -0.055, -0.005], [0.065, 0.05, 0.185], 0, "gnome")
-    return V, F
+    return _recentre(V), F
 
 
-@_register("dog", (0.196, 0.064, 0.134), 0,
+@_register("dog", (0.201, 0.054, 0.133), 0,
            "Standing dog 20 cm long: long body, four legs with paws, neck, head with snout, "
            "nose and floppy ears, raised tail.")
 def dog() -> Mesh:
@@ -326,7 +330,7 @@ def bottle() -> Mesh:
     s = np.linspace(0.0, 1.0, 14)[1:-1]
     shoulder = [(rn + (R - rn) * 0.5 * (1 + np.cos(np.pi * t)), z_body + (z_neck - z_body) * t) for t in s]
     half = ([(0.0, 0.0), (R, 0.0), (R, z_body)] + shoulder +
-            [(rn, z_neck), (rn, 0.187), (rl, 0.189), (rl, 0.196), (0.0135, 0.200), (0.0, 0.200)])
+            [(rn, z_neck), (rn, 0.186), (rl, 0.188), (rl, 0.196), (0.0135, 0.200), (0.0, 0.200)])
     full = _mirror_profile(half)
     n = len(full)
     radii = np.zeros(n)
@@ -335,8 +339,8 @@ def bottle() -> Mesh:
         r, z = abs(pt[0]), pt[1]
         if np.isclose(z, 0.0):
             radii[i] = 0.005
-        elif np.isclose(z, 0.187) or np.isclose(z, 0.189) or np.isclose(z, 0.196):
-            radii[i] = 0.0008
+        elif np.isclose(z, 0.186) or np.isclose(z, 0.188) or np.isclose(z, 0.196):
+            radii[i] = 0.001
         elif np.isclose(z, 0.200):
             radii[i] = 0.0015
     profile = _fillet(full, radii)
@@ -383,6 +387,9 @@ def write_obj(path: str, vertices: np.ndarray, faces: np.ndarray, comment: str =
     try:
         with os.fdopen(fd, "w", newline="\n") as fh:
             fh.write(obj_text(vertices, faces, comment))
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes it private; a data file is not
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
