@@ -14,11 +14,17 @@ construction*, not by repair:
 2. surface vertices are refined along their grid edge by regula falsi, so they lie on the true
    surface and not on the linear interpolant (still inside their edge, so the argument above
    still holds);
-3. isotropic remeshing (Botsch & Kobbelt 2004) without splits: short-edge collapses under the
-   link condition (which keeps the surface a manifold of the same genus), valence-improving
-   edge flips, tangential relaxation with projection back onto ``f = 0``, each step guarded
-   against folding. Marching tetrahedra yields ~9 triangles per grid cell area and many
-   slivers; this brings it to ~2.3 per target edge length squared with well-shaped triangles.
+3. curvature-adaptive remeshing (after Botsch & Kobbelt 2004, without splits): target edge
+   lengths from a chordal tolerance and the curvature of f; short-edge collapses under the
+   link condition (which keeps the surface a manifold of unchanged topology), applied in
+   batches of edges two or more edges apart so they cannot interfere; Delaunay edge flips;
+   tangential relaxation with projection back onto f = 0. No step may tilt a face further
+   from the true surface normal (the gradient of f) than the worst face it replaces, nor past
+   ~84 degrees, so the mesh stays locally a graph over the surface and nothing folds over.
+   Marching tetrahedra yields ~9 triangles per grid cell area, many of them slivers; this
+   leaves ~2.3 per squared target edge length, with minimum angles above ~18 degrees.
+
+``self_intersections`` then checks the result (edge-face crossings over a spatial hash).
 """
 
 from __future__ import annotations

@@ -95,6 +95,25 @@ def test_closed_oriented_manifold(committed, name):
 
 
 @pytest.mark.parametrize("name", NAMES)
+def test_every_vertex_is_a_disc(committed, name):
+    # Around each vertex v the faces (v, a, b) link a -> b; on a manifold they form one cycle
+    # (two cycles would be two cones touching at a point).
+    _, F = committed[name]
+    links = {}
+    for f in F.tolist():
+        for k in range(3):
+            links.setdefault(f[k], {})[f[(k + 1) % 3]] = f[(k + 2) % 3]
+    pinched = 0
+    for ring in links.values():
+        start = next(iter(ring))
+        x, steps = ring[start], 1
+        while x != start and x in ring and steps <= len(ring):
+            x, steps = ring[x], steps + 1
+        pinched += x != start or steps != len(ring)
+    assert pinched == 0
+
+
+@pytest.mark.parametrize("name", NAMES)
 def test_one_surface_with_expected_genus(committed, name):
     V, F = committed[name]
     assert n_components(F) == 1
