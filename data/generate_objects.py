@@ -39,8 +39,8 @@ def main(argv=None) -> int:
         dt = time.perf_counter() - t
         V, F = objects.read_obj(path)
         ext = (V.max(0) - V.min(0)) * 1000
-        print(f"{name:8s} {len(F):9d}  {ext[0]:6.1f} {ext[1]:6.1f} {ext[2]:6.1f}  {volume(V, F) * 1e6:10.1f}  {dt:5.1f}",
-              flush=True)
+        vol = volume(V, F) * 1e6
+        print(f"{name:8s} {len(F):9d}  {ext[0]:6.1f} {ext[1]:6.1f} {ext[2]:6.1f}  {vol:10.1f}  {dt:5.1f}", flush=True)
     return 0
 
 
