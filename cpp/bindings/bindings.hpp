@@ -11,3 +11,4 @@ void bind_mesh(py::module_& m);
 void bind_medial_axis(py::module_& m);
 void bind_sphere_grid(py::module_& m);
 void bind_hand(py::module_& m);
+void bind_candidates(py::module_& m);

@@ -8,5 +8,6 @@ PYBIND11_MODULE(_core, m) {
   bind_mesh(m);
   bind_medial_axis(m);
   bind_sphere_grid(m);
+  bind_candidates(m);
   bind_hand(m);
 }

@@ -7,6 +7,7 @@ with a Humanoid Robot" (Humanoids 2012). Units are metres and radians throughout
 from matgrasp._core import MeshError, SphereGrid, TriangleMesh, MeshReport, MedialAxis, SurfaceSamples
 from matgrasp.mesh import load_mesh, validate_mesh, sample_surface, points_inside, closest_points
 from matgrasp.medial import medial_axis
+from matgrasp.candidates import local_symmetry, candidate_grasps, CLASS_NAMES
 from matgrasp.hand import HandModel, load_hand, bundled_hands
 
 __version__ = "0.1.0"
@@ -14,6 +15,6 @@ __version__ = "0.1.0"
 __all__ = [
     "MeshError", "TriangleMesh", "MeshReport", "SurfaceSamples", "MedialAxis", "SphereGrid",
     "load_mesh", "validate_mesh", "sample_surface", "points_inside", "closest_points",
-    "medial_axis",
+    "medial_axis", "local_symmetry", "candidate_grasps", "CLASS_NAMES",
     "HandModel", "load_hand", "bundled_hands",
 ]
