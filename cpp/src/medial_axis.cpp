@@ -152,15 +152,21 @@ MedialAxis medial_axis(const TriangleMesh& mesh, const MedialAxisOptions& o) {
   // the true foot point is the surface normal there. A touching sample sits up to a sample
   // spacing off the foot, which biases the angle between centre-to-sample vectors upward by
   // ~h / r; its normal does not move on a flat face. So: the normal where the sample is
-  // tangent within the tolerance, the centre-to-sample direction elsewhere.
-  auto foot_directions = [&](const Vec3& center, const Judged& j) {
-    std::vector<Vec3> dirs;
+  // tangent within the tolerance. Samples the ball meets without being tangent (sharp edges,
+  // slivers) are no foot points; only if fewer than two are tangent do the centre-to-sample
+  // directions of all touching samples stand in, for balls wide enough to trust them.
+  auto foot_directions = [&](const Vec3& center, double radius, const Judged& j) {
+    std::vector<Vec3> tangent, radial;
     for (int k = 0; k < j.count; ++k) {
       const Vec3 u = (s.points.row(j.touching[k]).transpose() - center).normalized();
       const Vec3 n = s.normals.row(j.touching[k]).transpose();
-      dirs.push_back(n.dot(u) >= check_cos ? n : u);
+      if (n.dot(u) >= check_cos) tangent.push_back(n);
+      radial.push_back(u);
     }
-    return dirs;
+    if (tangent.size() >= 2) return tangent;
+    // A small ball tangent at one sample only sits in a sharp corner: its angle is not
+    // resolved at this sample spacing, so it gets none (and never passes an angle filter).
+    return radius >= o.thin_radius * spacing ? radial : std::vector<Vec3>{};
   };
   // Inside test, protrusion guard, touching samples and object angle of one pole.
   auto judge = [&](const Pole& p, Judged& j, std::vector<Vec3>& pts) {
@@ -194,7 +200,7 @@ MedialAxis medial_axis(const TriangleMesh& mesh, const MedialAxisOptions& o) {
       if (std::find(j.touching, j.touching + j.count, q) != j.touching + j.count) continue;
       j.touching[j.count++] = q;
     }
-    j.angle = largest_angle(foot_directions(p.center, j));
+    j.angle = largest_angle(foot_directions(p.center, p.radius, j));
     j.verdict = Verdict::kept;
   };
 
@@ -264,7 +270,7 @@ MedialAxis medial_axis(const TriangleMesh& mesh, const MedialAxisOptions& o) {
       j.touching[j.count++] = i;
       if (q >= 0 && q != i && (s.points.row(q).transpose() - ball.center).norm() <= a * (1 + o.touch_tolerance))
         j.touching[j.count++] = q;
-      j.angle = largest_angle(foot_directions(ball.center, j));
+      j.angle = largest_angle(foot_directions(ball.center, ball.radius, j));
       j.verdict = Verdict::kept;
     }
   });
