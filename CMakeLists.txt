@@ -35,6 +35,7 @@ target_link_libraries(matgrasp
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE CGAL::CGAL assimp::assimp fcl Qhull::qhull_r ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY})
 target_compile_options(matgrasp PRIVATE -Wall -Wextra -Wno-unused-parameter)
+
 target_compile_definitions(matgrasp PRIVATE MATGRASP_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # Hand URDFs live inside the Python package so they ship in the wheel (data/README.md).
 target_compile_definitions(matgrasp PRIVATE
