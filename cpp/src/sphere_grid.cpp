@@ -50,29 +50,6 @@ SphereGrid::SphereGrid(const Points& points, double cell_size) : points_(points)
   cell_start_.push_back(static_cast<std::int32_t>(n));
 }
 
-template <class Visit>
-void SphereGrid::visit_cells(const Vec3& q, double radius, Visit&& visit) const {
-  if (cell_keys_.empty() || !(radius >= 0)) return;
-  std::int64_t lo[3], hi[3];
-  for (int k = 0; k < 3; ++k) {
-    const double a = std::floor((q[k] - radius - origin_[k]) / cell_);
-    const double b = std::floor((q[k] + radius - origin_[k]) / cell_);
-    if (b < 0 || a > double(dims_[k] - 1)) return;
-    lo[k] = std::max<std::int64_t>(0, static_cast<std::int64_t>(a));
-    hi[k] = std::min<std::int64_t>(dims_[k] - 1, static_cast<std::int64_t>(b));
-  }
-  for (std::int64_t iz = lo[2]; iz <= hi[2]; ++iz)
-    for (std::int64_t iy = lo[1]; iy <= hi[1]; ++iy) {
-      // Cells along x are contiguous keys: one binary search per row.
-      const std::int64_t first = key(lo[0], iy, iz), last = key(hi[0], iy, iz);
-      auto it = std::lower_bound(cell_keys_.begin(), cell_keys_.end(), first);
-      for (; it != cell_keys_.end() && *it <= last; ++it) {
-        const size_t c = static_cast<size_t>(it - cell_keys_.begin());
-        for (std::int32_t j = cell_start_[c]; j < cell_start_[c + 1]; ++j) visit(order_[j]);
-      }
-    }
-}
-
 void SphereGrid::within(const Vec3& q, double radius, std::vector<std::int32_t>& out) const {
   const double r2 = radius * radius;
   visit_cells(q, radius, [&](std::int32_t i) {

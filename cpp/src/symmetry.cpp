@@ -45,25 +45,28 @@ LocalSymmetry local_symmetry(const MedialAxis& ma, const LocalSymmetryOptions& o
   const SphereGrid grid(kept_centers, o.r_n);
 
   detail::parallel_chunks(kept.size(), o.threads, [&](size_t begin, size_t end) {
-    std::vector<std::int32_t> nb;
     for (size_t j = begin; j < end; ++j) {
       const std::int32_t i = kept[j];
-      nb.clear();
-      grid.within(kept_centers.row(j).transpose(), o.r_n, nb);
-      out.neighbours[i] = static_cast<std::int32_t>(nb.size());
-      if (static_cast<int>(nb.size()) < std::max(2, o.min_neighbours)) {
+      // First and second moments in one pass, relative to the query centre (no cancellation
+      // at object coordinates far from the origin).
+      const Vec3 q = kept_centers.row(j).transpose();
+      Vec3 sum = Vec3::Zero();
+      Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+      int count = 0;
+      grid.for_each_within(q, o.r_n, [&](std::int32_t, const auto& p) {
+        const Vec3 d = p.transpose() - q;
+        sum += d;
+        outer.noalias() += d * d.transpose();
+        ++count;
+      });
+      out.neighbours[i] = count;
+      if (count < std::max(2, o.min_neighbours)) {
         out.classes[i] = static_cast<std::int8_t>(SymmetryClass::too_few);
         continue;
       }
-      Vec3 mean = Vec3::Zero();
-      for (std::int32_t k : nb) mean += kept_centers.row(k).transpose();
-      mean /= static_cast<double>(nb.size());
-      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-      for (std::int32_t k : nb) {
-        const Vec3 d = kept_centers.row(k).transpose() - mean;
-        cov += d * d.transpose();
-      }
-      cov /= static_cast<double>(nb.size());
+      const Vec3 offset = sum / count;
+      const Vec3 mean = q + offset;
+      const Eigen::Matrix3d cov = outer / count - offset * offset.transpose();
       // Eigenvalues of the covariance are the squared singular values of the centred
       // centres over n: the same ratios as the original's SVD.
       const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
