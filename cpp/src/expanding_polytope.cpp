@@ -1,0 +1,264 @@
+#include "expanding_polytope.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <queue>
+#include <utility>
+#include <vector>
+
+namespace matgrasp::detail {
+namespace {
+
+constexpr int D = 6;
+using Vec6 = Eigen::Matrix<double, D, 1>;
+
+// A facet of the inner polytope: a 5-simplex, outward unit normal n, plane n.x = b.
+// neighbor[k] is the facet across the ridge opposite vertex[k].
+struct Facet {
+  std::array<int, D> vertex;
+  std::array<int, D> neighbor;
+  Vec6 n;
+  double b;
+  bool alive;
+  std::uint32_t mark;  // visibility stamp of the current iteration
+};
+
+// A ridge of a new facet that still needs its partner: the four ridge vertices other than the
+// new apex identify it (the apex is in all of them).
+struct OpenRidge {
+  std::array<int, 4> key;
+  int facet;
+  int slot;
+  bool operator<(const OpenRidge& o) const { return key < o.key; }
+};
+
+class Polytope {
+ public:
+  Polytope(const Wrenches& w, double tolerance) : w_(w), tol_(tolerance) {}
+
+  ExpandResult run() {
+    ExpandResult out;
+    if (!initial_simplex()) {
+      out.status = ExpandStatus::Flat;
+      return out;
+    }
+    Eigen::VectorXd support(w_.rows());
+    // Every iteration adds one point that is not yet in the polytope, so K iterations bound
+    // the loop; more would mean the bookkeeping broke.
+    for (Eigen::Index iter = 0; iter <= w_.rows(); ++iter) {
+      int nearest = pop_nearest();
+      if (nearest < 0) break;
+      const Facet& f = facets_[nearest];
+      support.noalias() = w_ * f.n;
+      Eigen::Index apex;
+      double h = support.maxCoeff(&apex);
+      out.iterations = static_cast<int>(iter) + 1;
+      // No point beyond the nearest facet: its plane supports the whole set, so the set's
+      // boundary is no farther from the origin than f, and no nearer, as the polytope is inside.
+      if (h <= f.b + tol_) {
+        out.status = ExpandStatus::Ok;
+        out.min_distance = f.b;
+        out.facets = static_cast<int>(facets_.size());
+        return out;
+      }
+      if (!add_point(nearest, static_cast<int>(apex))) break;
+    }
+    out.status = ExpandStatus::Unstable;
+    out.facets = static_cast<int>(facets_.size());
+    return out;
+  }
+
+ private:
+  Eigen::Map<const Vec6> point(int i) const { return Eigen::Map<const Vec6>(w_.data() + D * i); }
+
+  // Seven points spanning R^6 as widely as greedy choice allows: each next point is the one
+  // farthest from the affine hull of those chosen. A wide start keeps its facets well shaped.
+  bool initial_simplex() {
+    const int K = static_cast<int>(w_.rows());
+    Eigen::Index first;
+    w_.rowwise().squaredNorm().maxCoeff(&first);
+    std::array<int, D + 1> chosen;
+    chosen[0] = static_cast<int>(first);
+    Eigen::Matrix<double, D, D> basis;
+    double diameter = 0;
+    for (int k = 1; k <= D; ++k) {
+      double best = -1;
+      int best_i = -1;
+      for (int i = 0; i < K; ++i) {
+        Vec6 r = point(i) - point(chosen[0]);
+        for (int j = 0; j < k - 1; ++j) r -= basis.col(j).dot(r) * basis.col(j);
+        double d = r.norm();
+        if (d > best) best = d, best_i = i;
+      }
+      if (k == 1) diameter = best;
+      // Flat (also what qhull calls singular input): no interior, epsilon 0.
+      if (best <= 1e-9 * diameter || best <= 0) return false;
+      Vec6 r = point(best_i) - point(chosen[0]);
+      for (int j = 0; j < k - 1; ++j) r -= basis.col(j).dot(r) * basis.col(j);
+      basis.col(k - 1) = r.normalized();
+      chosen[k] = best_i;
+    }
+    interior_.setZero();
+    for (int i : chosen) interior_ += point(i);
+    interior_ /= D + 1;
+
+    // Facet s of the simplex leaves out chosen[s]; across its ridge opposite chosen[t] lies
+    // the facet that leaves out chosen[t].
+    for (int s = 0; s <= D; ++s) {
+      Facet f;
+      int slot = 0;
+      for (int t = 0; t <= D; ++t) {
+        if (t == s) continue;
+        f.vertex[slot] = chosen[t];
+        f.neighbor[slot] = t;
+        ++slot;
+      }
+      if (!plane(f, -1)) return false;
+      push(std::move(f));
+    }
+    return true;
+  }
+
+  // Plane through the facet's vertices, oriented away from the interior point. The normal
+  // is the direction QR finds orthogonal to the five edges. A facet whose edges nearly lose
+  // rank has a badly determined normal, and the distance it reports would be off by
+  // roundoff / thinness: refuse it (the caller falls back to qhull). apex_slot, if >= 0, is
+  // the new point's slot: its edge goes last so the last diagonal of R is the apex's height.
+  bool plane(Facet& f, int apex_slot) {
+    int base_slot = apex_slot == 0 ? 1 : 0;
+    Vec6 base = point(f.vertex[base_slot]);
+    Eigen::Matrix<double, D, D - 1> edges;
+    int c = 0;
+    for (int k = 0; k < D; ++k) {
+      if (k == base_slot || k == apex_slot) continue;
+      edges.col(c++) = point(f.vertex[k]) - base;
+    }
+    if (apex_slot >= 0) edges.col(c++) = point(f.vertex[apex_slot]) - base;
+    Eigen::HouseholderQR<Eigen::Matrix<double, D, D - 1>> qr(edges);
+    const auto& r = qr.matrixQR();
+    double thinnest = r.diagonal().cwiseAbs().minCoeff();
+    if (!(thinnest > thin_ * edges.cwiseAbs().maxCoeff())) return false;
+    Vec6 n = qr.householderQ() * Vec6::Unit(D - 1);
+    double b = n.dot(base);
+    double inside = b - n.dot(interior_);
+    if (std::abs(inside) <= tol_) return false;
+    if (inside < 0) n = -n, b = -b;
+    f.n = n;
+    f.b = b;
+    f.alive = true;
+    f.mark = 0;
+    return true;
+  }
+
+  void push(Facet&& f) {
+    heap_.emplace(f.b, static_cast<int>(facets_.size()));
+    facets_.push_back(std::move(f));
+  }
+
+  int pop_nearest() {
+    while (!heap_.empty()) {
+      int id = heap_.top().second;
+      heap_.pop();
+      if (facets_[id].alive) return id;
+    }
+    return -1;
+  }
+
+  // Beneath-beyond step: remove the facets that see the point, cone the horizon to it.
+  bool add_point(int start, int p) {
+    ++stamp_;
+    const std::uint32_t visible = 2 * stamp_, hidden = 2 * stamp_ + 1;
+    Eigen::Map<const Vec6> q = point(p);
+    visible_.clear();
+    horizon_.clear();
+    visible_.push_back(start);
+    facets_[start].mark = visible;
+    // The facets a point outside a convex polytope sees form a connected patch, so a search
+    // over neighbours from one seen facet finds them all.
+    for (size_t i = 0; i < visible_.size(); ++i) {
+      int fid = visible_[i];
+      for (int k = 0; k < D; ++k) {
+        int g = facets_[fid].neighbor[k];
+        Facet& fg = facets_[g];
+        if (fg.mark == visible) continue;
+        if (fg.mark != hidden) {
+          if (fg.n.dot(q) - fg.b > tol_) {
+            fg.mark = visible;
+            visible_.push_back(g);
+            continue;
+          }
+          fg.mark = hidden;
+        }
+        horizon_.emplace_back(fid, k);
+      }
+    }
+
+    open_.clear();
+    for (auto [fid, k] : horizon_) {
+      Facet nf;
+      nf.vertex = facets_[fid].vertex;
+      nf.vertex[k] = p;
+      int g = facets_[fid].neighbor[k];
+      nf.neighbor.fill(-1);
+      nf.neighbor[k] = g;
+      if (!plane(nf, k)) return false;
+      int id = static_cast<int>(facets_.size());
+      auto& gn = facets_[g].neighbor;
+      auto it = std::find(gn.begin(), gn.end(), fid);
+      if (it == gn.end()) return false;
+      *it = id;
+      for (int j = 0; j < D; ++j) {
+        if (j == k) continue;
+        OpenRidge r;
+        int c = 0;
+        for (int t = 0; t < D; ++t)
+          if (t != j && t != k) r.key[c++] = nf.vertex[t];
+        std::sort(r.key.begin(), r.key.end());
+        r.facet = id;
+        r.slot = j;
+        open_.push_back(r);
+      }
+      push(std::move(nf));
+    }
+    for (int fid : visible_) facets_[fid].alive = false;
+
+    // Each ridge of the new cone is shared by exactly two new facets; anything else means the
+    // horizon was not a closed sphere (roundoff near coplanar facets).
+    std::sort(open_.begin(), open_.end());
+    if (open_.size() % 2 != 0) return false;
+    for (size_t i = 0; i < open_.size(); i += 2) {
+      const OpenRidge& a = open_[i];
+      const OpenRidge& c = open_[i + 1];
+      if (a.key != c.key || (i + 2 < open_.size() && open_[i + 2].key == a.key)) return false;
+      facets_[a.facet].neighbor[a.slot] = c.facet;
+      facets_[c.facet].neighbor[c.slot] = a.facet;
+    }
+    return true;
+  }
+
+  const Wrenches& w_;
+  const double tol_;
+  // Smallest accepted R diagonal relative to the largest edge coordinate: roundoff 1e-16
+  // over a height of 1e-6 tilts a plane by 1e-10.
+  const double thin_ = 1e-6;
+  Vec6 interior_;
+  std::vector<Facet> facets_;
+  std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>,
+                      std::greater<std::pair<double, int>>>
+      heap_;
+  std::uint32_t stamp_ = 0;
+  std::vector<int> visible_;
+  std::vector<std::pair<int, int>> horizon_;
+  std::vector<OpenRidge> open_;
+};
+
+}  // namespace
+
+ExpandResult expanding_min_distance(const Wrenches& points, double tolerance) {
+  return Polytope(points, tolerance).run();
+}
+
+}  // namespace matgrasp::detail

@@ -1,0 +1,27 @@
+// A small C++ face of qhull (libqhull_r): the numbers grasp quality needs from a convex hull.
+// qhull's headers define macros (True, False, boolT, ...) that break CGAL and other C++
+// headers, so they stay inside qhull_hull.cpp (reference/build-facts.md).
+#pragma once
+
+#include <string>
+
+namespace matgrasp::detail {
+
+enum class HullStatus { Ok, Flat, Failed };
+
+struct HullSummary {
+  HullStatus status = HullStatus::Failed;
+  // min over facets of -offset (qhull: n.x + offset <= 0 inside, |n| = 1): the signed
+  // distance from the origin to the nearest facet plane, negative when the origin is outside.
+  double min_distance = 0;
+  double volume = 0;
+  int facets = 0;
+  std::string message;  // qhull's error text when status != Ok
+};
+
+// Convex hull of `count` points of dimension `dim`, row-major in `coords`. Re-entrant: each
+// call owns its qhull state, so calls may run on several threads at once.
+// options: qhull flags without the leading "qhull", e.g. "Q0".
+HullSummary qhull_summary(const double* coords, int count, int dim, const char* options);
+
+}  // namespace matgrasp::detail
