@@ -10,3 +10,4 @@ namespace py = pybind11;
 void bind_mesh(py::module_& m);
 void bind_medial_axis(py::module_& m);
 void bind_sphere_grid(py::module_& m);
+void bind_grasp_quality(py::module_& m);

@@ -8,4 +8,5 @@ PYBIND11_MODULE(_core, m) {
   bind_mesh(m);
   bind_medial_axis(m);
   bind_sphere_grid(m);
+  bind_grasp_quality(m);
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <queue>
 #include <utility>
 #include <vector>
@@ -29,7 +30,7 @@ struct Facet {
 // A ridge of a new facet that still needs its partner: the four ridge vertices other than the
 // new apex identify it (the apex is in all of them).
 struct OpenRidge {
-  std::array<int, 4> key;
+  std::uint64_t key;  // the four sorted vertex ids, 16 bits each
   int facet;
   int slot;
   bool operator<(const OpenRidge& o) const { return key < o.key; }
@@ -41,6 +42,9 @@ class Polytope {
 
   ExpandResult run() {
     ExpandResult out;
+    // Ridge keys pack vertex ids into 16 bits each.
+    if (w_.rows() > 65535) return out;
+    facets_.reserve(64 * static_cast<size_t>(w_.rows()) + 16);
     if (!initial_simplex()) {
       out.status = ExpandStatus::Flat;
       return out;
@@ -122,26 +126,42 @@ class Polytope {
     return true;
   }
 
-  // Plane through the facet's vertices, oriented away from the interior point. The normal
-  // is the direction QR finds orthogonal to the five edges. A facet whose edges nearly lose
-  // rank has a badly determined normal, and the distance it reports would be off by
-  // roundoff / thinness: refuse it (the caller falls back to qhull). apex_slot, if >= 0, is
-  // the new point's slot: its edge goes last so the last diagonal of R is the apex's height.
+  // Plane through the facet's vertices, oriented away from the interior point. The normal is
+  // the unit vector orthogonal to the five edges, by Gram-Schmidt applied twice ("twice is
+  // enough": as accurate as Householder QR, and cheap at this fixed size). Each edge's height
+  // over the span of the earlier ones is a diagonal of R: a facet whose edges nearly lose rank
+  // has a badly determined normal, and the distance it reports would be off by roundoff /
+  // height, so it is refused (the caller falls back to qhull). apex_slot, if >= 0, is the new
+  // point's slot: its edge goes last so its height is measured against the whole ridge.
   bool plane(Facet& f, int apex_slot) {
     int base_slot = apex_slot == 0 ? 1 : 0;
-    Vec6 base = point(f.vertex[base_slot]);
-    Eigen::Matrix<double, D, D - 1> edges;
+    const Vec6 base = point(f.vertex[base_slot]);
+    std::array<Vec6, D - 1> q;
     int c = 0;
-    for (int k = 0; k < D; ++k) {
-      if (k == base_slot || k == apex_slot) continue;
-      edges.col(c++) = point(f.vertex[k]) - base;
-    }
-    if (apex_slot >= 0) edges.col(c++) = point(f.vertex[apex_slot]) - base;
-    Eigen::HouseholderQR<Eigen::Matrix<double, D, D - 1>> qr(edges);
-    const auto& r = qr.matrixQR();
-    double thinnest = r.diagonal().cwiseAbs().minCoeff();
-    if (!(thinnest > thin_ * edges.cwiseAbs().maxCoeff())) return false;
-    Vec6 n = qr.householderQ() * Vec6::Unit(D - 1);
+    double longest = 0, lowest = std::numeric_limits<double>::infinity();
+    auto add_edge = [&](int slot) {
+      Vec6 v = point(f.vertex[slot]) - base;
+      longest = std::max(longest, v.cwiseAbs().maxCoeff());
+      for (int pass = 0; pass < 2; ++pass)
+        for (int j = 0; j < c; ++j) v -= q[j].dot(v) * q[j];
+      double h = v.norm();
+      lowest = std::min(lowest, h);
+      q[c++] = v / h;
+    };
+    for (int k = 0; k < D; ++k)
+      if (k != base_slot && k != apex_slot) add_edge(k);
+    if (apex_slot >= 0) add_edge(apex_slot);
+    if (!(lowest > thin_ * longest)) return false;
+    // Project the coordinate axis least inside the edges' span: its residual has squared
+    // length 1 - sum_j q_j[k]^2 >= 1/6, so the normalisation is safe.
+    Vec6 inside_span = Vec6::Zero();
+    for (int j = 0; j < D - 1; ++j) inside_span += q[j].cwiseAbs2();
+    Eigen::Index axis;
+    inside_span.minCoeff(&axis);
+    Vec6 n = Vec6::Unit(axis);
+    for (int pass = 0; pass < 2; ++pass)
+      for (int j = 0; j < D - 1; ++j) n -= q[j].dot(n) * q[j];
+    n.normalize();
     double b = n.dot(base);
     double inside = b - n.dot(interior_);
     if (std::abs(inside) <= tol_) return false;
@@ -212,11 +232,14 @@ class Polytope {
       *it = id;
       for (int j = 0; j < D; ++j) {
         if (j == k) continue;
-        OpenRidge r;
+        std::array<int, 4> ids;
         int c = 0;
         for (int t = 0; t < D; ++t)
-          if (t != j && t != k) r.key[c++] = nf.vertex[t];
-        std::sort(r.key.begin(), r.key.end());
+          if (t != j && t != k) ids[c++] = nf.vertex[t];
+        std::sort(ids.begin(), ids.end());
+        OpenRidge r;
+        r.key = 0;
+        for (int id4 : ids) r.key = r.key << 16 | static_cast<std::uint64_t>(id4);
         r.facet = id;
         r.slot = j;
         open_.push_back(r);

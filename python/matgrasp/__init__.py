@@ -7,6 +7,7 @@ with a Humanoid Robot" (Humanoids 2012). Units are metres and radians throughout
 from matgrasp._core import MeshError, SphereGrid, TriangleMesh, MeshReport, MedialAxis, SurfaceSamples
 from matgrasp.mesh import load_mesh, validate_mesh, sample_surface, points_inside, closest_points
 from matgrasp.medial import medial_axis
+from matgrasp.quality import grasp_quality, epsilon_from_wrenches
 
 __version__ = "0.1.0"
 
@@ -14,4 +15,5 @@ __all__ = [
     "MeshError", "TriangleMesh", "MeshReport", "SurfaceSamples", "MedialAxis", "SphereGrid",
     "load_mesh", "validate_mesh", "sample_surface", "points_inside", "closest_points",
     "medial_axis",
+    "grasp_quality", "epsilon_from_wrenches",
 ]

@@ -1,0 +1,126 @@
+"""Grasp quality: the epsilon measure and volume of the grasp wrench space (GWS).
+
+Conventions (reference/force-closure-facts.md): friction cones linearised by ``cone_edges``
+edges with normal component 1 (the "L1" GWS of GraspIt and Dex-Net); wrench
+``[f; lambda (p - c) x f]``; epsilon is the distance from the origin to the nearest GWS facet
+when the origin is strictly inside, else 0.
+"""
+
+from __future__ import annotations
+
+from typing import Optional
+
+import numpy as np
+
+from matgrasp import _core
+
+#: "hull": qhull, epsilon and volume. "expanding": expanding polytope, the same epsilon
+#: (exact, not an approximation) much faster, volume NaN.
+METHODS = {"hull": _core.EpsilonMethod.hull, "expanding": _core.EpsilonMethod.expanding}
+
+
+def _array(name: str, value, columns: int) -> np.ndarray:
+    try:
+        a = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError) as e:
+        raise ValueError(f"{name} must be a float array of shape (N, {columns}), got {value!r}") from e
+    if a.ndim == 1 and a.size == columns:
+        a = a.reshape(1, columns)
+    if a.ndim != 2 or a.shape[1] != columns:
+        raise ValueError(f"{name} must have shape (N, {columns}), got shape {a.shape}")
+    bad = ~np.isfinite(a).all(axis=1)
+    if bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        raise ValueError(f"{name} must be finite; row {i} is {a[i].tolist()}")
+    return np.ascontiguousarray(a)
+
+
+def _method(method: str):
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {sorted(METHODS)}, got {method!r}")
+    return METHODS[method]
+
+
+def contact_wrenches(
+    points,
+    normals,
+    mu: float = 0.5,
+    cone_edges: int = 8,
+    center=None,
+    torque_scale: Optional[float] = None,
+) -> np.ndarray:
+    """(N * cone_edges, 6) float64 edge wrenches of N contacts; rows i*m .. i*m+m-1 are contact i.
+
+    See :func:`grasp_quality` for the arguments.
+    """
+    return _core._contact_wrenches(*_inputs(points, normals, mu, cone_edges, center, torque_scale))
+
+
+def _inputs(points, normals, mu, cone_edges, center, torque_scale, method="hull"):
+    p = _array("points", points, 3)
+    n = _array("normals", normals, 3)
+    if p.shape != n.shape:
+        raise ValueError(f"points and normals must have the same shape (N, 3), got {p.shape} and {n.shape}")
+    lengths = np.linalg.norm(n, axis=1)
+    if (lengths <= 1e-12).any():
+        i = int(np.flatnonzero(lengths <= 1e-12)[0])
+        raise ValueError(f"normals must be nonzero inward directions; row {i} is {n[i].tolist()}")
+    mu = float(mu)
+    if not (np.isfinite(mu) and mu >= 0):
+        raise ValueError(f"mu must be a finite number >= 0, got {mu}")
+    if int(cone_edges) != cone_edges or int(cone_edges) < 3:
+        raise ValueError(f"cone_edges must be an integer >= 3, got {cone_edges!r}")
+    o = _core.QualityOptions()
+    o.mu = mu
+    o.cone_edges = int(cone_edges)
+    o.method = _method(method)
+    if center is not None:
+        c = np.asarray(center, dtype=np.float64).reshape(-1)
+        if c.shape != (3,) or not np.isfinite(c).all():
+            raise ValueError(f"center must be a finite point of shape (3,), got {center!r}")
+        o.center = c
+    if torque_scale is not None:
+        s = float(torque_scale)
+        if not (np.isfinite(s) and s > 0):
+            raise ValueError(f"torque_scale must be a finite number > 0, got {torque_scale!r}")
+        o.torque_scale = s
+    return p, n, o
+
+
+def grasp_quality(
+    points,
+    normals,
+    mu: float = 0.5,
+    cone_edges: int = 8,
+    center=None,
+    torque_scale: Optional[float] = None,
+    method: str = "hull",
+) -> _core.QualityResult:
+    """Epsilon, volume and force closure of a grasp from its contacts.
+
+    points: (N, 3) contact points on the object surface, metres.
+    normals: (N, 3) inward surface normals at the contacts (normalised here; zero rejected).
+    mu: Coulomb friction coefficient (>= 0); 0 = frictionless point contacts.
+    cone_edges: edges m of the linearised friction cone (>= 3); 8 is the common choice.
+    center: (3,) torque reference point, metres. Pass the object's centre of mass: the default,
+        the centroid of the contact points, is only right when the contacts surround it, and a
+        wrong reference point changes epsilon a lot.
+    torque_scale: lambda in ``[f; lambda (p - c) x f]``, 1/metres. Default 1 / (largest
+        distance from ``center`` to a contact point). GraspIt uses 1 / (largest distance from
+        the centre of mass to an object vertex), which makes epsilon scale-invariant per object.
+    method: "hull" (qhull; epsilon and volume) or "expanding" (same epsilon, faster; volume NaN).
+
+    Returns a QualityResult with ``.epsilon`` (dimensionless, 0 when not force closure, never
+    negative), ``.volume`` (6-D GWS volume), ``.force_closure`` and ``.num_wrenches`` (N * m).
+    """
+    p, n, o = _inputs(points, normals, mu, cone_edges, center, torque_scale, method)
+    return _core._grasp_quality(p, n, o)
+
+
+def epsilon_from_wrenches(wrenches, method: str = "hull") -> _core.QualityResult:
+    """Epsilon, volume and force closure of raw (K, 6) wrenches (the GWS is their hull).
+
+    Fewer than 7 wrenches, rank < 6 or a flat hull give epsilon 0, not force closure.
+    """
+    w = _array("wrenches", wrenches, 6)
+    return _core._epsilon_from_wrenches(w, _method(method))
