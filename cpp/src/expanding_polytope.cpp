@@ -44,7 +44,7 @@ class Polytope {
     ExpandResult out;
     // Ridge keys pack vertex ids into 16 bits each.
     if (w_.rows() > 65535) return out;
-    facets_.reserve(64 * static_cast<size_t>(w_.rows()) + 16);
+    facets_.reserve(std::min<size_t>(64 * static_cast<size_t>(w_.rows()), 8192));
     if (!initial_simplex()) {
       out.status = ExpandStatus::Flat;
       return out;
