@@ -33,8 +33,15 @@ struct OpenRidge {
   std::uint64_t key;  // the four sorted vertex ids, 16 bits each
   int facet;
   int slot;
-  bool operator<(const OpenRidge& o) const { return key < o.key; }
 };
+
+// Sorting network for four ids (five compare-exchanges).
+inline void sort4(std::array<int, 4>& a) {
+  auto cx = [&](int i, int j) {
+    if (a[j] < a[i]) std::swap(a[i], a[j]);
+  };
+  cx(0, 1), cx(2, 3), cx(0, 2), cx(1, 3), cx(1, 2);
+}
 
 class Polytope {
  public:
@@ -126,10 +133,16 @@ class Polytope {
     return true;
   }
 
+  // Removes from v its components along the first `count` orthonormal q; returns |v| after.
+  static double orthogonalise(Vec6& v, const std::array<Vec6, D - 1>& q, int count) {
+    for (int j = 0; j < count; ++j) v -= q[j].dot(v) * q[j];
+    return v.norm();
+  }
+
   // Plane through the facet's vertices, oriented away from the interior point. The normal is
-  // the unit vector orthogonal to the five edges, by Gram-Schmidt applied twice ("twice is
-  // enough": as accurate as Householder QR, and cheap at this fixed size). Each edge's height
-  // over the span of the earlier ones is a diagonal of R: a facet whose edges nearly lose rank
+  // the unit vector orthogonal to the five edges, by Gram-Schmidt with reorthogonalisation
+  // ("twice is enough": as accurate as Householder QR, and cheap at this fixed size). Each
+  // edge's height over the span of the earlier ones is a diagonal of R: a facet whose edges nearly lose rank
   // has a badly determined normal, and the distance it reports would be off by roundoff /
   // height, so it is refused (the caller falls back to qhull). apex_slot, if >= 0, is the new
   // point's slot: its edge goes last so its height is measured against the whole ridge.
@@ -142,9 +155,11 @@ class Polytope {
     auto add_edge = [&](int slot) {
       Vec6 v = point(f.vertex[slot]) - base;
       longest = std::max(longest, v.cwiseAbs().maxCoeff());
-      for (int pass = 0; pass < 2; ++pass)
-        for (int j = 0; j < c; ++j) v -= q[j].dot(v) * q[j];
-      double h = v.norm();
+      const double length = v.norm();
+      double h = orthogonalise(v, q, c);
+      // A second pass only where the first cancelled much (Kahan-Parlett); otherwise the
+      // first is already orthogonal to working precision.
+      if (h < 0.5 * length) h = orthogonalise(v, q, c);
       lowest = std::min(lowest, h);
       q[c++] = v / h;
     };
@@ -159,8 +174,7 @@ class Polytope {
     Eigen::Index axis;
     inside_span.minCoeff(&axis);
     Vec6 n = Vec6::Unit(axis);
-    for (int pass = 0; pass < 2; ++pass)
-      for (int j = 0; j < D - 1; ++j) n -= q[j].dot(n) * q[j];
+    if (orthogonalise(n, q, D - 1) < 0.5) orthogonalise(n, q, D - 1);
     n.normalize();
     double b = n.dot(base);
     double inside = b - n.dot(interior_);
@@ -236,7 +250,7 @@ class Polytope {
         int c = 0;
         for (int t = 0; t < D; ++t)
           if (t != j && t != k) ids[c++] = nf.vertex[t];
-        std::sort(ids.begin(), ids.end());
+        sort4(ids);
         OpenRidge r;
         r.key = 0;
         for (int id4 : ids) r.key = r.key << 16 | static_cast<std::uint64_t>(id4);
@@ -249,16 +263,29 @@ class Polytope {
     for (int fid : visible_) facets_[fid].alive = false;
 
     // Each ridge of the new cone is shared by exactly two new facets; anything else means the
-    // horizon was not a closed sphere (roundoff near coplanar facets).
-    std::sort(open_.begin(), open_.end());
-    if (open_.size() % 2 != 0) return false;
-    for (size_t i = 0; i < open_.size(); i += 2) {
-      const OpenRidge& a = open_[i];
-      const OpenRidge& c = open_[i + 1];
-      if (a.key != c.key || (i + 2 < open_.size() && open_[i + 2].key == a.key)) return false;
-      facets_[a.facet].neighbor[a.slot] = c.facet;
-      facets_[c.facet].neighbor[c.slot] = a.facet;
+    // horizon was not a closed sphere (roundoff near coplanar facets). Matched through a small
+    // open-addressing table: linear in the cone's size.
+    size_t capacity = 16;
+    while (capacity < 2 * open_.size()) capacity *= 2;
+    table_.assign(capacity, -1);
+    paired_.assign(open_.size(), 0);
+    const int shift = 64 - __builtin_ctzll(capacity);
+    for (size_t i = 0; i < open_.size(); ++i) {
+      const OpenRidge& r = open_[i];
+      size_t h = (r.key * 0x9E3779B97F4A7C15ull) >> shift;
+      while (table_[h] >= 0 && open_[table_[h]].key != r.key) h = (h + 1) & (capacity - 1);
+      if (table_[h] < 0) {
+        table_[h] = static_cast<int>(i);
+        continue;
+      }
+      const int j = table_[h];
+      if (paired_[j]) return false;  // a third facet on one ridge
+      paired_[j] = paired_[i] = 1;
+      facets_[r.facet].neighbor[r.slot] = open_[j].facet;
+      facets_[open_[j].facet].neighbor[open_[j].slot] = r.facet;
     }
+    for (char p : paired_)
+      if (!p) return false;
     return true;
   }
 
@@ -276,6 +303,8 @@ class Polytope {
   std::vector<int> visible_;
   std::vector<std::pair<int, int>> horizon_;
   std::vector<OpenRidge> open_;
+  std::vector<int> table_;
+  std::vector<char> paired_;
 };
 
 }  // namespace

@@ -79,9 +79,18 @@ QualityResult by_hull(const Wrenches& w) {
   const int K = static_cast<int>(w.rows());
   // "Q0" (no premerging) is the fastest; very symmetric input can make it fail with a
   // precision error, "Qt" (merge, then triangulate) copes (reference/force-closure-facts.md).
-  // "QJ" is avoided: its joggle gives flat input a tiny positive epsilon.
-  detail::HullSummary h = detail::qhull_summary(w.data(), K, 6, "Q0");
-  if (h.status == HullStatus::Failed) h = detail::qhull_summary(w.data(), K, 6, "Qt");
+  // Nearly symmetric input (symmetric up to ~1e-13) can still end in a wide-merge error;
+  // searching all points for the initial simplex ("Qs") got past every such case we met, and
+  // joggling ("QJ", answers off by ~1e-10) is the last resort. "QJ" is not tried earlier: on
+  // flat input it reports a tiny positive epsilon (flat input stops at "Q0" or "Qt" anyway).
+  static const char* const attempts[] = {"Q0", "Qt", "Qt Qs", "QJ"};
+  detail::HullSummary h;
+  std::string messages;
+  for (const char* options : attempts) {
+    h = detail::qhull_summary(w.data(), K, 6, options);
+    if (h.status != HullStatus::Failed) break;
+    messages += std::string("\n[") + options + "] " + h.message.substr(0, 300);
+  }
   if (h.status == HullStatus::Flat) return not_force_closure(w, 0.0);
   if (h.status == HullStatus::Failed) {
     // Last resort before giving up: the expanding polytope needs no hull of everything.
@@ -90,7 +99,7 @@ QualityResult by_hull(const Wrenches& w) {
       return from_distance(e.min_distance, std::numeric_limits<double>::quiet_NaN(), w);
     if (e.status == detail::ExpandStatus::Flat) return not_force_closure(w, 0.0);
     throw std::runtime_error("epsilon_from_wrenches: convex hull of " + std::to_string(K) +
-                             " wrenches failed with Q0 and Qt: " + h.message);
+                             " wrenches failed with every qhull option tried:" + messages);
   }
   return from_distance(h.min_distance, h.volume, w);
 }
