@@ -313,6 +313,27 @@ TEST(EpsilonMethods, AgreeOnRandomGrasps) {
   EXPECT_LT(closures, 280);
 }
 
+TEST(EpsilonMethods, AgreeOnNearlySymmetricGrasps) {
+  // The cube's face contacts perturbed by 1e-14 .. 1e-3: nearly coplanar wrenches, where
+  // qhull meets precision errors and the expanding polytope thin facets (both fall back).
+  std::mt19937 rng(21);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::uniform_real_distribution<double> decade(-14.0, -3.0);
+  for (int t = 0; t < 60; ++t) {
+    double noise = std::pow(10.0, decade(rng));
+    Points p(6, 3);
+    p << 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1;
+    Points n = -p;
+    for (int i = 0; i < 6; ++i)
+      for (int k = 0; k < 3; ++k) p(i, k) += noise * g(rng), n(i, k) += noise * g(rng);
+    QualityOptions o = opts(t % 2 ? 1.0 : 0.5, t % 3 == 0 ? 16 : 8);
+    Wrenches w = contact_wrenches(p, n, o);
+    // (No comparison with the unperturbed answer: near n = +-e_x the tangent rule switches
+    // frames, so a tiny tilt can turn the cone edges.)
+    EXPECT_NEAR(eps(w, EpsilonMethod::Expanding), eps(w, EpsilonMethod::Hull), kExact) << "grasp " << t;
+  }
+}
+
 TEST(EpsilonMethods, ThreadSafe) {
   std::mt19937 rng(2);
   std::vector<Wrenches> ws;

@@ -23,8 +23,9 @@ def scipy_quality(w):
     try:
         hull = ConvexHull(w)
     except QhullError as e:
-        assert "QH6154" in str(e) or "QH6214" in str(e), e  # flat, or fewer than 7 points
-        return 0.0, 0.0
+        if "QH6154" in str(e) or "QH6214" in str(e):  # flat, or fewer than 7 points
+            return 0.0, 0.0
+        raise
     offsets = hull.equations[:, -1]
     eps = -offsets.max() if (offsets < 0).all() else 0.0
     return eps, hull.volume
@@ -298,3 +299,39 @@ def test_core_rejects_bad_input_too():
 def test_no_contacts_is_not_force_closure():
     r = matgrasp.grasp_quality(np.zeros((0, 3)), np.zeros((0, 3)))
     assert r.epsilon == 0.0 and not r.force_closure and r.num_wrenches == 0
+
+
+def nearly_symmetric_grasps(seed, count):
+    """Cube and tetrahedron contacts perturbed by 1e-14 .. 1e-3: near-coplanar wrenches, the
+    band where hull routines hit wide merges and thin facets."""
+    rng = np.random.default_rng(seed)
+    for k in range(count):
+        base = [CUBE_FACES, TETRAHEDRON, np.vstack([CUBE_FACES, TETRAHEDRON])][k % 3]
+        noise = 10.0 ** rng.uniform(-14, -3)
+        p = base + noise * rng.normal(size=base.shape)
+        n = -base + noise * rng.normal(size=base.shape)
+        mu = rng.choice([0.3, 0.5, 1.0])
+        edges = int(rng.choice([4, 8, 16]))
+        yield k, contact_wrenches(p, n, mu=mu, cone_edges=edges, center=np.zeros(3), torque_scale=1.0)
+
+
+def test_nearly_symmetric_grasp_that_broke_qhull():
+    # qhull fails on this one with "Q0" (topology error) and "Qt" (wide merge), and the
+    # expanding polytope meets a thin facet; "Qt Qs" gets it right.
+    w = next(w for k, w in nearly_symmetric_grasps(9, 199) if k == 198)
+    for method in METHODS:
+        r = matgrasp.epsilon_from_wrenches(w, method=method)
+        assert r.epsilon == pytest.approx(np.sqrt(2 / 3), abs=1e-9)  # cube at mu = 1
+        assert r.volume == pytest.approx(12.395534023, rel=1e-9)
+
+
+def test_nearly_symmetric_grasps_agree():
+    for k, w in nearly_symmetric_grasps(1, 60):
+        hull = matgrasp.epsilon_from_wrenches(w)
+        fast = matgrasp.epsilon_from_wrenches(w, method="expanding")
+        assert fast.epsilon == pytest.approx(hull.epsilon, abs=EXACT), k
+        try:
+            eps, vol = scipy_quality(w)
+        except QhullError:  # scipy's fixed "Qt Qx" gives up on some of these
+            continue
+        assert hull.epsilon == pytest.approx(eps, abs=EXACT), k
