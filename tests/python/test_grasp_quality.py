@@ -335,3 +335,16 @@ def test_nearly_symmetric_grasps_agree():
         except QhullError:  # scipy's fixed "Qt Qx" gives up on some of these
             continue
         assert hull.epsilon == pytest.approx(eps, abs=EXACT), k
+
+
+def test_concurrent_calls_match_serial():
+    # The C++ calls release the GIL and keep no global state (re-entrant qhull).
+    from concurrent.futures import ThreadPoolExecutor
+
+    rng = np.random.default_rng(31)
+    grasps = [random_grasp(rng, 6) for _ in range(40)]
+    jobs = [(p, n, method) for (p, n) in grasps for method in METHODS]
+    serial = [quality(p, n, mu=0.6, method=m).epsilon for p, n, m in jobs]
+    with ThreadPoolExecutor(4) as pool:
+        parallel = list(pool.map(lambda j: quality(j[0], j[1], mu=0.6, method=j[2]).epsilon, jobs))
+    assert parallel == serial
