@@ -19,7 +19,8 @@ enum class EpsilonMethod {
   // Expanding polytope (EPA-style, cf. Zheng 2013): grows an inner hull only where it is
   // closer to the origin than the wrench set's support, so it stops long before the full hull
   // is built. Same epsilon as Hull; volume is not computed (NaN). Falls back to Hull by itself
-  // when it meets a numerically thin facet.
+  // when it meets a numerically thin facet (nearly symmetric input), and then reports the
+  // hull's volume.
   Expanding,
 };
 
@@ -40,9 +41,10 @@ struct QualityOptions {
 
 struct QualityResult {
   // Distance from the origin to the nearest GWS facet if the origin is strictly inside the
-  // GWS, else 0 (never negative). Dimensionless with lambda = 1/r (L1 cone: normal force 1).
+  // GWS (by more than 1e-12 times the largest wrench coordinate), else 0, never negative.
+  // Dimensionless with lambda = 1/r (L1 cone: normal force 1).
   double epsilon = 0;
-  // Volume of the GWS hull (6-D); 0 when the hull is flat, NaN when not computed.
+  // Volume of the GWS hull (6-D); 0 when the hull is flat or rank < 6, NaN when not computed.
   double volume = 0;
   bool force_closure = false;
   int num_wrenches = 0;
