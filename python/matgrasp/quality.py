@@ -66,10 +66,13 @@ def _inputs(points, normals, mu, cone_edges, center, torque_scale, method="hull"
     if (lengths <= 1e-12).any():
         i = int(np.flatnonzero(lengths <= 1e-12)[0])
         raise ValueError(f"normals must be nonzero inward directions; row {i} is {n[i].tolist()}")
-    mu = float(mu)
+    try:
+        mu = float(mu)
+    except (TypeError, ValueError):
+        raise ValueError(f"mu must be a finite number >= 0, got {mu!r}") from None
     if not (np.isfinite(mu) and mu >= 0):
         raise ValueError(f"mu must be a finite number >= 0, got {mu}")
-    if int(cone_edges) != cone_edges or int(cone_edges) < 3:
+    if not isinstance(cone_edges, (int, np.integer)) or isinstance(cone_edges, bool) or cone_edges < 3:
         raise ValueError(f"cone_edges must be an integer >= 3, got {cone_edges!r}")
     o = _core.QualityOptions()
     o.mu = mu
@@ -81,7 +84,10 @@ def _inputs(points, normals, mu, cone_edges, center, torque_scale, method="hull"
             raise ValueError(f"center must be a finite point of shape (3,), got {center!r}")
         o.center = c
     if torque_scale is not None:
-        s = float(torque_scale)
+        try:
+            s = float(torque_scale)
+        except (TypeError, ValueError):
+            raise ValueError(f"torque_scale must be a finite number > 0, got {torque_scale!r}") from None
         if not (np.isfinite(s) and s > 0):
             raise ValueError(f"torque_scale must be a finite number > 0, got {torque_scale!r}")
         o.torque_scale = s

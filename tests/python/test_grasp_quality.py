@@ -266,6 +266,8 @@ def test_wrench_layout():
         (dict(points=np.zeros((2, 3)), normals=np.ones((2, 3)), mu=-0.5), "mu must be"),
         (dict(points=np.zeros((2, 3)), normals=np.ones((2, 3)), mu=np.nan), "mu must be"),
         (dict(points=np.zeros((2, 3)), normals=np.ones((2, 3)), cone_edges=2), "cone_edges"),
+        (dict(points=np.zeros((2, 3)), normals=np.ones((2, 3)), cone_edges=None), "cone_edges"),
+        (dict(points=np.zeros((2, 3)), normals=np.ones((2, 3)), mu="lots"), "mu must be"),
         (dict(points=np.zeros((2, 3)), normals=np.ones((2, 3)), center=[0, 1]), "center"),
         (dict(points=np.zeros((2, 3)), normals=np.ones((2, 3)), torque_scale=-1), "torque_scale"),
         (dict(points=np.zeros((2, 3)), normals=np.ones((2, 3)), method="qhull"), "method"),
