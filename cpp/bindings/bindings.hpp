@@ -12,3 +12,4 @@ void bind_medial_axis(py::module_& m);
 void bind_sphere_grid(py::module_& m);
 void bind_hand(py::module_& m);
 void bind_candidates(py::module_& m);
+void bind_grasp_quality(py::module_& m);

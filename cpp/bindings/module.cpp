@@ -10,4 +10,5 @@ PYBIND11_MODULE(_core, m) {
   bind_sphere_grid(m);
   bind_candidates(m);
   bind_hand(m);
+  bind_grasp_quality(m);
 }

@@ -9,6 +9,7 @@ from matgrasp.mesh import load_mesh, validate_mesh, sample_surface, points_insid
 from matgrasp.medial import medial_axis
 from matgrasp.candidates import local_symmetry, candidate_grasps, CLASS_NAMES
 from matgrasp.hand import HandModel, load_hand, bundled_hands
+from matgrasp.quality import grasp_quality, epsilon_from_wrenches
 
 __version__ = "0.1.0"
 
@@ -17,4 +18,5 @@ __all__ = [
     "load_mesh", "validate_mesh", "sample_surface", "points_inside", "closest_points",
     "medial_axis", "local_symmetry", "candidate_grasps", "CLASS_NAMES",
     "HandModel", "load_hand", "bundled_hands",
+    "grasp_quality", "epsilon_from_wrenches",
 ]
