@@ -150,7 +150,8 @@ def test_candidates_move_with_the_object(cylinder_ma):
     assert matched.mean() >= 0.97
     # Orientations follow up to sign (the PCA's sign is free); approaches stay perpendicular
     # to the moved axis.
-    assert np.all(angle_between(b.orientations[matched], a.orientations[j[matched]] @ R.T) < 1e-4)
+    # (a neighbourhood may gain or lose a sphere sitting at exactly r_N: e1 tilts a little)
+    assert np.all(angle_between(b.orientations[matched], a.orientations[j[matched]] @ R.T) < 1 * DEG)
     axis = R @ [0, 0, 1.0]
     assert np.all(np.abs(b.approaches[b.classes == "axis"] @ axis) < np.sin(5 * DEG))
 
