@@ -46,7 +46,7 @@ def cmd_info(args) -> int:
 def cmd_demo(args) -> int:
     import matgrasp
     from matgrasp.resources import bundled_objects
-    from matgrasp.viz import medial_axis_figure
+    from matgrasp.viz import candidates_figure, medial_axis_figure
 
     objects = bundled_objects()
     if not objects:
@@ -54,8 +54,10 @@ def cmd_demo(args) -> int:
         return EXIT_FAILED
     out = pathlib.Path(args.output)
     out.mkdir(parents=True, exist_ok=True)
-    print(f"medial axis of {len(objects)} bundled objects, {args.samples} samples each -> {out}/")
-    header = f"{'object':<14}{'triangles':>10}{'spheres':>9}{'alpha>=120':>11}{'r_max mm':>9}{'MAT s':>7}"
+    print(f"medial axis and candidate grasps of {len(objects)} bundled objects, {args.samples} samples "
+          f"each, r_N = {args.r_n} m, k = {args.k} -> {out}/")
+    header = (f"{'object':<10}{'triangles':>10}{'spheres':>9}{'alpha>=120':>11}{'r_max mm':>9}"
+              f"{'axis':>7}{'rim':>7}{'inside':>7}{'candidates':>11}{'MAT s':>7}{'cand s':>7}")
     print(header)
     print("-" * len(header))
     for name, path in objects.items():
@@ -64,12 +66,23 @@ def cmd_demo(args) -> int:
         ma = matgrasp.medial_axis(mesh, samples=args.samples, seed=args.seed)
         dt = time.perf_counter() - t
         skeleton = int(np.sum(ma.object_angles >= np.deg2rad(120)))
-        print(f"{name:<14}{len(mesh.faces):>10}{len(ma):>9}{skeleton:>11}{1000 * ma.radii.max():>9.1f}{dt:>7.2f}")
+        t = time.perf_counter()
+        sym = matgrasp.local_symmetry(ma, r_n=args.r_n, k=args.k)
+        cands = matgrasp.candidate_grasps(ma, r_n=args.r_n, k=args.k, symmetry=sym)
+        dc = time.perf_counter() - t
+        cls = sym.classes
+        print(f"{name:<10}{len(mesh.faces):>10}{len(ma):>9}{skeleton:>11}{1000 * ma.radii.max():>9.1f}"
+              f"{int(np.sum(cls == 'axis')):>7}{int(np.sum(cls == 'plane_rim')):>7}"
+              f"{int(np.sum(cls == 'plane_inside')):>7}{len(cands):>11}{dt:>7.2f}{dc:>7.2f}", flush=True)
         if not args.no_figures:
             medial_axis_figure(ma, title=f"{name}: medial spheres (red small, blue big)",
                                path=out / f"{name}_medial_axis.png")
+            candidates_figure(ma, sym, cands, title=f"{name}: r_N = {args.r_n} m, k = {args.k}",
+                              path=out / f"{name}_candidates.png")
+    print("(axis / rim / inside count spheres by local symmetry class; each axis sphere gives "
+          "8 candidates, each rim sphere 2, flipped twins included)")
     if not args.no_figures:
-        print(f"figures: {out}/*_medial_axis.png")
+        print(f"figures: {out}/*_medial_axis.png, {out}/*_candidates.png")
     return EXIT_OK
 
 
@@ -97,6 +110,8 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--output", default="matgrasp-demo", help="folder for figures (default: %(default)s)")
     sp.add_argument("--samples", type=int, default=20000, help="surface samples per object")
     sp.add_argument("--seed", type=int, default=0)
+    sp.add_argument("--r-n", type=float, default=0.01, help="neighbourhood radius r_N, metres")
+    sp.add_argument("--k", type=float, default=0.0, help="radius filter: keep r >= k r_max")
     sp.add_argument("--no-figures", action="store_true", help="print the summary only")
     sp.set_defaults(run=cmd_demo)
     return p

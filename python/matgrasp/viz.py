@@ -35,6 +35,9 @@ def save_figure(fig, path) -> str:
     return path
 
 
+VIEW = dict(elev=12, azim=-72)  # from the front (-y) and a little to the side
+
+
 def _equal_axes(ax, pts):
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     mid, half = (lo + hi) / 2, (hi - lo).max() / 2 or 1.0
@@ -42,6 +45,7 @@ def _equal_axes(ax, pts):
     ax.set_ylim(mid[1] - half, mid[1] + half)
     ax.set_zlim(mid[2] - half, mid[2] + half)
     ax.set_box_aspect((1, 1, 1))
+    ax.view_init(**VIEW)
 
 
 def plot_spheres(ax, centers, radii, r_max=None, size=4.0):
@@ -74,6 +78,44 @@ def medial_axis_figure(ma, title="", path=None, k_values=(0.3, 0.5, 0.7), min_an
         ax.set_axis_off()
     if title:
         fig.suptitle(title)
+    if path is not None:
+        save_figure(fig, path)
+        plt.close(fig)
+    return fig
+
+
+def candidates_figure(ma, symmetry, candidates, title="", path=None, max_rays=400, seed=0):
+    """Fig. 6 of the paper: filtered sphere centres coloured by rho_N (blue 0 -> red 1),
+    approach directions as rays toward the targets (orange from symmetry axes, green from
+    plane rims) with short magenta marks along the hand orientation."""
+    plt = _pyplot()
+    rng = np.random.default_rng(seed)
+    fig = plt.figure(figsize=(6.5, 6))
+    ax = fig.add_subplot(1, 1, 1, projection="3d")
+    ok = symmetry.passed & np.isfinite(symmetry.rho)
+    c = ma.centers[ok]
+    sc = ax.scatter(c[:, 0], c[:, 1], c[:, 2], c=np.clip(symmetry.rho[ok], 0, 1), cmap="coolwarm",
+                    vmin=0, vmax=1, s=3, depthshade=False, linewidths=0)
+    fig.colorbar(sc, ax=ax, shrink=0.6, label="rho_N = lambda2 / lambda1")
+    r_max = symmetry.r_max or 1.0
+    length = 1.5 * r_max
+    idx = np.arange(len(candidates))
+    if len(idx) > max_rays:
+        idx = np.sort(rng.choice(idx, max_rays, replace=False))
+    T, A, O = candidates.targets[idx], candidates.approaches[idx], candidates.orientations[idx]
+    axis = candidates.class_codes[idx] == 2
+    for mask, colour in ((axis, "tab:orange"), (~axis, "tab:green")):
+        start = T[mask] - length * A[mask]
+        for s, t in zip(start, T[mask]):
+            ax.plot(*np.stack([s, t]).T, color=colour, lw=0.6)
+        marks = np.stack([start - 0.2 * length * O[mask], start + 0.2 * length * O[mask]], axis=1)
+        for m in marks:
+            ax.plot(*m.T, color="magenta", lw=0.8)
+    _equal_axes(ax, np.vstack([c, T - length * A]) if len(T) else c)
+    n_axis, n_rim = int(np.sum(candidates.class_codes == 2)), int(np.sum(candidates.class_codes == 3))
+    ax.set_title(f"{title}\n{n_axis} axis (orange) and {n_rim} rim (green) candidates"
+                 + (f", {len(idx)} drawn" if len(idx) < len(candidates) else ""), fontsize=9)
+    ax.set_axis_off()
     if path is not None:
         save_figure(fig, path)
         plt.close(fig)
