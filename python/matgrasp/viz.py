@@ -84,21 +84,18 @@ def medial_axis_figure(ma, title="", path=None, k_values=(0.3, 0.5, 0.7), min_an
     return fig
 
 
-def candidates_figure(ma, symmetry, candidates, title="", path=None, max_rays=400, seed=0):
-    """Fig. 6 of the paper: filtered sphere centres coloured by rho_N (blue 0 -> red 1),
-    approach directions as rays toward the targets (orange from symmetry axes, green from
-    plane rims) with short magenta marks along the hand orientation."""
-    plt = _pyplot()
+def draw_candidates(ax, ma, symmetry, candidates, max_rays=400, seed=0, colorbar=None):
+    """Filtered sphere centres coloured by rho_N (blue 0 -> red 1), approach directions as rays
+    toward the targets (orange from symmetry axes, green from plane rims) with short magenta
+    marks along the hand orientation, on a 3D axes. Returns the number of rays drawn."""
     rng = np.random.default_rng(seed)
-    fig = plt.figure(figsize=(6.5, 6))
-    ax = fig.add_subplot(1, 1, 1, projection="3d")
     ok = symmetry.passed & np.isfinite(symmetry.rho)
     c = ma.centers[ok]
     sc = ax.scatter(c[:, 0], c[:, 1], c[:, 2], c=np.clip(symmetry.rho[ok], 0, 1), cmap="coolwarm",
                     vmin=0, vmax=1, s=3, depthshade=False, linewidths=0)
-    fig.colorbar(sc, ax=ax, shrink=0.6, label="rho_N = lambda2 / lambda1")
-    r_max = symmetry.r_max or 1.0
-    length = 1.5 * r_max
+    if colorbar is not None:
+        colorbar.colorbar(sc, ax=ax, shrink=0.6, label="rho_N = lambda2 / lambda1")
+    length = 1.5 * (symmetry.r_max or 1.0)
     idx = np.arange(len(candidates))
     if len(idx) > max_rays:
         idx = np.sort(rng.choice(idx, max_rays, replace=False))
@@ -106,16 +103,46 @@ def candidates_figure(ma, symmetry, candidates, title="", path=None, max_rays=40
     axis = candidates.class_codes[idx] == 2
     for mask, colour in ((axis, "tab:orange"), (~axis, "tab:green")):
         start = T[mask] - length * A[mask]
-        for s, t in zip(start, T[mask]):
-            ax.plot(*np.stack([s, t]).T, color=colour, lw=0.6)
-        marks = np.stack([start - 0.2 * length * O[mask], start + 0.2 * length * O[mask]], axis=1)
-        for m in marks:
+        for s_, t_ in zip(start, T[mask]):
+            ax.plot(*np.stack([s_, t_]).T, color=colour, lw=0.6)
+        for m in np.stack([start - 0.2 * length * O[mask], start + 0.2 * length * O[mask]], axis=1):
             ax.plot(*m.T, color="magenta", lw=0.8)
-    _equal_axes(ax, np.vstack([c, T - length * A]) if len(T) else c)
+    _equal_axes(ax, np.vstack([ma.centers, T - length * A]) if len(T) else ma.centers)
+    ax.set_axis_off()
+    return len(idx)
+
+
+def candidates_figure(ma, symmetry, candidates, title="", path=None, max_rays=400, seed=0):
+    """Fig. 6 of the paper for one setting (see draw_candidates)."""
+    plt = _pyplot()
+    fig = plt.figure(figsize=(6.5, 6))
+    ax = fig.add_subplot(1, 1, 1, projection="3d")
+    drawn = draw_candidates(ax, ma, symmetry, candidates, max_rays, seed, colorbar=fig)
     n_axis, n_rim = int(np.sum(candidates.class_codes == 2)), int(np.sum(candidates.class_codes == 3))
     ax.set_title(f"{title}\n{n_axis} axis (orange) and {n_rim} rim (green) candidates"
-                 + (f", {len(idx)} drawn" if len(idx) < len(candidates) else ""), fontsize=9)
-    ax.set_axis_off()
+                 + (f", {drawn} drawn" if drawn < len(candidates) else ""), fontsize=9)
+    if path is not None:
+        save_figure(fig, path)
+        plt.close(fig)
+    return fig
+
+
+def parameter_grid_figure(ma, r_n_values=(0.01, 0.03), k_values=(0.0, 0.3, 0.5, 0.7), title="",
+                          path=None, max_rays=150, seed=0):
+    """Fig. 7 of the paper: approach directions for each r_N (rows) and r_min = k r_max
+    (columns)."""
+    import matgrasp
+    plt = _pyplot()
+    fig = plt.figure(figsize=(3.0 * len(k_values), 3.2 * len(r_n_values)))
+    for i, r_n in enumerate(r_n_values):
+        for j, k in enumerate(k_values):
+            sym = matgrasp.local_symmetry(ma, r_n=r_n, k=k)
+            cands = matgrasp.candidate_grasps(ma, r_n=r_n, k=k, symmetry=sym)
+            ax = fig.add_subplot(len(r_n_values), len(k_values), i * len(k_values) + j + 1, projection="3d")
+            draw_candidates(ax, ma, sym, cands, max_rays, seed)
+            ax.set_title(f"r_N = {100 * r_n:g} cm, r_min = {k:g} r_max\n{len(cands)} candidates", fontsize=8)
+    if title:
+        fig.suptitle(title)
     if path is not None:
         save_figure(fig, path)
         plt.close(fig)

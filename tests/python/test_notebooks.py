@@ -1,0 +1,40 @@
+"""The notebooks run top to bottom (small settings) and show what their text claims."""
+
+import json
+import os
+import pathlib
+
+import pytest
+
+nbformat = pytest.importorskip("nbformat")
+nbclient = pytest.importorskip("nbclient")
+
+NOTEBOOKS = pathlib.Path(__file__).resolve().parents[2] / "notebooks"
+
+
+def run(name, tmp_path):
+    nb = nbformat.read(NOTEBOOKS / name, as_version=4)
+    os.environ["MATGRASP_NOTEBOOK_QUICK"] = "1"
+    os.environ.setdefault("MPLBACKEND", "Agg")
+    client = nbclient.NotebookClient(nb, timeout=600, kernel_name="python3",
+                                     resources={"metadata": {"path": str(tmp_path)}})
+    client.execute()  # raises CellExecutionError on the first failing cell
+    return nb
+
+
+def test_quickstart(tmp_path):
+    run("quickstart.ipynb", tmp_path)
+    assert (tmp_path / "dog_candidates.npz").exists()
+
+
+def test_parameter_sweep_shows_the_radius_filter_effect(tmp_path):
+    run("parameter_sweep.ipynb", tmp_path)
+    rows = json.loads((tmp_path / "parameter_sweep.json").read_text())
+    by = {(r["object"], r["r_n"], r["k"]): r for r in rows}
+    # A larger r_min only removes spheres: the filtered count never grows with k.
+    for obj in {r["object"] for r in rows}:
+        for r_n in (0.01, 0.03):
+            passed = [by[(obj, r_n, k)]["passed"] for k in (0.0, 0.3, 0.5, 0.7)]
+            assert passed == sorted(passed, reverse=True), (obj, r_n, passed)
+    # The clown loses its limbs: far fewer candidates at k = 0.5 than at k = 0.
+    assert by[("clown", 0.01, 0.5)]["candidates"] < 0.5 * by[("clown", 0.01, 0.0)]["candidates"]
