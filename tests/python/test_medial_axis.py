@@ -146,14 +146,24 @@ def test_touching_points_lie_on_their_ball(dense):
 
 
 def test_object_angle_is_the_largest_angle_between_foot_directions(dense):
+    """Foot directions: the normals of the touching samples the ball is tangent to (within
+    15 deg) when there are two or more; else the centre-to-sample directions, for balls of at
+    least 4 sample spacings; else no angle."""
     ma = dense["torus"]
-    tangent = np.cos(15 * DEG)
+    spacing = np.sqrt(matgrasp.validate_mesh(matgrasp.load_mesh(shapes.torus())).area / 100_000)
     for i in range(0, len(ma), 1201):
         idx = ma.touching_indices[ma.touching_offsets[i]:ma.touching_offsets[i + 1]]
         u = ma.samples.points[idx] - ma.centers[i]
         u /= np.linalg.norm(u, axis=1)[:, None]
         n = ma.samples.normals[idx]
-        foot = np.where((np.einsum("ij,ij->i", n, u) >= tangent)[:, None], n, u)
+        tangent = np.einsum("ij,ij->i", n, u) >= np.cos(15 * DEG)
+        if tangent.sum() >= 2:
+            foot = n[tangent]
+        elif ma.radii[i] >= 4 * spacing:
+            foot = u
+        else:
+            assert ma.object_angles[i] == 0
+            continue
         expected = np.arccos(np.clip((foot @ foot.T).min(), -1, 1))
         assert ma.object_angles[i] == pytest.approx(expected, abs=1e-9)
 
