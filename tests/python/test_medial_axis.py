@@ -164,8 +164,9 @@ def test_object_angle_is_the_largest_angle_between_foot_directions(dense):
         else:
             assert ma.object_angles[i] == 0
             continue
-        expected = np.arccos(np.clip((foot @ foot.T).min(), -1, 1))
-        assert ma.object_angles[i] == pytest.approx(expected, abs=1e-9)
+        # Compare cosines: acos is ill-conditioned near 180 deg (a 1e-16 change in the dot
+        # product moves the angle by 1e-8).
+        assert np.cos(ma.object_angles[i]) == pytest.approx(np.clip((foot @ foot.T).min(), -1, 1), abs=1e-12)
 
 
 def test_bad_arguments_raise():
