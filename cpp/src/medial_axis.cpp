@@ -199,19 +199,22 @@ MedialAxis medial_axis(const TriangleMesh& mesh, const MedialAxisOptions& o) {
   };
   // Inside test, protrusion guard, touching samples and object angle of one pole.
   auto judge = [&](const Pole& p, Judged& j, std::vector<Vec3>& pts) {
-    if (p.radius > max_radius || (p.center.array() < lo.array()).any() || (p.center.array() > hi.array()).any() ||
-        !queries.inside(p.center))
+    if (p.radius > max_radius || (p.center.array() < lo.array()).any() || (p.center.array() > hi.array()).any())
       return;
     pts.clear();
     for (int k = 0; k < 4; ++k) pts.push_back(s.points.row(p.samples[k]).transpose());
     // A medial ball is tangent to the surface where it touches it: the sample normals point
-    // radially. Slivers and balls slipping past sharp edges or through thin walls break that,
-    // and only those pay for the exact (closest-point) protrusion check; so do balls barely
-    // wider than the sample spacing, which the samples cannot pin down.
+    // radially. Slivers and balls slipping past sharp edges or through thin walls break that;
+    // so do balls barely wider than the sample spacing, which the samples cannot pin down.
+    // Only those pay for the exact tests (inside test of the centre, closest point on the
+    // mesh). A trusted ball is empty of samples and tangent from the inside at all four, so
+    // for its centre to be outside, or for it to poke out, a sample-free patch of the surface
+    // about as wide as the ball would have to lie inside it: not at this sample density.
     double min_cos = 1;
     for (int k = 0; k < 4; ++k)
       min_cos = std::min(min_cos, s.normals.row(p.samples[k]).dot((pts[k] - p.center).transpose()) / p.radius);
     if (o.check_all || min_cos < check_cos || p.radius < o.thin_radius * spacing) {
+      if (!queries.inside(p.center)) return;
       j.checked = true;
       const std::int32_t h = p.samples[0];
       if (p.radius - queries.closest(p.center, s.points.row(h).transpose(), s.face_ids[h]).distance > protrusion) {

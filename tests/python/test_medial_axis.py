@@ -191,6 +191,7 @@ def test_shared_meshes_properties(shared_meshes):
         dist, _, _ = matgrasp.closest_points(m, exact.centers)
         assert np.max(exact.radii - dist) <= 1e-3 * exact.diagonal * (1 + 1e-9), p.name
         screened = matgrasp.medial_axis(m, samples=100_000)
+        assert np.all(matgrasp.points_inside(m, screened.centers)), p.name
         dist, _, _ = matgrasp.closest_points(m, screened.centers)
         assert np.mean(screened.radii - dist <= 1e-3 * screened.diagonal) >= 0.999, p.name
         fresh = matgrasp.sample_surface(m, 2000, seed=99).points
