@@ -147,3 +147,74 @@ def parameter_grid_figure(ma, r_n_values=(0.01, 0.03), k_values=(0.0, 0.3, 0.5, 
         save_figure(fig, path)
         plt.close(fig)
     return fig
+
+
+def _box_edges(size):
+    """12 edges (2 points each) of a centred box with full edge lengths `size`."""
+    h = np.asarray(size) / 2
+    corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]) * h
+    pairs = [(a, b) for a in range(8) for b in range(a + 1, 8) if bin(a ^ b).count("1") == 1]
+    return np.array([[corners[a], corners[b]] for a, b in pairs])
+
+
+def _shape_edges(shape):
+    """Wireframe segments of a hand collision shape in its own frame."""
+    from matgrasp._core import ShapeType
+    if shape.type == ShapeType.Box:
+        return _box_edges(shape.size)
+    t = np.linspace(0, 2 * np.pi, 17)
+    if shape.type == ShapeType.Cylinder:
+        r, length = shape.size[0], shape.size[1]
+        ring = np.stack([r * np.cos(t), r * np.sin(t), np.zeros_like(t)], axis=1)
+        segs = [np.stack([ring[i] + [0, 0, z], ring[i + 1] + [0, 0, z]]) for z in (-length / 2, length / 2)
+                for i in range(16)]
+        segs += [np.stack([ring[i] - [0, 0, length / 2], ring[i] + [0, 0, length / 2]]) for i in range(0, 16, 4)]
+        return np.array(segs)
+    r = shape.size[0]
+    segs = []
+    for axes in ((0, 1), (1, 2), (0, 2)):
+        ring = np.zeros((17, 3))
+        ring[:, axes[0]], ring[:, axes[1]] = r * np.cos(t), r * np.sin(t)
+        segs += [np.stack([ring[i], ring[i + 1]]) for i in range(16)]
+    return np.array(segs)
+
+
+def grasp_figure(mesh, hand, grasps, indices=None, title="", path=None):
+    """The chosen grasps: the object (grey), the hand's collision shapes at the final pose and
+    joint values (blue wireframe), contacts (red) with inward normals; epsilon in each title.
+    indices default to the three best force-closure grasps (or the first three)."""
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+    plt = _pyplot()
+    if indices is None:
+        indices = list(grasps.best(3)) or list(range(min(3, len(grasps))))
+    indices = list(indices)
+    fig = plt.figure(figsize=(4.5 * max(1, len(indices)), 4.8))
+    V, F = np.asarray(mesh.vertices), np.asarray(mesh.faces)
+    shapes = hand.collision_shapes
+    for n, g in enumerate(indices):
+        ax = fig.add_subplot(1, max(1, len(indices)), n + 1, projection="3d")
+        ax.add_collection3d(Poly3DCollection(V[F], facecolor=(0.7, 0.7, 0.7, 0.35), edgecolor="none"))
+        pose = grasps.poses[g]
+        poses = hand.shape_poses(grasps.joint_values[g])
+        pts = [V]
+        for shape, local in zip(shapes, poses):
+            T = pose @ local
+            segs = _shape_edges(shape) @ T[:3, :3].T + T[:3, 3]
+            for s in segs:
+                ax.plot(*s.T, color="tab:blue", lw=0.7)
+            pts.append(segs.reshape(-1, 3))
+        p, nrm = grasps.contacts(g)
+        if len(p):
+            ax.scatter(*p.T, color="red", s=18, depthshade=False)
+            scale = 0.15 * np.ptp(V, axis=0).max()
+            for a, d in zip(p, nrm):
+                ax.plot(*np.stack([a, a + scale * d]).T, color="red", lw=1)
+        _equal_axes(ax, np.vstack(pts))
+        ax.set_axis_off()
+        ax.set_title(f"grasp {g}: {grasps.status[g]}\nepsilon {grasps.epsilon[g]:.4f}, {len(p)} contacts", fontsize=9)
+    if title:
+        fig.suptitle(title)
+    if path is not None:
+        save_figure(fig, path)
+        plt.close(fig)
+    return fig
