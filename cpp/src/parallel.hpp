@@ -16,9 +16,12 @@ inline int resolve_threads(int requested) {
 }
 
 // body(begin, end) over [0, n) split into contiguous chunks; the first exception is rethrown.
+// min_chunk: fewest indices worth a thread (cheap bodies want many; the grasp test, at
+// milliseconds per index, wants 1).
 template <class Body>
-void parallel_chunks(std::size_t n, int threads, Body&& body) {
-  const std::size_t workers = std::min<std::size_t>(std::max(1, resolve_threads(threads)), std::max<std::size_t>(1, n / 256));
+void parallel_chunks(std::size_t n, int threads, Body&& body, std::size_t min_chunk = 256) {
+  const std::size_t workers = std::min<std::size_t>(std::max(1, resolve_threads(threads)),
+                                                    std::max<std::size_t>(1, n / std::max<std::size_t>(1, min_chunk)));
   if (workers <= 1) {
     body(std::size_t{0}, n);
     return;

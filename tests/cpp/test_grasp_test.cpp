@@ -1,0 +1,225 @@
+// The grasp test on shapes whose answer is known: a parallel-jaw gripper on a cube, the ARMAR
+// hand on a cylinder, a hand placed deep inside an object, determinism, bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "matgrasp/grasp_test.hpp"
+#include "matgrasp/mesh_queries.hpp"
+#include "test_shapes.hpp"
+
+using namespace matgrasp;
+
+namespace {
+
+// Cylinder of radius r and length len along y, centred at the origin, n sides.
+TriangleMesh cylinder_y(double r, double len, int n) {
+  Points v(2 * n + 2, 3);
+  test::LongFaces f(4 * n, 3);
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * M_PI * i / n;
+    v.row(i) << r * std::cos(t), -len / 2, r * std::sin(t);
+    v.row(n + i) << r * std::cos(t), len / 2, r * std::sin(t);
+  }
+  v.row(2 * n) << 0, -len / 2, 0;
+  v.row(2 * n + 1) << 0, len / 2, 0;
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    f.row(4 * i) << i, j, n + j;
+    f.row(4 * i + 1) << i, n + j, n + i;
+    f.row(4 * i + 2) << 2 * n, j, i;
+    f.row(4 * i + 3) << 2 * n + 1, n + i, n + j;
+  }
+  return make_mesh(v, f).mesh;  // repair orients it outward whichever way the faces ran
+}
+
+Candidates one_candidate(const Vec3& target, const Vec3& approach, const Vec3& orientation) {
+  Candidates c;
+  c.targets = target.transpose();
+  c.approaches = approach.normalized().transpose();
+  c.orientations = orientation.normalized().transpose();
+  return c;
+}
+
+// World AABB of every collision shape (boxes only) at the result's pose and DoFs.
+std::vector<Eigen::AlignedBox3d> shape_boxes(const HandModel& hand, const GraspResult& r) {
+  const auto links = hand.link_poses(r.dofs);
+  const Eigen::Isometry3d pose(r.pose);
+  std::vector<Eigen::AlignedBox3d> out;
+  for (const CollisionShape& s : hand.collision_shapes()) {
+    EXPECT_EQ(s.type, ShapeType::Box);
+    Eigen::AlignedBox3d b;
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 corner(((k & 1) ? 0.5 : -0.5) * s.size.x(), ((k & 2) ? 0.5 : -0.5) * s.size.y(),
+                        ((k & 4) ? 0.5 : -0.5) * s.size.z());
+      b.extend(pose * links[s.link] * s.local * corner);
+    }
+    out.push_back(b);
+  }
+  return out;
+}
+
+Points shape_centres(const HandModel& hand, const GraspResult& r) {
+  const auto links = hand.link_poses(r.dofs);
+  const Eigen::Isometry3d pose(r.pose);
+  Points c(hand.collision_shapes().size(), 3);
+  for (size_t i = 0; i < hand.collision_shapes().size(); ++i) {
+    const CollisionShape& s = hand.collision_shapes()[i];
+    c.row(i) = (pose * links[s.link] * s.local).translation().transpose();
+  }
+  return c;
+}
+
+}  // namespace
+
+// A 4 cm cube between the jaws: approach -z through the centre, +y along the jaw faces, so the
+// jaws close along x. The open hand does not touch the cube (the palm ends 1 cm above it), so
+// there is no retract; the single DoF closes both jaws until they touch the x faces.
+TEST(GraspTest, ParallelJawOnCube) {
+  const auto hand = load_hand("parallel_jaw");
+  const TriangleMesh cube = test::box(0.02, 0.02, 0.02);
+  const auto results = test_grasps(cube, *hand, one_candidate(Vec3::Zero(), -Vec3::UnitZ(), Vec3::UnitY()));
+  ASSERT_EQ(results.size(), 1u);
+  const GraspResult& r = results[0];
+  EXPECT_EQ(r.candidate, 0);
+  EXPECT_NEAR(r.retract, 0.0, 1e-12);
+  // Jaw faces 45 mm from the centre when open: they close by 25 mm less a gap < 0.2 mm.
+  ASSERT_EQ(r.dofs.size(), 1);
+  EXPECT_LE(r.dofs[0], 0.025);
+  EXPECT_GT(r.dofs[0], 0.025 - 2e-4);
+  // Collision-free: every shape's box stays out of the cube (axis-aligned, so exact).
+  const Eigen::AlignedBox3d object(Vec3::Constant(-0.02), Vec3::Constant(0.02));
+  for (const auto& b : shape_boxes(*hand, r)) EXPECT_FALSE(b.intersection(object).volume() > 1e-15);
+  // One contact per jaw, on opposite x faces, with inward normals.
+  ASSERT_EQ(r.contacts.rows(), 2);
+  int plus = r.contacts(0, 0) > 0 ? 0 : 1;
+  EXPECT_NEAR(r.contacts(plus, 0), 0.02, 2e-4);
+  EXPECT_NEAR(r.contacts(1 - plus, 0), -0.02, 2e-4);
+  EXPECT_NEAR(r.normals(plus, 0), -1.0, 1e-9);
+  EXPECT_NEAR(r.normals(1 - plus, 0), 1.0, 1e-9);
+  // Two point contacts leave the torque about the line through them unresisted: rank < 6,
+  // epsilon 0 (force-closure facts). Face contacts give one point each here (the nearest
+  // point of each jaw), so the test reports exactly that.
+  EXPECT_EQ(r.status, GraspStatus::not_force_closure);
+  EXPECT_EQ(r.epsilon, 0.0);
+}
+
+// ARMAR hand around a cylinder of radius 2.5 cm lying along the hand's y axis, approached
+// perpendicular to the axis: the hand retracts to touch, the fingers wrap the cylinder.
+TEST(GraspTest, ArmarOnCylinder) {
+  const auto hand = load_hand("armar3_right");
+  const TriangleMesh cyl = cylinder_y(0.025, 0.25, 48);
+  const auto results = test_grasps(cyl, *hand, one_candidate(Vec3::Zero(), -Vec3::UnitZ(), Vec3::UnitY()));
+  const GraspResult& r = results[0];
+  EXPECT_GE(r.contacts.rows(), 3);
+  EXPECT_EQ(r.status, GraspStatus::force_closure);
+  EXPECT_GT(r.epsilon, 0.0);
+  // Contacts lie on the surface, normals point inward.
+  for (Eigen::Index i = 0; i < r.contacts.rows(); ++i) {
+    const Vec3 p = r.contacts.row(i), n = r.normals.row(i);
+    EXPECT_LE(std::hypot(p.x(), p.z()), 0.025 + 1e-9);
+    EXPECT_LT(n.dot(Vec3(p.x(), 0, p.z())), 0.0);
+  }
+  // The hand's +y axis follows the candidate orientation.
+  EXPECT_NEAR((r.pose.block<3, 1>(0, 1).dot(Vec3::UnitY())), 1.0, 1e-9);
+  const Points centres = shape_centres(*hand, r);
+  EXPECT_FALSE(points_inside(cyl, centres).any());
+}
+
+// The whole open hand starts inside a 50 cm cube, where FCL sees no surface crossing: the
+// inside test must still drive the retract until the fingertips clear the top face.
+TEST(GraspTest, StartInsideRetractsOut) {
+  const auto hand = load_hand("parallel_jaw");
+  const TriangleMesh big = test::box(0.25, 0.25, 0.25);
+  const auto results = test_grasps(big, *hand, one_candidate(Vec3::Zero(), -Vec3::UnitZ(), Vec3::UnitY()));
+  const GraspResult& r = results[0];
+  // Fingertips 2 cm past the gcp: out of the cube after 0.25 + 0.02 m, give or take the gap.
+  EXPECT_GE(r.retract, 0.27 - 1e-9);
+  EXPECT_LE(r.retract, 0.27 + 2e-4);
+  EXPECT_FALSE(points_inside(big, shape_centres(*hand, r)).any());
+  const Eigen::AlignedBox3d object(Vec3::Constant(-0.25), Vec3::Constant(0.25));
+  for (const auto& b : shape_boxes(*hand, r)) EXPECT_FALSE(b.intersection(object).volume() > 1e-15);
+  // The retract stops when the fingertips touch the top face; the jaws then close on air
+  // with their tips sliding over it: two contacts on the top face, pushing down only.
+  ASSERT_EQ(r.contacts.rows(), 2);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(r.contacts(i, 2), 0.25, 1e-9);
+    EXPECT_NEAR(r.normals(i, 2), -1.0, 1e-9);
+  }
+  EXPECT_EQ(r.status, GraspStatus::not_force_closure);
+
+  // Beyond max_retract the candidate is given up.
+  GraspTestOptions o;
+  o.max_retract = 0.1;
+  EXPECT_EQ(test_grasps(big, *hand, one_candidate(Vec3::Zero(), -Vec3::UnitZ(), Vec3::UnitY()), o)[0].status,
+            GraspStatus::collision_after_retract);
+}
+
+TEST(GraspTest, ParallelEqualsSerial) {
+  const auto hand = load_hand("armar3_right");
+  const TriangleMesh cyl = cylinder_y(0.025, 0.25, 48);
+  Candidates c;
+  const int m = 24;
+  c.targets.resize(m, 3);
+  c.approaches.resize(m, 3);
+  c.orientations.resize(m, 3);
+  for (int i = 0; i < m; ++i) {
+    const double t = 2 * M_PI * i / m;
+    c.targets.row(i) << 0, 0.1 * (i % 5) / 5.0 - 0.05, 0;
+    c.approaches.row(i) << std::cos(t), 0, std::sin(t);
+    c.orientations.row(i) << 0, (i % 2) ? 1 : -1, 0;
+  }
+  GraspTestOptions serial, parallel;
+  serial.threads = 1;
+  parallel.threads = 3;
+  const auto a = test_grasps(cyl, *hand, c, serial), b = test_grasps(cyl, *hand, c, parallel);
+  ASSERT_EQ(a.size(), b.size());
+  int closures = 0;
+  for (int i = 0; i < m; ++i) {
+    EXPECT_EQ(a[i].candidate, i);
+    EXPECT_EQ(a[i].status, b[i].status);
+    EXPECT_EQ(a[i].pose, b[i].pose);
+    EXPECT_EQ(a[i].dofs, b[i].dofs);
+    EXPECT_EQ(a[i].contacts, b[i].contacts);
+    EXPECT_EQ(a[i].normals, b[i].normals);
+    EXPECT_EQ(a[i].epsilon, b[i].epsilon);
+    closures += a[i].status == GraspStatus::force_closure;
+  }
+  EXPECT_GT(closures, 0);
+}
+
+TEST(GraspTest, BadInputThrows) {
+  const auto hand = load_hand("parallel_jaw");
+  const TriangleMesh cube = test::box(0.02, 0.02, 0.02);
+  const Candidates good = one_candidate(Vec3::Zero(), -Vec3::UnitZ(), Vec3::UnitY());
+  auto with = [](auto change) {
+    GraspTestOptions o;
+    change(o);
+    return o;
+  };
+  EXPECT_THROW(test_grasps(cube, *hand, good, with([](auto& o) { o.mu = -0.1; })), std::invalid_argument);
+  EXPECT_THROW(test_grasps(cube, *hand, good, with([](auto& o) { o.cone_edges = 2; })), std::invalid_argument);
+  EXPECT_THROW(test_grasps(cube, *hand, good, with([](auto& o) { o.retract_step = 0; })), std::invalid_argument);
+  EXPECT_THROW(test_grasps(cube, *hand, good, with([](auto& o) { o.contact_distance = 1e-5; })),
+               std::invalid_argument);
+  EXPECT_THROW(test_grasps(cube, *hand, good, with([](auto& o) { o.threads = -1; })), std::invalid_argument);
+  Candidates c = good;
+  c.orientations = -Vec3::UnitZ().transpose();
+  EXPECT_THROW(test_grasps(cube, *hand, c), std::invalid_argument);
+  c = good;
+  c.targets(0, 0) = NAN;
+  EXPECT_THROW(test_grasps(cube, *hand, c), std::invalid_argument);
+  c = good;
+  c.approaches.resize(0, 3);
+  EXPECT_THROW(test_grasps(cube, *hand, c), std::invalid_argument);
+  TriangleMesh open = cube;
+  open.faces.conservativeResize(10, 3);
+  EXPECT_THROW(test_grasps(open, *hand, good), MeshError);
+  // No candidates: no results, no error.
+  Candidates none;
+  none.targets.resize(0, 3);
+  none.approaches.resize(0, 3);
+  none.orientations.resize(0, 3);
+  EXPECT_TRUE(test_grasps(cube, *hand, none).empty());
+}
