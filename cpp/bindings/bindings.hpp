@@ -13,3 +13,4 @@ void bind_sphere_grid(py::module_& m);
 void bind_hand(py::module_& m);
 void bind_candidates(py::module_& m);
 void bind_grasp_quality(py::module_& m);
+void bind_grasp_test(py::module_& m);

@@ -11,4 +11,5 @@ PYBIND11_MODULE(_core, m) {
   bind_candidates(m);
   bind_hand(m);
   bind_grasp_quality(m);
+  bind_grasp_test(m);
 }

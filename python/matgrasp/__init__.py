@@ -10,6 +10,7 @@ from matgrasp.medial import medial_axis
 from matgrasp.candidates import local_symmetry, candidate_grasps, CLASS_NAMES
 from matgrasp.hand import HandModel, load_hand, bundled_hands
 from matgrasp.quality import grasp_quality, epsilon_from_wrenches
+from matgrasp.grasp_test import test_grasps, GraspTestResults
 
 __version__ = "0.1.0"
 
@@ -19,4 +20,5 @@ __all__ = [
     "medial_axis", "local_symmetry", "candidate_grasps", "CLASS_NAMES",
     "HandModel", "load_hand", "bundled_hands",
     "grasp_quality", "epsilon_from_wrenches",
+    "test_grasps", "GraspTestResults",
 ]

@@ -1,0 +1,140 @@
+"""The grasp test from Python: known geometry on a cube and a cylinder, a start inside the
+object, determinism across thread counts, array shapes, bad input."""
+
+import pathlib
+
+import numpy as np
+import pytest
+
+import matgrasp
+import shapes
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+def one(target, approach, orientation):
+    return (np.array([target], float), np.array([approach], float), np.array([orientation], float))
+
+
+def shape_centres(hand, pose, dofs):
+    return np.array([(pose @ p)[:3, 3] for p in hand.shape_poses(dofs)])
+
+
+def shape_boxes(hand, pose, dofs):
+    """World AABBs (lo, hi) of the hand's box shapes."""
+    out = []
+    for s, p in zip(hand.collision_shapes, hand.shape_poses(dofs)):
+        corners = np.array([[sx, sy, sz] for sx in (-.5, .5) for sy in (-.5, .5) for sz in (-.5, .5)]) * np.asarray(s.size)
+        w = (pose @ p @ np.c_[corners, np.ones(8)].T).T[:, :3]
+        out.append((w.min(0), w.max(0)))
+    return out
+
+
+def overlaps(box, half):
+    lo, hi = box
+    return bool(np.all(np.minimum(hi, half) - np.maximum(lo, -half) > 1e-12))
+
+
+@pytest.fixture(scope="module")
+def cube():
+    return matgrasp.load_mesh(shapes.box(0.02, 0.02, 0.02))
+
+
+@pytest.fixture(scope="module")
+def cylinder_y():
+    V, F = shapes.cylinder(rho=0.025, half=0.125, nu=48, nz=4)
+    R = np.array([[1, 0, 0], [0, 0, 1], [0, -1, 0]], float)  # z axis -> y axis, a rotation
+    return matgrasp.load_mesh((V @ R.T, F))
+
+
+def test_parallel_jaw_on_cube(cube):
+    # Approach -z through the centre, +y along the jaw faces: the jaws close along x. The
+    # open hand clears the cube, so there is no retract.
+    hand = matgrasp.load_hand("parallel_jaw")
+    r = matgrasp.test_grasps(cube, hand, one([0, 0, 0], [0, 0, -1], [0, 1, 0]))
+    assert len(r) == 1 and r.poses.shape == (1, 4, 4) and r.joint_values.shape == (1, 1)
+    assert r.retract[0] == pytest.approx(0.0, abs=1e-12)
+    assert 0.025 - 2e-4 < r.joint_values[0, 0] <= 0.025  # jaws at 20 mm, gap < 0.2 mm
+    for box in shape_boxes(hand, r.poses[0], r.joint_values[0]):
+        assert not overlaps(box, 0.02)
+    c, n = r.contacts[0], r.normals[0]
+    assert c.shape == (2, 3)
+    order = np.argsort(c[:, 0])
+    np.testing.assert_allclose(c[order, 0], [-0.02, 0.02], atol=2e-4)
+    np.testing.assert_allclose(n[order], [[1, 0, 0], [-1, 0, 0]], atol=1e-9)
+    # Two point contacts (one nearest point per jaw): the torque about the line through them
+    # is unresisted, rank < 6, epsilon 0 (force-closure facts).
+    assert r.status[0] == "not_force_closure" and r.epsilon[0] == 0 and not r.force_closure[0]
+
+
+def test_armar_on_cylinder(cylinder_y):
+    hand = matgrasp.load_hand("armar3_right")
+    r = matgrasp.test_grasps(cylinder_y, hand, one([0, 0, 0], [0, 0, -1], [0, 1, 0]), method="hull")
+    assert len(r.contacts[0]) >= 3
+    assert r.status[0] == "force_closure" and r.force_closure[0] and r.epsilon[0] > 0
+    assert r.volume[0] > 0
+    c = r.contacts[0]
+    assert np.all(np.hypot(c[:, 0], c[:, 2]) <= 0.025 + 1e-9)
+    assert not matgrasp.points_inside(cylinder_y, shape_centres(hand, r.poses[0], r.joint_values[0])).any()
+    assert r.poses[0][:3, 1] @ [0, 1, 0] == pytest.approx(1.0)
+
+
+def test_start_inside_retracts_until_free():
+    # The whole open hand starts inside a 50 cm cube (FCL sees no surface crossing there).
+    big = matgrasp.load_mesh(shapes.box(0.25, 0.25, 0.25))
+    hand = matgrasp.load_hand("parallel_jaw")
+    r = matgrasp.test_grasps(big, hand, one([0, 0, 0], [0, 0, -1], [0, 1, 0]))
+    assert 0.27 - 1e-9 <= r.retract[0] <= 0.27 + 2e-4  # fingertips 2 cm past the gcp
+    assert not matgrasp.points_inside(big, shape_centres(hand, r.poses[0], r.joint_values[0])).any()
+    for box in shape_boxes(hand, r.poses[0], r.joint_values[0]):
+        assert not overlaps(box, 0.25)
+    r = matgrasp.test_grasps(big, hand, one([0, 0, 0], [0, 0, -1], [0, 1, 0]), max_retract=0.1)
+    assert r.status[0] == "collision_after_retract"
+
+
+def test_serial_equals_parallel_on_bottle():
+    mesh = matgrasp.load_mesh(ROOT / "data" / "objects" / "bottle.obj")
+    cands = matgrasp.candidate_grasps(matgrasp.medial_axis(mesh), max_seeds=50)
+    hand = matgrasp.load_hand("armar3_right")
+    a = matgrasp.test_grasps(mesh, hand, cands, threads=1)
+    b = matgrasp.test_grasps(mesh, hand, cands, threads=2)
+    assert len(a) == len(cands) > 0
+    np.testing.assert_array_equal(a.poses, b.poses)
+    np.testing.assert_array_equal(a.joint_values, b.joint_values)
+    np.testing.assert_array_equal(a.epsilon, b.epsilon)
+    np.testing.assert_array_equal(a.status, b.status)
+    for x, y in zip(a.contacts, b.contacts):
+        np.testing.assert_array_equal(x, y)
+    assert set(a.status) <= set(matgrasp.grasp_test.STATUS_NAMES)
+    assert a.force_closure.any()
+    np.testing.assert_array_equal(a.force_closure, a.epsilon > 0)
+
+
+@pytest.mark.parametrize("kwargs", [
+    dict(mu=-1), dict(mu="a"), dict(cone_edges=2), dict(retract_step=0), dict(gap_tolerance=-1),
+    dict(contact_distance=1e-5), dict(method="nope"), dict(threads=-1), dict(cluster_radius=np.nan),
+])
+def test_bad_options_raise(cube, kwargs):
+    hand = matgrasp.load_hand("parallel_jaw")
+    with pytest.raises(ValueError):
+        matgrasp.test_grasps(cube, hand, one([0, 0, 0], [0, 0, -1], [0, 1, 0]), **kwargs)
+
+
+def test_bad_candidates_raise(cube):
+    hand = matgrasp.load_hand("parallel_jaw")
+    bad = [
+        one([0, 0, 0], [0, 0, -1], [0, 0, 1]),         # orientation parallel to the approach
+        one([np.nan, 0, 0], [0, 0, -1], [0, 1, 0]),    # non-finite target
+        one([0, 0, 0], [0, 0, 0], [0, 1, 0]),          # zero approach
+        (np.zeros((2, 3)), np.zeros((1, 3)), np.zeros((2, 3))),  # row mismatch
+        "not candidates",
+    ]
+    for c in bad:
+        with pytest.raises(ValueError):
+            matgrasp.test_grasps(cube, hand, c)
+    with pytest.raises(ValueError):
+        matgrasp.test_grasps(cube, "parallel_jaw", one([0, 0, 0], [0, 0, -1], [0, 1, 0]))
+    V, F = shapes.box(0.02, 0.02, 0.02)
+    opened = matgrasp.load_mesh((V, F[:-2]), allow_open=True)
+    with pytest.raises(ValueError):
+        matgrasp.test_grasps(opened, hand, one([0, 0, 0], [0, 0, -1], [0, 1, 0]))
