@@ -196,17 +196,18 @@ class Tester {
     Vector q = setup_.open;
     std::vector<Eigen::Isometry3d> links = hand_.link_poses(q);
     // Retract: coarse steps out of the object, then bisect back to the first touch.
-    double d = 0;
+    double d = 0, prev = 0;  // prev: the last distance found colliding
     bool failed = false;
     while (collides(setup_.all_shapes, links, retracted(d), w)) {
       if (d >= o_.max_retract) {
         failed = true;
         break;
       }
+      prev = d;
       d = std::min(d + o_.retract_step, o_.max_retract);
     }
     if (!failed && d > 0) {
-      double lo = std::max(0.0, d - o_.retract_step), hi = d;  // lo collides, hi is free
+      double lo = prev, hi = d;  // lo collides, hi is free
       while (hi - lo > o_.gap_tolerance) {
         const double mid = 0.5 * (lo + hi);
         (collides(setup_.all_shapes, links, retracted(mid), w) ? lo : hi) = mid;
@@ -323,7 +324,11 @@ class Tester {
       if (!(out.min_distance < o_.contact_distance)) continue;
       const Vec3 p = out.nearest_points[0];  // o1 is the object, at the identity
       const ClosestPoint cp = queries_.closest(p);
-      const Vec3 n = inward_normal(cp, out.nearest_points[1] - out.nearest_points[0]);
+      // The separation direction only helps when both nearest points are consistent with the
+      // reported distance (they are world-frame points here).
+      Vec3 to_hand = out.nearest_points[1] - out.nearest_points[0];
+      if (std::abs(to_hand.norm() - out.min_distance) > 1e-6) to_hand.setZero();
+      const Vec3 n = inward_normal(cp, to_hand);
       bool merged = false;
       for (size_t i = 0; i < ps.size() && !merged; ++i) {
         if ((ps[i] / counts[i] - cp.point).norm() < o_.cluster_radius) {

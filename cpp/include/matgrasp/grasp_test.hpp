@@ -47,8 +47,10 @@ struct GraspResult {
   Vector dofs;      // (D,) closed DoF values, metres / radians
   Points contacts;  // (C, 3) object-side contact points after clustering, object frame
   Points normals;   // (C, 3) unit inward object normals at the contacts
-  double epsilon = 0.0;
-  double volume = 0.0;  // NaN unless options.method == Hull
+  double epsilon = 0.0;  // 0 unless force closure
+  // GWS volume: NaN for rated grasps unless options.method == Hull; 0 when nothing was rated
+  // (no_contact, collision_after_retract).
+  double volume = 0.0;
   double retract = 0.0;  // how far the hand was backed out along -approach, metres
   GraspStatus status = GraspStatus::no_contact;
   int candidate = -1;  // index into the Candidates
