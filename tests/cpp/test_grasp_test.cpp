@@ -125,6 +125,22 @@ TEST(GraspTest, ArmarOnCylinder) {
   EXPECT_NEAR((r.pose.block<3, 1>(0, 1).dot(Vec3::UnitY())), 1.0, 1e-9);
   const Points centres = shape_centres(*hand, r);
   EXPECT_FALSE(points_inside(cyl, centres).any());
+  // No penetration anywhere: a 7x7x7 grid through every (box) shape stays out of the
+  // polygon's inscribed cylinder, which lies inside the mesh.
+  const double inner = 0.025 * std::cos(M_PI / 48) - 1e-6;
+  const auto links = hand->link_poses(r.dofs);
+  const Eigen::Isometry3d pose(r.pose);
+  for (const CollisionShape& s : hand->collision_shapes()) {
+    ASSERT_EQ(s.type, ShapeType::Box);
+    for (int i = 0; i < 7; ++i)
+      for (int j = 0; j < 7; ++j)
+        for (int k = 0; k < 7; ++k) {
+          const Vec3 local = (Vec3(i, j, k) / 6.0 - Vec3::Constant(0.5)).cwiseProduct(s.size);
+          const Vec3 p = pose * links[s.link] * s.local * local;
+          EXPECT_FALSE(std::hypot(p.x(), p.z()) < inner && std::abs(p.y()) < 0.125)
+              << "shape on link " << hand->links()[s.link].name << " penetrates at " << p.transpose();
+        }
+  }
 }
 
 // The whole open hand starts inside a 50 cm cube, where FCL sees no surface crossing: the
