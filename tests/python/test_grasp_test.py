@@ -47,11 +47,15 @@ def cylinder_y():
     return matgrasp.load_mesh((V @ R.T, F))
 
 
-def test_parallel_jaw_on_cube(cube):
-    # Approach -z through the centre, +y along the jaw faces: the jaws close along x. The
-    # open hand clears the cube, so there is no retract.
+@pytest.mark.parametrize("approach, orientation, axis", [
+    ([0, 0, -1], [0, 1, 0], 0),  # from above, jaw faces along y: the jaws close along x
+    ([1, 0, 0], [0, 0, 1], 1),   # along +x, jaw faces along z: the jaws close along y
+])
+def test_parallel_jaw_on_cube(cube, approach, orientation, axis):
+    # Through the centre; the open hand clears the cube, so there is no retract. The jaws
+    # close along hand x = orientation x approach.
     hand = matgrasp.load_hand("parallel_jaw")
-    r = matgrasp.test_grasps(cube, hand, one([0, 0, 0], [0, 0, -1], [0, 1, 0]))
+    r = matgrasp.test_grasps(cube, hand, one([0, 0, 0], approach, orientation))
     assert len(r) == 1 and r.poses.shape == (1, 4, 4) and r.joint_values.shape == (1, 1)
     assert r.retract[0] == pytest.approx(0.0, abs=1e-12)
     assert 0.025 - 2e-4 < r.joint_values[0, 0] <= 0.025  # jaws at 20 mm, gap < 0.2 mm
@@ -59,9 +63,10 @@ def test_parallel_jaw_on_cube(cube):
         assert not overlaps(box, 0.02)
     c, n = r.contacts[0], r.normals[0]
     assert c.shape == (2, 3)
-    order = np.argsort(c[:, 0])
-    np.testing.assert_allclose(c[order, 0], [-0.02, 0.02], atol=2e-4)
-    np.testing.assert_allclose(n[order], [[1, 0, 0], [-1, 0, 0]], atol=1e-9)
+    order = np.argsort(c[:, axis])
+    np.testing.assert_allclose(c[order, axis], [-0.02, 0.02], atol=2e-4)
+    e = np.eye(3)[axis]
+    np.testing.assert_allclose(n[order], [e, -e], atol=1e-9)
     # Two point contacts (one nearest point per jaw): the torque about the line through them
     # is unresisted, rank < 6, epsilon 0 (force-closure facts).
     assert r.status[0] == "not_force_closure" and r.epsilon[0] == 0 and not r.force_closure[0]
