@@ -41,6 +41,7 @@ void check_options(const GraspTestOptions& o) {
     bad("contact_distance must exceed gap_tolerance (a touching finger ends up to gap_tolerance away)");
   if (!finite(o.cluster_radius) || o.cluster_radius < 0) bad("cluster_radius must be >= 0");
   if (o.threads < 0) bad("threads must be >= 0");
+  if (o.patch_grid < 0 || o.patch_grid > 32) bad("patch_grid must be in 0..32, got " + std::to_string(o.patch_grid));
 }
 
 void check_candidates(const Candidates& c) {
@@ -304,18 +305,35 @@ class Tester {
   }
 
   // One contact per shape within contact_distance: the nearest object point, with the inward
-  // normal of the object face it lies on; then clustered.
+  // normal of the object face it lies on. With patch_grid, a touching box also samples a grid
+  // over its face toward the object, so a flat jaw on a flat face gives a contact patch (which
+  // resists torsion) instead of one point. Then clustered.
   void contacts(const std::vector<Eigen::Isometry3d>& links, const Eigen::Isometry3d& pose,
                 Workspace& w, Points& points, Points& normals) const {
     fcl::AABBd box = w.object->getAABB();
     const fcl::Vector3d pad = fcl::Vector3d::Constant(o_.contact_distance);
     box = fcl::AABBd(box.min_ - pad, box.max_ + pad);
-    std::vector<Vec3> ps, ns;
+    std::vector<Vec3> ps, ns, first;
     std::vector<int> counts;
+    auto add = [&](const Vec3& p, const Vec3& n) {
+      for (size_t i = 0; i < ps.size(); ++i)
+        if ((ps[i] / counts[i] - p).norm() < o_.cluster_radius) {
+          ps[i] += p;
+          ns[i] += n;
+          ++counts[i];
+          return;
+        }
+      ps.push_back(p);
+      ns.push_back(n);
+      first.push_back(n);
+      counts.push_back(1);
+    };
+    const auto& cs = hand_.collision_shapes();
     for (size_t s = 0; s < setup_.shapes.size(); ++s) {
       const HandFclShape& sh = setup_.shapes[s];
       fcl::CollisionObjectd& obj = *w.hand[s];
-      obj.setTransform(pose * links[sh.link] * sh.local);
+      const Eigen::Isometry3d t = pose * links[sh.link] * sh.local;
+      obj.setTransform(t);
       obj.computeAABB();
       if (!obj.getAABB().overlap(box)) continue;
       fcl::DistanceRequestd req(true);  // nearest points
@@ -329,28 +347,37 @@ class Tester {
       Vec3 to_hand = out.nearest_points[1] - out.nearest_points[0];
       if (std::abs(to_hand.norm() - out.min_distance) > 1e-6) to_hand.setZero();
       const Vec3 n = inward_normal(cp, to_hand);
-      bool merged = false;
-      for (size_t i = 0; i < ps.size() && !merged; ++i) {
-        if ((ps[i] / counts[i] - cp.point).norm() < o_.cluster_radius) {
-          ps[i] += cp.point;
-          ns[i] += n;
-          ++counts[i];
-          merged = true;
+      add(cp.point, n);
+      if (o_.patch_grid < 1 || cs[s].type != ShapeType::Box) continue;
+      // The box face whose outward normal is closest to the object's inward normal faces it.
+      int axis = 0;
+      double sign = 1, best = -2;
+      for (int a = 0; a < 3; ++a)
+        for (double sg : {-1.0, 1.0}) {
+          const double d = sg * t.linear().col(a).dot(n);
+          if (d > best) best = d, axis = a, sign = sg;
         }
-      }
-      if (!merged) {
-        ps.push_back(cp.point);
-        ns.push_back(n);
-        counts.push_back(1);
-      }
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      const Vec3 half = 0.5 * cs[s].size;
+      const int g = o_.patch_grid;
+      for (int i = 0; i < g; ++i)
+        for (int j = 0; j < g; ++j) {
+          Vec3 local = Vec3::Zero();
+          local[axis] = sign * half[axis];
+          local[u] = half[u] * ((2.0 * i + 1) / g - 1);  // cell centres, inset from the rim
+          local[v] = half[v] * ((2.0 * j + 1) / g - 1);
+          const Vec3 q = t * local;
+          const ClosestPoint c = queries_.closest(q, cp.point, cp.face);
+          if (!(c.distance < o_.contact_distance) || queries_.inside(q)) continue;
+          add(c.point, inward_normal(c, q - c.point));
+        }
     }
     points.resize(ps.size(), 3);
     normals.resize(ps.size(), 3);
     for (size_t i = 0; i < ps.size(); ++i) {
       points.row(i) = (ps[i] / counts[i]).transpose();
-      Vec3 n = ns[i];
       // Opposite normals cancelling in a cluster: keep the first one's direction.
-      if (n.norm() < 1e-9) n = ns[i];
+      const Vec3 n = ns[i].norm() < 1e-9 ? first[i] : ns[i];
       normals.row(i) = n.normalized().transpose();
     }
   }

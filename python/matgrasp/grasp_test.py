@@ -85,6 +85,7 @@ def test_grasps(
     gap_tolerance: float = 1e-4,
     contact_distance: float = 1e-3,
     cluster_radius: float = 0.003,
+    patch_grid: int = 0,
     method: str = "expanding",
     threads: int = 0,
 ) -> GraspTestResults:
@@ -98,7 +99,9 @@ def test_grasps(
     backed out in ``retract_step`` steps until collision-free, then bisected back to touching
     within ``gap_tolerance``; every DoF then closes until the links it moves touch. Links
     within ``contact_distance`` give one contact each (nearest object point), merged within
-    ``cluster_radius``. method: "expanding" (fast, volume NaN) or "hull" (epsilon and volume).
+    ``cluster_radius``. ``patch_grid`` n > 0: a touching box shape also adds the object points
+    nearest an n x n grid over its face toward the object (within ``contact_distance``), so a
+    flat jaw on a flat face is a contact patch rather than one point. method: "expanding" (fast, volume NaN) or "hull" (epsilon and volume).
     Raises ValueError on bad input.
     """
     if not isinstance(hand, _core.HandModel):
@@ -123,6 +126,9 @@ def test_grasps(
     opts.gap_tolerance = _number("gap_tolerance", gap_tolerance, 0.0, True)
     opts.contact_distance = _number("contact_distance", contact_distance, 0.0, True)
     opts.cluster_radius = _number("cluster_radius", cluster_radius, 0.0, False)
+    if not isinstance(patch_grid, (int, np.integer)) or isinstance(patch_grid, bool) or not 0 <= patch_grid <= 32:
+        raise ValueError(f"patch_grid must be an integer in 0..32, got {patch_grid!r}")
+    opts.patch_grid = int(patch_grid)
     if method not in METHODS:
         raise ValueError(f"method must be one of {sorted(METHODS)}, got {method!r}")
     opts.method = METHODS[method]

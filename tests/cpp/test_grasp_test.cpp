@@ -105,6 +105,30 @@ TEST(GraspTest, ParallelJawOnCube) {
   EXPECT_EQ(r.epsilon, 0.0);
 }
 
+// The same grasp with contact patches: each jaw face samples a grid where it lies flat on the
+// cube, so the grasp resists torsion about the jaw axis and is force closure.
+TEST(GraspTest, ParallelJawPatchesOnCube) {
+  const auto hand = load_hand("parallel_jaw");
+  const TriangleMesh cube = test::box(0.02, 0.02, 0.02);
+  GraspTestOptions o;
+  o.patch_grid = 3;
+  o.method = EpsilonMethod::Hull;
+  const GraspResult r = test_grasps(cube, *hand, one_candidate(Vec3::Zero(), -Vec3::UnitZ(), Vec3::UnitY()), o)[0];
+  ASSERT_GT(r.contacts.rows(), 4);
+  int plus = 0, minus = 0;
+  for (Eigen::Index i = 0; i < r.contacts.rows(); ++i) {
+    const double x = r.contacts(i, 0);
+    ASSERT_NEAR(std::abs(x), 0.02, 1e-12);  // on the x faces, nowhere else
+    EXPECT_NEAR(r.normals(i, 0), x > 0 ? -1.0 : 1.0, 1e-9);
+    (x > 0 ? plus : minus)++;
+  }
+  EXPECT_GE(plus, 3);
+  EXPECT_GE(minus, 3);
+  EXPECT_EQ(r.status, GraspStatus::force_closure);
+  EXPECT_GT(r.epsilon, 0.0);
+  EXPECT_GT(r.volume, 0.0);
+}
+
 // ARMAR hand around a cylinder of radius 2.5 cm lying along the hand's y axis, approached
 // perpendicular to the axis: the hand retracts to touch, the fingers wrap the cylinder.
 TEST(GraspTest, ArmarOnCylinder) {
@@ -186,23 +210,26 @@ TEST(GraspTest, ParallelEqualsSerial) {
     c.approaches.row(i) << std::cos(t), 0, std::sin(t);
     c.orientations.row(i) << 0, (i % 2) ? 1 : -1, 0;
   }
-  GraspTestOptions serial, parallel;
-  serial.threads = 1;
-  parallel.threads = 3;
-  const auto a = test_grasps(cyl, *hand, c, serial), b = test_grasps(cyl, *hand, c, parallel);
-  ASSERT_EQ(a.size(), b.size());
-  int closures = 0;
-  for (int i = 0; i < m; ++i) {
-    EXPECT_EQ(a[i].candidate, i);
-    EXPECT_EQ(a[i].status, b[i].status);
-    EXPECT_EQ(a[i].pose, b[i].pose);
-    EXPECT_EQ(a[i].dofs, b[i].dofs);
-    EXPECT_EQ(a[i].contacts, b[i].contacts);
-    EXPECT_EQ(a[i].normals, b[i].normals);
-    EXPECT_EQ(a[i].epsilon, b[i].epsilon);
-    closures += a[i].status == GraspStatus::force_closure;
+  for (int patch : {0, 2}) {
+    GraspTestOptions serial, parallel;
+    serial.threads = 1;
+    parallel.threads = 3;
+    serial.patch_grid = parallel.patch_grid = patch;
+    const auto a = test_grasps(cyl, *hand, c, serial), b = test_grasps(cyl, *hand, c, parallel);
+    ASSERT_EQ(a.size(), b.size());
+    int closures = 0;
+    for (int i = 0; i < m; ++i) {
+      EXPECT_EQ(a[i].candidate, i);
+      EXPECT_EQ(a[i].status, b[i].status);
+      EXPECT_EQ(a[i].pose, b[i].pose);
+      EXPECT_EQ(a[i].dofs, b[i].dofs);
+      EXPECT_EQ(a[i].contacts, b[i].contacts);
+      EXPECT_EQ(a[i].normals, b[i].normals);
+      EXPECT_EQ(a[i].epsilon, b[i].epsilon);
+      closures += a[i].status == GraspStatus::force_closure;
+    }
+    EXPECT_GT(closures, 0);
   }
-  EXPECT_GT(closures, 0);
 }
 
 TEST(GraspTest, BadInputThrows) {
@@ -220,6 +247,7 @@ TEST(GraspTest, BadInputThrows) {
   EXPECT_THROW(test_grasps(cube, *hand, good, with([](auto& o) { o.contact_distance = 1e-5; })),
                std::invalid_argument);
   EXPECT_THROW(test_grasps(cube, *hand, good, with([](auto& o) { o.threads = -1; })), std::invalid_argument);
+  EXPECT_THROW(test_grasps(cube, *hand, good, with([](auto& o) { o.patch_grid = -1; })), std::invalid_argument);
   Candidates c = good;
   c.orientations = -Vec3::UnitZ().transpose();
   EXPECT_THROW(test_grasps(cube, *hand, c), std::invalid_argument);

@@ -72,6 +72,18 @@ def test_parallel_jaw_on_cube(cube, approach, orientation, axis):
     assert r.status[0] == "not_force_closure" and r.epsilon[0] == 0 and not r.force_closure[0]
 
 
+def test_parallel_jaw_patches_on_cube(cube):
+    # With contact patches each jaw lies flat on its face at several points: torsion about the
+    # jaw axis is resisted and the grasp is force closure.
+    hand = matgrasp.load_hand("parallel_jaw")
+    r = matgrasp.test_grasps(cube, hand, one([0, 0, 0], [0, 0, -1], [0, 1, 0]), patch_grid=3, method="hull")
+    c, n = r.contacts[0], r.normals[0]
+    np.testing.assert_allclose(np.abs(c[:, 0]), 0.02, atol=1e-12)
+    np.testing.assert_allclose(n[:, 0], -np.sign(c[:, 0]), atol=1e-9)
+    assert (c[:, 0] > 0).sum() >= 3 and (c[:, 0] < 0).sum() >= 3
+    assert r.status[0] == "force_closure" and r.epsilon[0] > 0 and r.volume[0] > 0
+
+
 def test_armar_on_cylinder(cylinder_y):
     hand = matgrasp.load_hand("armar3_right")
     r = matgrasp.test_grasps(cylinder_y, hand, one([0, 0, 0], [0, 0, -1], [0, 1, 0]), method="hull")
@@ -118,6 +130,7 @@ def test_serial_equals_parallel_on_bottle():
 @pytest.mark.parametrize("kwargs", [
     dict(mu=-1), dict(mu="a"), dict(cone_edges=2), dict(retract_step=0), dict(gap_tolerance=-1),
     dict(contact_distance=1e-5), dict(method="nope"), dict(threads=-1), dict(cluster_radius=np.nan),
+    dict(patch_grid=-1), dict(patch_grid=1.5),
 ])
 def test_bad_options_raise(cube, kwargs):
     hand = matgrasp.load_hand("parallel_jaw")

@@ -27,6 +27,11 @@ struct GraspTestOptions {
   double contact_distance = 1e-3;
   // Contacts (object-side points) closer than this are merged into one, metres.
   double cluster_radius = 0.003;
+  // 0: one contact per touching shape (its nearest object point): point contacts, as Simox
+  // and GraspIt rate grasps. n > 0: a touching box also contributes the object points
+  // nearest to an n x n grid over its face toward the object, where within contact_distance:
+  // a flat jaw on a flat face becomes a patch of contacts (which resists torsion).
+  int patch_grid = 0;
   // Hull: epsilon and GWS volume. Expanding: the same epsilon, faster, volume NaN.
   EpsilonMethod method = EpsilonMethod::Expanding;
   int threads = 0;  // 0 = all hardware threads; results do not depend on it
