@@ -105,6 +105,38 @@ TEST(GraspTest, ParallelJawOnCube) {
   EXPECT_EQ(r.epsilon, 0.0);
 }
 
+// A 10 cm tall box: the open palm starts 2 cm deep in it, so the hand retracts and the
+// bisection leaves the palm touching the top face (gap under gap_tolerance), then the jaws
+// close. Three non-collinear frictional point contacts (palm pushing down, two opposed jaws)
+// span the wrench space: force closure.
+TEST(GraspTest, ParallelJawRetractsToTouchWithPalm) {
+  const auto hand = load_hand("parallel_jaw");
+  const TriangleMesh box = test::box(0.02, 0.02, 0.05);
+  const GraspTestOptions o;
+  const GraspResult r = test_grasps(box, *hand, one_candidate(Vec3::Zero(), -Vec3::UnitZ(), Vec3::UnitY()), o)[0];
+  // Palm bottom 3 cm above the centre at the start, top face at 5 cm.
+  EXPECT_GE(r.retract, 0.02);
+  EXPECT_LE(r.retract, 0.02 + o.gap_tolerance);
+  const Eigen::AlignedBox3d object(Vec3(-0.02, -0.02, -0.05), Vec3(0.02, 0.02, 0.05));
+  for (const auto& b : shape_boxes(*hand, r)) EXPECT_FALSE(b.intersection(object).volume() > 1e-15);
+  ASSERT_EQ(r.contacts.rows(), 3);
+  int top = 0, sides = 0;
+  for (Eigen::Index i = 0; i < 3; ++i) {
+    if (std::abs(r.contacts(i, 2) - 0.05) < 1e-9) {
+      ++top;
+      EXPECT_NEAR(r.normals(i, 2), -1.0, 1e-9);
+    } else {
+      ++sides;
+      EXPECT_NEAR(std::abs(r.contacts(i, 0)), 0.02, 2e-4);
+      EXPECT_NEAR(r.normals(i, 0), r.contacts(i, 0) > 0 ? -1.0 : 1.0, 1e-9);
+    }
+  }
+  EXPECT_EQ(top, 1);
+  EXPECT_EQ(sides, 2);
+  EXPECT_EQ(r.status, GraspStatus::force_closure);
+  EXPECT_GT(r.epsilon, 0.0);
+}
+
 // The same grasp with contact patches: each jaw face samples a grid where it lies flat on the
 // cube, so the grasp resists torsion about the jaw axis and is force closure.
 TEST(GraspTest, ParallelJawPatchesOnCube) {
