@@ -52,9 +52,10 @@ Candidates candidate_grasps(const MedialAxis& ma, const LocalSymmetry& sym, cons
   }
   seeds = thin_out(ma, seeds, rank, o.spread);
   if (o.max_seeds > 0 && static_cast<int>(seeds.size()) > o.max_seeds) {
-    // Grow the cube from a size that would give about max_seeds cells over the bounding box.
+    // The smallest cube (growing in 25 % steps from 1/1000 of the extent) that leaves at most
+    // max_seeds: as many seeds as allowed, evenly spread.
     const Vec3 ext = ma.centers.colwise().maxCoeff() - ma.centers.colwise().minCoeff();
-    double cell = std::max({o.spread, ext.maxCoeff() / std::cbrt(double(o.max_seeds)), 1e-9});
+    double cell = std::max({o.spread, 1e-3 * ext.maxCoeff(), 1e-9});
     std::vector<std::int32_t> thinned = thin_out(ma, seeds, rank, cell);
     while (static_cast<int>(thinned.size()) > o.max_seeds) thinned = thin_out(ma, seeds, rank, cell *= 1.25);
     seeds = thinned;

@@ -46,7 +46,7 @@ def cmd_info(args) -> int:
 def cmd_demo(args) -> int:
     import matgrasp
     from matgrasp.resources import bundled_objects
-    from matgrasp.viz import candidates_figure, medial_axis_figure
+    from matgrasp.viz import candidates_figure, grasp_figure, medial_axis_figure
 
     objects = bundled_objects()
     if not objects:
@@ -54,35 +54,83 @@ def cmd_demo(args) -> int:
         return EXIT_FAILED
     out = pathlib.Path(args.output)
     out.mkdir(parents=True, exist_ok=True)
-    print(f"medial axis and candidate grasps of {len(objects)} bundled objects, {args.samples} samples "
-          f"each, r_N = {args.r_n} m, k = {args.k} -> {out}/")
-    header = (f"{'object':<10}{'triangles':>10}{'spheres':>9}{'alpha>=120':>11}{'r_max mm':>9}"
-              f"{'axis':>7}{'rim':>7}{'inside':>7}{'candidates':>11}{'MAT s':>7}{'cand s':>7}")
-    print(header)
-    print("-" * len(header))
+    hand = matgrasp.load_hand(args.hand)
+    print(f"planning grasps of {len(objects)} bundled objects with the {hand.name} hand: "
+          f"{args.samples} samples, r_N = {args.r_n} m, k = {args.k}, mu = {args.mu} -> {out}/")
+    print(SUMMARY_HEADER)
+    print("-" * len(SUMMARY_HEADER))
     for name, path in objects.items():
         mesh = matgrasp.load_mesh(path)
-        t = time.perf_counter()
-        ma = matgrasp.medial_axis(mesh, samples=args.samples, seed=args.seed)
-        dt = time.perf_counter() - t
-        skeleton = int(np.sum(ma.object_angles >= np.deg2rad(120)))
-        t = time.perf_counter()
-        sym = matgrasp.local_symmetry(ma, r_n=args.r_n, k=args.k)
-        cands = matgrasp.candidate_grasps(ma, r_n=args.r_n, k=args.k, symmetry=sym)
-        dc = time.perf_counter() - t
-        cls = sym.classes
-        print(f"{name:<10}{len(mesh.faces):>10}{len(ma):>9}{skeleton:>11}{1000 * ma.radii.max():>9.1f}"
-              f"{int(np.sum(cls == 'axis')):>7}{int(np.sum(cls == 'plane_rim')):>7}"
-              f"{int(np.sum(cls == 'plane_inside')):>7}{len(cands):>11}{dt:>7.2f}{dc:>7.2f}", flush=True)
+        gs = _plan(mesh, args, progress=False)
+        gs.save(out / f"{name}_grasps.json")
+        print(_summary(name, gs), flush=True)
         if not args.no_figures:
+            ma = matgrasp.medial_axis(mesh, samples=args.samples, seed=args.seed)
+            sym = matgrasp.local_symmetry(ma, r_n=args.r_n, k=args.k)
+            cands = matgrasp.candidate_grasps(ma, r_n=args.r_n, k=args.k, symmetry=sym)
             medial_axis_figure(ma, title=f"{name}: medial spheres (red small, blue big)",
                                path=out / f"{name}_medial_axis.png")
             candidates_figure(ma, sym, cands, title=f"{name}: r_N = {args.r_n} m, k = {args.k}",
                               path=out / f"{name}_candidates.png")
-    print("(axis / rim / inside count spheres by local symmetry class; each axis sphere gives "
-          "8 candidates, each rim sphere 2, flipped twins included)")
+            grasp_figure(mesh, hand, gs, title=f"{name}: best grasps", path=out / f"{name}_grasps.png")
+    print(f"grasp sets: {out}/*_grasps.json (matgrasp.GraspSet.load)")
     if not args.no_figures:
-        print(f"figures: {out}/*_medial_axis.png, {out}/*_candidates.png")
+        print(f"figures: {out}/*_medial_axis.png, *_candidates.png, *_grasps.png")
+    return EXIT_OK
+
+
+def _plan(mesh, args, progress):
+    from matgrasp.planner import plan_grasps
+    return plan_grasps(mesh, hand=args.hand, r_n=args.r_n, k=args.k, mu=args.mu, seed=args.seed,
+                       samples=args.samples, max_seeds=args.max_seeds or None, progress=progress)
+
+
+def _summary(name, gs):
+    eps = gs.epsilon[gs.force_closure]
+    best = f"{eps.max():.4f}" if len(eps) else "-"
+    median = f"{np.median(eps):.4f}" if len(eps) else "-"
+    s = gs.info["seconds"]
+    return (f"{name:<12}{gs.info['counts']['spheres']:>8}{len(gs):>11}{int(gs.force_closure.sum()):>9}"
+            f"{best:>9}{median:>9}{s['medial_axis']:>7.2f}{s['test']:>7.2f}{s['total']:>7.2f}")
+
+
+SUMMARY_HEADER = (f"{'object':<12}{'spheres':>8}{'candidates':>11}{'closure':>9}{'best eps':>9}"
+                  f"{'median':>9}{'MAT s':>7}{'test s':>7}{'total':>7}")
+
+
+def cmd_plan(args) -> int:
+    mesh = _load(args.mesh, args)
+    gs = _plan(mesh, args, progress=not args.quiet)
+    print(SUMMARY_HEADER)
+    print(_summary(pathlib.Path(args.mesh).stem, gs))
+    if args.output:
+        path = gs.save(args.output)
+        print(f"saved {path}")
+    return EXIT_OK
+
+
+def cmd_show(args) -> int:
+    import matgrasp
+    from matgrasp.graspset import GraspSet
+    from matgrasp.viz import candidates_figure, grasp_figure, medial_axis_figure
+    out = pathlib.Path(args.output)
+    stem = pathlib.Path(args.mesh).stem
+    mesh = _load(args.mesh, args)
+    written = []
+    if args.grasps:
+        gs = GraspSet.load(args.grasps)
+        hand = matgrasp.load_hand(args.hand)
+        grasp_figure(mesh, hand, gs, title=f"{stem}: best grasps", path=out / f"{stem}_grasps.png")
+        written.append(out / f"{stem}_grasps.png")
+    ma = matgrasp.medial_axis(mesh, samples=args.samples, seed=args.seed)
+    medial_axis_figure(ma, title=f"{stem}: medial spheres (red small, blue big)", path=out / f"{stem}_medial_axis.png")
+    sym = matgrasp.local_symmetry(ma, r_n=args.r_n, k=args.k)
+    cands = matgrasp.candidate_grasps(ma, r_n=args.r_n, k=args.k, symmetry=sym)
+    candidates_figure(ma, sym, cands, title=f"{stem}: r_N = {args.r_n} m, k = {args.k}",
+                      path=out / f"{stem}_candidates.png")
+    written += [out / f"{stem}_medial_axis.png", out / f"{stem}_candidates.png"]
+    for w in written:
+        print(f"wrote {w}")
     return EXIT_OK
 
 
@@ -91,7 +139,8 @@ def build_parser() -> argparse.ArgumentParser:
         prog="matgrasp",
         description="Grasp planning for known objects from the medial axis transform "
                     "(Przybylski, Asfour, Dillmann 2012). Units: metres, radians.",
-        epilog="Examples:\n  matgrasp info mug.obj --units mm\n  matgrasp demo --output out/",
+        epilog="Examples:\n  matgrasp info mug.obj --units mm\n  matgrasp plan mug.obj --units mm -o mug.json\n"
+               "  matgrasp show mug.obj --units mm --grasps mug.json --output figures/\n  matgrasp demo --output out/",
         formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--verbose", action="store_true", help="show tracebacks on errors")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
@@ -106,12 +155,35 @@ def build_parser() -> argparse.ArgumentParser:
     mesh_options(sp)
     sp.set_defaults(run=cmd_info)
 
-    sp = sub.add_parser("demo", help="run the pipeline on the bundled objects and write figures")
-    sp.add_argument("--output", default="matgrasp-demo", help="folder for figures (default: %(default)s)")
-    sp.add_argument("--samples", type=int, default=20000, help="surface samples per object")
-    sp.add_argument("--seed", type=int, default=0)
-    sp.add_argument("--r-n", type=float, default=0.01, help="neighbourhood radius r_N, metres")
-    sp.add_argument("--k", type=float, default=0.0, help="radius filter: keep r >= k r_max")
+    def plan_options(sp):
+        sp.add_argument("--hand", default="armar3_right", help="bundled hand name or URDF path (default: %(default)s)")
+        sp.add_argument("--r-n", type=float, default=0.01, help="neighbourhood radius r_N, metres (default: %(default)s)")
+        sp.add_argument("--k", type=float, default=0.0, help="radius filter: keep spheres with r >= k r_max")
+        sp.add_argument("--mu", type=float, default=0.5, help="friction coefficient (default: %(default)s)")
+        sp.add_argument("--samples", type=int, default=20000, help="surface samples for the medial axis")
+        sp.add_argument("--max-seeds", type=int, default=64,
+                        help="at most this many seed spheres, evenly spread (0 = all; default: %(default)s)")
+        sp.add_argument("--seed", type=int, default=0)
+
+    sp = sub.add_parser("plan", help="plan grasps of a mesh and save the GraspSet")
+    sp.add_argument("mesh", help="mesh file")
+    mesh_options(sp)
+    plan_options(sp)
+    sp.add_argument("-o", "--output", help="write the GraspSet here (.json or .npz)")
+    sp.add_argument("--quiet", action="store_true", help="no progress lines")
+    sp.set_defaults(run=cmd_plan)
+
+    sp = sub.add_parser("show", help="write figures (PNG) for a mesh, and its saved grasps")
+    sp.add_argument("mesh", help="mesh file")
+    sp.add_argument("--grasps", help="a saved GraspSet (.json / .npz) to draw the best grasps of")
+    mesh_options(sp)
+    plan_options(sp)
+    sp.add_argument("--output", default=".", help="folder for the PNGs (default: current)")
+    sp.set_defaults(run=cmd_show)
+
+    sp = sub.add_parser("demo", help="plan grasps of the bundled objects, write grasp sets and figures")
+    plan_options(sp)
+    sp.add_argument("--output", default="matgrasp-demo", help="folder for results (default: %(default)s)")
     sp.add_argument("--no-figures", action="store_true", help="print the summary only")
     sp.set_defaults(run=cmd_demo)
     return p

@@ -160,10 +160,10 @@ def _box_edges(size):
 def _shape_edges(shape):
     """Wireframe segments of a hand collision shape in its own frame."""
     from matgrasp._core import ShapeType
-    if shape.type == ShapeType.Box:
+    if shape.type == ShapeType.box:
         return _box_edges(shape.size)
     t = np.linspace(0, 2 * np.pi, 17)
-    if shape.type == ShapeType.Cylinder:
+    if shape.type == ShapeType.cylinder:
         r, length = shape.size[0], shape.size[1]
         ring = np.stack([r * np.cos(t), r * np.sin(t), np.zeros_like(t)], axis=1)
         segs = [np.stack([ring[i] + [0, 0, z], ring[i + 1] + [0, 0, z]]) for z in (-length / 2, length / 2)
