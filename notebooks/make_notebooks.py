@@ -38,36 +38,48 @@ K = [0.0, 0.3, 0.5, 0.7]
 mats = {name: matgrasp.medial_axis(matgrasp.load_mesh(bundled_objects()[name]), samples=SAMPLES)
         for name in OBJECTS}
 {name: len(ma) for name, ma in mats.items()}"""),
-    new_code_cell("""rows = []
+    new_code_cell("""hand = matgrasp.load_hand("armar3_right")
+MAX_SEEDS = 8 if QUICK else 32   # candidates are tested on an even spread of seed spheres
+rows = []
 for name, ma in mats.items():
+    mesh = matgrasp.load_mesh(bundled_objects()[name])
     for r_n in R_N:
         for k in K:
             t = time.perf_counter()
             sym = matgrasp.local_symmetry(ma, r_n=r_n, k=k)
-            cands = matgrasp.candidate_grasps(ma, r_n=r_n, k=k, symmetry=sym)
-            seconds = time.perf_counter() - t
+            every = matgrasp.candidate_grasps(ma, r_n=r_n, k=k, symmetry=sym)
+            cands = matgrasp.candidate_grasps(ma, r_n=r_n, k=k, symmetry=sym, max_seeds=MAX_SEEDS)
+            t_cand = time.perf_counter() - t
+            t = time.perf_counter()
+            tested = matgrasp.test_grasps(mesh, hand, cands, mu=0.5)
+            t_test = time.perf_counter() - t
+            eps = tested.epsilon[tested.force_closure]
             cls = sym.classes
             rows.append(dict(object=name, r_n=r_n, k=k, passed=int(sym.passed.sum()),
                              axis=int(np.sum(cls == "axis")), rim=int(np.sum(cls == "plane_rim")),
-                             inside=int(np.sum(cls == "plane_inside")), candidates=len(cands),
-                             seconds=seconds))
-header = f"{'object':<8}{'r_N':>6}{'k':>5}{'passed':>8}{'axis':>7}{'rim':>7}{'inside':>8}{'cands':>8}{'ms':>8}"
-print(header)
+                             candidates=len(every), tested=len(cands), closure=int(len(eps)),
+                             best=float(eps.max()) if len(eps) else 0.0,
+                             median=float(np.median(eps)) if len(eps) else 0.0,
+                             seconds=t_cand + t_test))
+print(f"{'object':<8}{'r_N':>6}{'k':>5}{'passed':>8}{'axis':>6}{'rim':>6}{'cands':>7}{'tested':>7}"
+      f"{'closure':>8}{'best':>8}{'median':>8}{'s':>6}")
 for r in rows:
-    print(f"{r['object']:<8}{r['r_n']:>6}{r['k']:>5}{r['passed']:>8}{r['axis']:>7}{r['rim']:>7}"
-          f"{r['inside']:>8}{r['candidates']:>8}{1000 * r['seconds']:>8.1f}")
+    print(f"{r['object']:<8}{r['r_n']:>6}{r['k']:>5}{r['passed']:>8}{r['axis']:>6}{r['rim']:>6}"
+          f"{r['candidates']:>7}{r['tested']:>7}{r['closure']:>8}{r['best']:>8.3f}{r['median']:>8.3f}{r['seconds']:>6.2f}")
 with open("parameter_sweep.json", "w") as f:  # read back by the test suite
     json.dump(rows, f)"""),
-    new_code_cell("""fig, axes = plt.subplots(1, len(R_N), figsize=(5 * len(R_N), 3.5), sharey=True)
-for ax, r_n in zip(np.atleast_1d(axes), R_N):
+    new_code_cell("""fig, axes = plt.subplots(2, len(R_N), figsize=(5 * len(R_N), 6.5), sharex=True)
+for col, r_n in enumerate(R_N):
     for name in mats:
-        ys = [r["candidates"] for r in rows if r["object"] == name and r["r_n"] == r_n]
-        ax.plot(K, ys, marker="o", label=name)
-    ax.set_title(f"r_N = {100 * r_n:g} cm")
-    ax.set_xlabel("k (r_min = k r_max)")
-    ax.set_yscale("symlog")
-np.atleast_1d(axes)[0].set_ylabel("candidates")
-np.atleast_1d(axes)[-1].legend(fontsize=8)
+        sel = [r for r in rows if r["object"] == name and r["r_n"] == r_n]
+        axes[0, col].plot(K, [r["candidates"] for r in sel], marker="o", label=name)
+        axes[1, col].plot(K, [r["best"] for r in sel], marker="o", label=name)
+    axes[0, col].set_title(f"r_N = {100 * r_n:g} cm")
+    axes[0, col].set_yscale("symlog")
+    axes[1, col].set_xlabel("k (r_min = k r_max)")
+axes[0, 0].set_ylabel("candidates")
+axes[1, 0].set_ylabel("best epsilon (tested seeds)")
+axes[0, -1].legend(fontsize=8)
 plt.show()"""),
     new_markdown_cell("""## The clown, as in the paper's Fig. 7
 
@@ -86,10 +98,12 @@ plt.show()"""),
   skeleton reads as plane rims; flat objects (the star, the moon) are rims and insides at any
   r_N, and a larger r_N widens the rim band only slowly (a neighbourhood cut at its centre by the
   rim has rho = 0.28, so only spheres within ~0.15 r_N of a rim classify as rim).
-- **Cost.** Every setting takes milliseconds on a computed medial axis: sweeps belong here, on
-  one MAT per object, not inside the MAT.
-
-Force-closure counts and epsilon per setting join this table when the grasp test lands."""),
+- **Force closure.** The tested candidates are an even spread of at most MAX_SEEDS seed spheres
+  (8 candidates per axis seed, 2 per rim seed). Axis grasps around thick round parts (bottle
+  body, torso, legs) close most often and score the best epsilon; rim grasps on flat objects
+  (moon, star) close less often and score lower, since the hand meets a thin edge.
+- **Cost.** The candidate stage takes milliseconds on a computed medial axis and the grasp test
+  about 2-4 ms per candidate: sweeps belong here, on one MAT per object."""),
 ]
 
 QUICKSTART = [

@@ -12,6 +12,9 @@ from matgrasp.hand import HandModel, load_hand, bundled_hands
 from matgrasp.quality import grasp_quality, epsilon_from_wrenches
 from matgrasp.grasp_test import test_grasps, GraspTestResults
 
+from matgrasp.graspset import GraspSet
+from matgrasp.planner import plan_grasps
+
 __version__ = "0.1.0"
 
 __all__ = [
@@ -21,4 +24,5 @@ __all__ = [
     "HandModel", "load_hand", "bundled_hands",
     "grasp_quality", "epsilon_from_wrenches",
     "test_grasps", "GraspTestResults",
+    "GraspSet", "plan_grasps",
 ]

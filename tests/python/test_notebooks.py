@@ -38,3 +38,7 @@ def test_parameter_sweep_shows_the_radius_filter_effect(tmp_path):
             assert passed == sorted(passed, reverse=True), (obj, r_n, passed)
     # The clown loses its limbs: far fewer candidates at k = 0.5 than at k = 0.
     assert by[("clown", 0.01, 0.5)]["candidates"] < 0.5 * by[("clown", 0.01, 0.0)]["candidates"]
+    # Tested grasps: the clown's default setting finds force-closure grasps; counts add up.
+    assert by[("clown", 0.01, 0.0)]["closure"] > 0
+    assert all(0 <= r["closure"] <= r["tested"] <= r["candidates"] for r in rows)
+    assert all((r["best"] > 0) == (r["closure"] > 0) and r["median"] <= r["best"] for r in rows)
