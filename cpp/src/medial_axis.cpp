@@ -282,12 +282,17 @@ MedialAxis medial_axis(const TriangleMesh& mesh, const MedialAxisOptions& o) {
       auto inside = [&](double r) {
         return queries.closest(p - r * n, p, face).distance >= r * (1 - 1e-9) - 1e-12 * ma.diagonal;
       };
-      double a = 0, b = max_radius;
-      if (!inside(b)) {
-        while (b - a > 0.02 * spacing) {
-          const double mid = 0.5 * (a + b);
-          (inside(mid) ? a : b) = mid;
-        }
+      // Grow from one spacing until the ball pokes out (these balls are small: thin walls,
+      // sharp edges), then bisect: fewer closest-point queries than bisecting from max_radius.
+      double a = 0, b = std::min(spacing, max_radius);
+      while (b < max_radius && inside(b)) {
+        a = b;
+        b = std::min(2 * b, max_radius);
+      }
+      if (b == max_radius && inside(b)) a = b;
+      while (b - a > 0.02 * spacing) {
+        const double mid = 0.5 * (a + b);
+        (inside(mid) ? a : b) = mid;
       }
       Pole& ball = exact[w];
       ball.center = p - a * n;
