@@ -20,6 +20,7 @@ void bind_grasp_test(py::module_& m) {
       .def_readwrite("contact_distance", &GraspTestOptions::contact_distance, "metres")
       .def_readwrite("cluster_radius", &GraspTestOptions::cluster_radius, "metres")
       .def_readwrite("patch_grid", &GraspTestOptions::patch_grid, "0 = point contacts; n = n x n grid per touching box face")
+      .def_readwrite("self_collision", &GraspTestOptions::self_collision, "closing DoFs also stop at hand-hand contact")
       .def_readwrite("method", &GraspTestOptions::method)
       .def_readwrite("threads", &GraspTestOptions::threads);
 

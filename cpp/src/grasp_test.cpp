@@ -10,6 +10,8 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "hand_fcl.hpp"
 #include "matgrasp/mesh_queries.hpp"
@@ -94,6 +96,10 @@ struct HandSetup {
   // Per DoF an upper bound on how far (metres) any point of its shapes moves per unit of the
   // DoF: turns the metric step and tolerance into DoF steps.
   Vector lever;
+  // Per DoF the shape pairs (a moved by it) whose collision blocks it: not on the same or on
+  // adjacent links (they overlap at joints by design), and not already touching at the open
+  // preshape.
+  std::vector<std::vector<std::pair<int, int>>> dof_pairs;
   Eigen::Isometry3d gcp_in_hand;
 };
 
@@ -133,6 +139,29 @@ HandSetup setup_hand(const HandModel& hand) {
   for (size_t j = 0; j < joints.size(); ++j)
     if (joints[j].dof >= 0) h.lever[joints[j].dof] += std::abs(joints[j].multiplier) * reach[j];
   h.gcp_in_hand = poses[hand.gcp_link()];
+
+  const int ns = static_cast<int>(cs.size());
+  auto objects = make_fcl_objects(h.shapes);
+  place_fcl_objects(h.shapes, poses, Eigen::Isometry3d::Identity(), objects);
+  auto parent_of = [&](int l) { return links[l].parent_joint < 0 ? -1 : joints[links[l].parent_joint].parent_link; };
+  std::vector<std::vector<bool>> allowed(ns, std::vector<bool>(ns, false));
+  for (int a = 0; a < ns; ++a)
+    for (int b = a + 1; b < ns; ++b) {
+      const int la = cs[a].link, lb = cs[b].link;
+      if (la == lb || parent_of(la) == lb || parent_of(lb) == la) continue;
+      fcl::CollisionRequestd req;
+      fcl::CollisionResultd out;
+      if (fcl::collide(objects[a].get(), objects[b].get(), req, out) > 0) continue;
+      allowed[a][b] = allowed[b][a] = true;
+    }
+  h.dof_pairs.assign(nd, {});
+  for (int d = 0; d < nd; ++d) {
+    std::vector<bool> moved(ns, false);
+    for (int s : h.dof_shapes[d]) moved[s] = true;
+    for (int a : h.dof_shapes[d])
+      for (int b = 0; b < ns; ++b)
+        if (allowed[a][b] && (!moved[b] || a < b)) h.dof_pairs[d].emplace_back(a, b);
+  }
   return h;
 }
 
@@ -268,8 +297,34 @@ class Tester {
     return false;
   }
 
+  // Whether closing DoF k is blocked at these link poses: one of its shapes touches the object
+  // or (self_collision) another shape of the hand.
+  bool blocked(int k, const std::vector<Eigen::Isometry3d>& links, const Eigen::Isometry3d& pose,
+               Workspace& w) const {
+    if (collides(setup_.dof_shapes[k], links, pose, w)) return true;
+    if (!o_.self_collision) return false;
+    // Relative poses only: the hand frame will do.
+    std::vector<char> placed(setup_.shapes.size(), 0);
+    auto place = [&](int s) {
+      if (placed[s]) return;
+      w.hand[s]->setTransform(links[setup_.shapes[s].link] * setup_.shapes[s].local);
+      w.hand[s]->computeAABB();
+      placed[s] = 1;
+    };
+    for (const auto& [a, b] : setup_.dof_pairs[k]) {
+      place(a);
+      place(b);
+      if (!w.hand[a]->getAABB().overlap(w.hand[b]->getAABB())) continue;
+      fcl::CollisionRequestd req;
+      fcl::CollisionResultd out;
+      if (fcl::collide(w.hand[a].get(), w.hand[b].get(), req, out) > 0) return true;
+    }
+    return false;
+  }
+
   // Every DoF steps from open toward closed in turn (interleaved, one step each per round) and
-  // stops, bisected to gap_tolerance, when a shape it moves touches the object. DoFs are
+  // stops, bisected to gap_tolerance, when a shape it moves touches the object (or another
+  // link, with self_collision). DoFs are
   // independent: a finger whose proximal link is blocked keeps closing its distal joint.
   void close(Vector& q, const Eigen::Isometry3d& pose, Workspace& w) const {
     const int nd = static_cast<int>(q.size());
@@ -287,11 +342,11 @@ class Tester {
         const double next = dir > 0 ? std::min(target, q[k] + step) : std::max(target, q[k] - step);
         Vector trial = q;
         trial[k] = next;
-        if (collides(setup_.dof_shapes[k], hand_.link_poses(trial), pose, w)) {
+        if (blocked(k, hand_.link_poses(trial), pose, w)) {
           double lo = q[k], hi = next;  // lo free, hi collides
           while (std::abs(hi - lo) * setup_.lever[k] > o_.gap_tolerance) {
             trial[k] = 0.5 * (lo + hi);
-            (collides(setup_.dof_shapes[k], hand_.link_poses(trial), pose, w) ? hi : lo) = trial[k];
+            (blocked(k, hand_.link_poses(trial), pose, w) ? hi : lo) = trial[k];
           }
           q[k] = lo;
           active[k] = false;

@@ -86,6 +86,7 @@ def test_grasps(
     contact_distance: float = 1e-3,
     cluster_radius: float = 0.003,
     patch_grid: int = 0,
+    self_collision: bool = True,
     method: str = "expanding",
     threads: int = 0,
 ) -> GraspTestResults:
@@ -101,7 +102,9 @@ def test_grasps(
     within ``contact_distance`` give one contact each (nearest object point), merged within
     ``cluster_radius``. ``patch_grid`` n > 0: a touching box shape also adds the object points
     nearest an n x n grid over its face toward the object (within ``contact_distance``), so a
-    flat jaw on a flat face is a contact patch rather than one point. method: "expanding" (fast, volume NaN) or "hull" (epsilon and volume).
+    flat jaw on a flat face is a contact patch rather than one point. ``self_collision``: a
+    closing DoF also stops when its links touch other links of the hand (adjacent links and
+    pairs touching when open excepted). method: "expanding" (fast, volume NaN) or "hull" (epsilon and volume).
     Raises ValueError on bad input.
     """
     if not isinstance(hand, _core.HandModel):
@@ -129,6 +132,7 @@ def test_grasps(
     if not isinstance(patch_grid, (int, np.integer)) or isinstance(patch_grid, bool) or not 0 <= patch_grid <= 32:
         raise ValueError(f"patch_grid must be an integer in 0..32, got {patch_grid!r}")
     opts.patch_grid = int(patch_grid)
+    opts.self_collision = bool(self_collision)
     if method not in METHODS:
         raise ValueError(f"method must be one of {sorted(METHODS)}, got {method!r}")
     opts.method = METHODS[method]

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "matgrasp/grasp_test.hpp"
 #include "matgrasp/mesh_queries.hpp"
@@ -71,7 +72,68 @@ Points shape_centres(const HandModel& hand, const GraspResult& r) {
   return c;
 }
 
+// Separating-axis test of two boxes (full edge lengths), overlapping by more than tol.
+bool boxes_overlap(const Eigen::Isometry3d& ta, const Vec3& sa, const Eigen::Isometry3d& tb, const Vec3& sb,
+                   double tol) {
+  std::vector<Vec3> axes;
+  for (int i = 0; i < 3; ++i) {
+    axes.push_back(ta.linear().col(i));
+    axes.push_back(tb.linear().col(i));
+    for (int j = 0; j < 3; ++j) axes.push_back(ta.linear().col(i).cross(tb.linear().col(j)));
+  }
+  const Vec3 d = tb.translation() - ta.translation();
+  for (Vec3 n : axes) {
+    if (n.norm() < 1e-9) continue;
+    n.normalize();
+    double ra = 0, rb = 0;
+    for (int i = 0; i < 3; ++i) {
+      ra += 0.5 * sa[i] * std::abs(ta.linear().col(i).dot(n));
+      rb += 0.5 * sb[i] * std::abs(tb.linear().col(i).dot(n));
+    }
+    if (std::abs(d.dot(n)) > ra + rb - tol) return false;
+  }
+  return true;
+}
+
+// Pairs of the hand's box shapes overlapping at dofs, skipping those on the same or adjacent
+// links and those that already overlap at the open preshape.
+int self_overlaps(const HandModel& hand, const Vector& dofs) {
+  const auto& cs = hand.collision_shapes();
+  const auto open = hand.link_poses(hand.open_preshape()), now = hand.link_poses(dofs);
+  auto parent = [&](int l) {
+    const int j = hand.links()[l].parent_joint;
+    return j < 0 ? -1 : hand.joints()[j].parent_link;
+  };
+  int count = 0;
+  for (size_t a = 0; a < cs.size(); ++a)
+    for (size_t b = a + 1; b < cs.size(); ++b) {
+      const int la = cs[a].link, lb = cs[b].link;
+      if (la == lb || parent(la) == lb || parent(lb) == la) continue;
+      if (boxes_overlap(open[la] * cs[a].local, cs[a].size, open[lb] * cs[b].local, cs[b].size, 0)) continue;
+      count += boxes_overlap(now[la] * cs[a].local, cs[a].size, now[lb] * cs[b].local, cs[b].size, 1e-6);
+    }
+  return count;
+}
+
 }  // namespace
+
+// ARMAR closing on air (the object far away): with self_collision the fingers stop where they
+// meet each other; without, every DoF reaches its limit and links pass through each other.
+TEST(GraspTest, SelfCollisionStopsFingers) {
+  const auto hand = load_hand("armar3_right");
+  const TriangleMesh cube = test::box(0.01, 0.01, 0.01);
+  const Candidates far = one_candidate(Vec3(0, 0, 0.5), -Vec3::UnitZ(), Vec3::UnitY());
+  GraspTestOptions o;
+  const GraspResult on = test_grasps(cube, *hand, far, o)[0];
+  o.self_collision = false;
+  const GraspResult off = test_grasps(cube, *hand, far, o)[0];
+  EXPECT_EQ(on.status, GraspStatus::no_contact);
+  EXPECT_EQ(off.status, GraspStatus::no_contact);
+  EXPECT_TRUE(off.dofs.isApprox(hand->closed_preshape()));
+  EXPECT_GT(self_overlaps(*hand, off.dofs), 0);
+  EXPECT_EQ(self_overlaps(*hand, on.dofs), 0);
+  EXPECT_LT(on.dofs.sum(), off.dofs.sum());
+}
 
 // A 4 cm cube between the jaws: approach -z through the centre, +y along the jaw faces, so the
 // jaws close along x. The open hand does not touch the cube (the palm ends 1 cm above it), so
@@ -181,6 +243,7 @@ TEST(GraspTest, ArmarOnCylinder) {
   EXPECT_NEAR((r.pose.block<3, 1>(0, 1).dot(Vec3::UnitY())), 1.0, 1e-9);
   const Points centres = shape_centres(*hand, r);
   EXPECT_FALSE(points_inside(cyl, centres).any());
+  EXPECT_EQ(self_overlaps(*hand, r.dofs), 0);
   // No penetration anywhere: a 7x7x7 grid through every (box) shape stays out of the
   // polygon's inscribed cylinder, which lies inside the mesh.
   const double inner = 0.025 * std::cos(M_PI / 48) - 1e-6;

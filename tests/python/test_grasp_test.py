@@ -96,6 +96,19 @@ def test_armar_on_cylinder(cylinder_y):
     assert r.poses[0][:3, 1] @ [0, 1, 0] == pytest.approx(1.0)
 
 
+def test_self_collision_stops_fingers_on_air():
+    # The object far below: nothing to touch. Without self-collision every DoF reaches its
+    # closing limit; with it the fingers stop where they meet.
+    cube = matgrasp.load_mesh(shapes.box(0.01, 0.01, 0.01))
+    hand = matgrasp.load_hand("armar3_right")
+    far = one([0, 0, 0.5], [0, 0, -1], [0, 1, 0])
+    off = matgrasp.test_grasps(cube, hand, far, self_collision=False)
+    on = matgrasp.test_grasps(cube, hand, far)
+    np.testing.assert_allclose(off.joint_values[0], hand.upper_limits)
+    assert on.joint_values[0].sum() < off.joint_values[0].sum()
+    assert on.status[0] == off.status[0] == "no_contact"
+
+
 def test_start_inside_retracts_until_free():
     # The whole open hand starts inside a 50 cm cube (FCL sees no surface crossing there).
     big = matgrasp.load_mesh(shapes.box(0.25, 0.25, 0.25))

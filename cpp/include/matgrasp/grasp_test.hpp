@@ -32,6 +32,10 @@ struct GraspTestOptions {
   // nearest to an n x n grid over its face toward the object, where within contact_distance:
   // a flat jaw on a flat face becomes a patch of contacts (which resists torsion).
   int patch_grid = 0;
+  // A closing DoF also stops when a link it moves touches another link of the hand (adjacent
+  // links, and pairs already touching when open, excepted). Off: fingers may pass through
+  // each other, as in a contact-only simulation.
+  bool self_collision = true;
   // Hull: epsilon and GWS volume. Expanding: the same epsilon, faster, volume NaN.
   EpsilonMethod method = EpsilonMethod::Expanding;
   int threads = 0;  // 0 = all hardware threads; results do not depend on it
