@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['CandidateOptions', 'Candidates', 'CollisionShape', 'EpsilonMethod', 'HandJoint', 'HandLink', 'HandModel', 'JointType', 'LocalSymmetry', 'LocalSymmetryOptions', 'MedialAxis', 'MedialAxisOptions', 'MedialAxisStats', 'MeshError', 'MeshOptions', 'MeshReport', 'QualityOptions', 'QualityResult', 'SamplingOptions', 'ShapeType', 'SphereFilterOptions', 'SphereGrid', 'SurfaceSamples', 'TriangleMesh']
+__all__: list[str] = ['CandidateOptions', 'Candidates', 'CollisionShape', 'EpsilonMethod', 'GraspResult', 'GraspStatus', 'GraspTestOptions', 'HandJoint', 'HandLink', 'HandModel', 'JointType', 'LocalSymmetry', 'LocalSymmetryOptions', 'MedialAxis', 'MedialAxisOptions', 'MedialAxisStats', 'MeshError', 'MeshOptions', 'MeshReport', 'QualityOptions', 'QualityResult', 'SamplingOptions', 'ShapeType', 'SphereFilterOptions', 'SphereGrid', 'SurfaceSamples', 'TriangleMesh']
 class MeshError(ValueError):
     pass
 class TriangleMesh:
@@ -924,6 +924,179 @@ class QualityResult:
         """
         6-D volume of the GWS; NaN if not computed
         """
+class GraspStatus:
+    """
+    Members:
+    
+      force_closure
+    
+      not_force_closure
+    
+      no_contact
+    
+      collision_after_retract
+    """
+    __members__: typing.ClassVar[dict[str, GraspStatus]]
+    collision_after_retract: typing.ClassVar[GraspStatus]
+    force_closure: typing.ClassVar[GraspStatus]
+    no_contact: typing.ClassVar[GraspStatus]
+    not_force_closure: typing.ClassVar[GraspStatus]
+    @typing.overload
+    def __eq__(self, other: GraspStatus) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: GraspStatus) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class GraspTestOptions:
+    method: EpsilonMethod
+    def __init__(self) -> None:
+        ...
+    @property
+    def cluster_radius(self) -> float:
+        """
+        metres
+        """
+    @cluster_radius.setter
+    def cluster_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def cone_edges(self) -> int:
+        ...
+    @cone_edges.setter
+    def cone_edges(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def contact_distance(self) -> float:
+        """
+        metres
+        """
+    @contact_distance.setter
+    def contact_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gap_tolerance(self) -> float:
+        """
+        metres
+        """
+    @gap_tolerance.setter
+    def gap_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_retract(self) -> float:
+        """
+        metres
+        """
+    @max_retract.setter
+    def max_retract(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def mu(self) -> float:
+        ...
+    @mu.setter
+    def mu(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def patch_grid(self) -> int:
+        """
+        0 = point contacts; n = n x n grid per touching box face
+        """
+    @patch_grid.setter
+    def patch_grid(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def retract_step(self) -> float:
+        """
+        metres
+        """
+    @retract_step.setter
+    def retract_step(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def self_collision(self) -> bool:
+        """
+        closing DoFs also stop at hand-hand contact
+        """
+    @self_collision.setter
+    def self_collision(self, arg0: bool) -> None:
+        ...
+    @property
+    def threads(self) -> int:
+        ...
+    @threads.setter
+    def threads(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class GraspResult:
+    """
+    One tested candidate.
+    """
+    @property
+    def candidate(self) -> int:
+        ...
+    @property
+    def contacts(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+        """
+        (C, 3) object-side contact points
+        """
+    @property
+    def dofs(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (D,) closed DoF values
+        """
+    @property
+    def epsilon(self) -> float:
+        ...
+    @property
+    def normals(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+        """
+        (C, 3) unit inward normals
+        """
+    @property
+    def pose(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
+        """
+        (4, 4) hand base in the object frame
+        """
+    @property
+    def retract(self) -> float:
+        """
+        metres backed out along -approach
+        """
+    @property
+    def status(self) -> GraspStatus:
+        ...
+    @property
+    def status_name(self) -> str:
+        ...
+    @property
+    def volume(self) -> float:
+        ...
 def _bundled_hands(hands_dir: str = '') -> list[str]:
     ...
 def _candidate_grasps(medial_axis: MedialAxis, symmetry: LocalSymmetry, options: CandidateOptions) -> Candidates:
@@ -958,5 +1131,9 @@ def _points_inside(mesh: TriangleMesh, points: typing.Annotated[numpy.typing.Arr
     ...
 def _sample_surface(mesh: TriangleMesh, count: typing.SupportsInt | typing.SupportsIndex, options: SamplingOptions) -> SurfaceSamples:
     ...
+def _test_grasps(mesh: TriangleMesh, hand: HandModel, targets: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 3]"], approaches: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 3]"], orientations: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 3]"], options: GraspTestOptions) -> list[GraspResult]:
+    """
+    list of GraspResult, one per candidate (M, 3) rows
+    """
 def _validate_mesh(mesh: TriangleMesh) -> MeshReport:
     ...
