@@ -40,45 +40,25 @@ struct Pole {
 // The few farthest circumcentres of a sample's incident cells on its inner (-n) side, farthest
 // first. The first is the inner Voronoi pole (Amenta, Choi, Kolluri: The power crust); the
 // others stand in when it is a sliver that the guards reject.
-using CellKey = std::array<std::int32_t, 4>;  // the cell's sample indices, ascending
-
-// The cell's samples in ascending order, so the circumcentre is computed from the same
-// arguments in the same order whatever order the triangulation lists them in.
-CellKey cell_key(Delaunay::Cell_handle c) {
-  CellKey k{c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()};
-  std::sort(k.begin(), k.end());
-  return k;
-}
-
-struct CellKeyHash {
-  size_t operator()(const CellKey& k) const {
-    std::uint64_t h = 0x9E3779B97F4A7C15ULL;
-    for (std::int32_t v : k) h = (h ^ static_cast<std::uint32_t>(v)) * 0x100000001B3ULL;
-    return static_cast<size_t>(h);
-  }
-};
-
-Vec3 circumcentre(const SurfaceSamples& s, const CellKey& k) {
-  auto P = [&](int j) { return K::Point_3(s.points(k[j], 0), s.points(k[j], 1), s.points(k[j], 2)); };
-  return to_vec(CGAL::circumcenter(P(0), P(1), P(2), P(3)));
+Vec3 circumcentre(Delaunay::Cell_handle c) {
+  return to_vec(CGAL::circumcenter(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(),
+                                   c->vertex(3)->point()));
 }
 
 // The few farthest circumcentres of a sample's incident cells on its inner (-n) side,
-// farthest first (ties by cell key). The first is the inner Voronoi pole (Amenta, Choi,
-// Kolluri: The power crust); the others stand in when it is a sliver the guards reject.
+// farthest first. The first is the inner Voronoi pole (Amenta, Choi, Kolluri: The power
+// crust); the others stand in when it is a sliver the guards reject. The serial triangulation
+// lists its cells in the same order every run, so ties (equal distances) resolve the same way.
 template <int N>
 struct PoleCandidates {
   double d2[N];
-  CellKey cell[N];
+  Delaunay::Cell_handle cell[N];
   int count = 0;
 
-  static bool before(double da, const CellKey& ka, double db, const CellKey& kb) {
-    return da != db ? da > db : ka < kb;
-  }
-  void offer(double dist2, const CellKey& c) {
-    if (count == N && !before(dist2, c, d2[N - 1], cell[N - 1])) return;
+  void offer(double dist2, Delaunay::Cell_handle c) {
+    if (count == N && dist2 <= d2[N - 1]) return;
     int i = count < N ? count++ : N - 1;
-    while (i > 0 && before(dist2, c, d2[i - 1], cell[i - 1])) {
+    while (i > 0 && d2[i - 1] < dist2) {
       d2[i] = d2[i - 1];
       cell[i] = cell[i - 1];
       --i;
@@ -92,23 +72,22 @@ constexpr int kMaxCandidates = 4;
 std::vector<PoleCandidates<kMaxCandidates>> pole_candidates(const Delaunay& dt, const SurfaceSamples& s) {
   std::vector<PoleCandidates<kMaxCandidates>> cand(static_cast<size_t>(s.points.rows()));
   for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
-    const CellKey key = cell_key(c);
-    const Vec3 cc = circumcentre(s, key);
+    const Vec3 cc = circumcentre(c);
     for (int k = 0; k < 4; ++k) {
-      const std::int32_t i = key[k];
+      const std::int32_t i = c->vertex(k)->info();
       const Vec3 d = cc - s.points.row(i).transpose();
       if (d.dot(s.normals.row(i).transpose()) >= 0) continue;
-      cand[i].offer(d.squaredNorm(), key);
+      cand[i].offer(d.squaredNorm(), c);
     }
   }
   return cand;
 }
 
-Pole make_pole(const SurfaceSamples& s, const CellKey& key, double d2) {
+Pole make_pole(Delaunay::Cell_handle c, double d2) {
   Pole p;
-  p.center = circumcentre(s, key);
+  p.center = circumcentre(c);
   p.radius = std::sqrt(d2);
-  for (int k = 0; k < 4; ++k) p.samples[k] = key[k];
+  for (int k = 0; k < 4; ++k) p.samples[k] = c->vertex(k)->info();
   return p;
 }
 
@@ -242,7 +221,7 @@ MedialAxis medial_axis(const TriangleMesh& mesh, const MedialAxisOptions& o) {
   const int rounds = std::clamp(o.pole_candidates, 1, kMaxCandidates);
   std::vector<Pole> poles;
   std::vector<Judged> judged;
-  std::unordered_map<CellKey, std::int32_t, CellKeyHash> pole_of_cell;
+  std::unordered_map<const void*, std::int32_t> pole_of_cell;
   pole_of_cell.reserve(static_cast<size_t>(o.samples) * 2);
   std::vector<std::int32_t> waiting(static_cast<size_t>(o.samples));
   std::iota(waiting.begin(), waiting.end(), 0);
@@ -253,8 +232,8 @@ MedialAxis medial_axis(const TriangleMesh& mesh, const MedialAxisOptions& o) {
       const auto& c = candidates[waiting[w]];
       offered[w] = -1;
       if (r >= c.count) continue;
-      auto [it, fresh] = pole_of_cell.try_emplace(c.cell[r], static_cast<std::int32_t>(poles.size()));
-      if (fresh) poles.push_back(make_pole(s, c.cell[r], c.d2[r]));
+      auto [it, fresh] = pole_of_cell.try_emplace(&*c.cell[r], static_cast<std::int32_t>(poles.size()));
+      if (fresh) poles.push_back(make_pole(c.cell[r], c.d2[r]));
       offered[w] = it->second;
     }
     judged.resize(poles.size());
