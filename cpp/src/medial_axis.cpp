@@ -10,7 +10,6 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
-#include <array>
 #include <unordered_map>
 
 #include "matgrasp/mesh_queries.hpp"
