@@ -38,6 +38,17 @@ def save_figure(fig, path) -> str:
 VIEW = dict(elev=12, azim=-72)  # from the front (-y) and a little to the side
 
 
+def _finish(fig, title, path):
+    """Common end of the figure functions: suptitle, then written (and closed) if a path is
+    given, else returned open for a notebook to show."""
+    if title:
+        fig.suptitle(title)
+    if path is not None:
+        save_figure(fig, path)
+        _pyplot().close(fig)
+    return fig
+
+
 def _equal_axes(ax, pts):
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     mid, half = (lo + hi) / 2, (hi - lo).max() / 2 or 1.0
@@ -76,12 +87,7 @@ def medial_axis_figure(ma, title="", path=None, k_values=(0.3, 0.5, 0.7), min_an
         _equal_axes(ax, c if len(c) else np.zeros((1, 3)))
         ax.set_title(f"{label}\n{mask.sum()} spheres", fontsize=9)
         ax.set_axis_off()
-    if title:
-        fig.suptitle(title)
-    if path is not None:
-        save_figure(fig, path)
-        plt.close(fig)
-    return fig
+    return _finish(fig, title, path)
 
 
 def draw_candidates(ax, ma, symmetry, candidates, max_rays=400, seed=0, colorbar=None):
@@ -121,10 +127,7 @@ def candidates_figure(ma, symmetry, candidates, title="", path=None, max_rays=40
     n_axis, n_rim = int(np.sum(candidates.class_codes == 2)), int(np.sum(candidates.class_codes == 3))
     ax.set_title(f"{title}\n{n_axis} axis (orange) and {n_rim} rim (green) candidates"
                  + (f", {drawn} drawn" if drawn < len(candidates) else ""), fontsize=9)
-    if path is not None:
-        save_figure(fig, path)
-        plt.close(fig)
-    return fig
+    return _finish(fig, "", path)
 
 
 def parameter_grid_figure(ma, r_n_values=(0.01, 0.03), k_values=(0.0, 0.3, 0.5, 0.7), title="",
@@ -141,12 +144,7 @@ def parameter_grid_figure(ma, r_n_values=(0.01, 0.03), k_values=(0.0, 0.3, 0.5, 
             ax = fig.add_subplot(len(r_n_values), len(k_values), i * len(k_values) + j + 1, projection="3d")
             draw_candidates(ax, ma, sym, cands, max_rays, seed)
             ax.set_title(f"r_N = {100 * r_n:g} cm, r_min = {k:g} r_max\n{len(cands)} candidates", fontsize=8)
-    if title:
-        fig.suptitle(title)
-    if path is not None:
-        save_figure(fig, path)
-        plt.close(fig)
-    return fig
+    return _finish(fig, title, path)
 
 
 def _box_edges(size):
@@ -212,9 +210,4 @@ def grasp_figure(mesh, hand, grasps, indices=None, title="", path=None):
         _equal_axes(ax, np.vstack(pts))
         ax.set_axis_off()
         ax.set_title(f"grasp {g}: {grasps.status[g]}\nepsilon {grasps.epsilon[g]:.4f}, {len(p)} contacts", fontsize=9)
-    if title:
-        fig.suptitle(title)
-    if path is not None:
-        save_figure(fig, path)
-        plt.close(fig)
-    return fig
+    return _finish(fig, title, path)
