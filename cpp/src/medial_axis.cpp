@@ -100,7 +100,9 @@ double largest_angle(const std::vector<Vec3>& directions) {
 }
 
 MedialAxis medial_axis(const TriangleMesh& mesh, const MedialAxisOptions& o) {
-  if (o.samples < 8) throw std::invalid_argument("medial_axis: samples must be >= 8, got " + std::to_string(o.samples));
+  if (o.samples < 8 || o.samples > kMaxSamples)
+    throw std::invalid_argument("medial_axis: samples must be in 8.." + std::to_string(kMaxSamples) + ", got " +
+                                std::to_string(o.samples));
   if (!(o.touch_tolerance >= 0) || !(o.protrusion_tolerance >= 0))
     throw std::invalid_argument("medial_axis: touch_tolerance and protrusion_tolerance must be >= 0");
   const MeshReport report = validate_mesh(mesh);

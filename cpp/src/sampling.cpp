@@ -49,6 +49,9 @@ Points corner_normals(const TriangleMesh& mesh, double crease_angle) {
 SurfaceSamples sample_surface(const TriangleMesh& mesh, int count, const SamplingOptions& options) {
   const std::uint64_t seed = options.seed;
   if (count <= 0) throw MeshError("sample count must be positive, got " + std::to_string(count));
+  if (count > kMaxSamples)
+    throw MeshError("sample count " + std::to_string(count) + " is above the limit of " + std::to_string(kMaxSamples) +
+                    " (about 0.5 GB of medial-axis work per million samples)");
   if (mesh.faces.rows() == 0) throw MeshError("cannot sample a mesh without faces");
   const Vector area = face_areas(mesh);
   std::vector<double> cumulative(area.size());

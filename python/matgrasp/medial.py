@@ -50,8 +50,8 @@ def medial_axis(
     """
     if method not in METHODS:
         raise ValueError(f"medial_axis: method must be one of {METHODS}, got {method!r}")
-    if int(samples) < 8:
-        raise ValueError(f"medial_axis: samples must be at least 8, got {samples}")
+    if not 8 <= int(samples) <= 20_000_000:
+        raise ValueError(f"medial_axis: samples must be in 8..20,000,000 (about 0.5 GB per million), got {samples}")
     if int(seed) < 0:
         raise ValueError(f"medial_axis: seed must be >= 0, got {seed}")
     o = _core.MedialAxisOptions()

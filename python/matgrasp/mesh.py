@@ -139,8 +139,8 @@ def sample_surface(mesh: MeshLike, count: int, seed: int = 0, *, smooth: bool = 
     smooth: lift the points onto the Phong patches of the triangles (the smooth surface the
         mesh tessellates), with interpolated normals; edges sharper than crease_angle
         (radians) stay sharp."""
-    if int(count) <= 0:
-        raise ValueError(f"sample_surface: count must be positive, got {count}")
+    if not 0 < int(count) <= 20_000_000:
+        raise ValueError(f"sample_surface: count must be in 1..20,000,000, got {count}")
     o = _core.SamplingOptions()
     o.seed = int(seed)
     o.smooth = bool(smooth)

@@ -173,6 +173,11 @@ def test_bad_arguments_raise():
     m = matgrasp.load_mesh(shapes.box())
     with pytest.raises(ValueError, match="samples"):
         matgrasp.medial_axis(m, samples=3)
+    # Refused up front instead of exhausting memory (2e9 samples would need ~1 TB).
+    with pytest.raises(ValueError, match="samples"):
+        matgrasp.medial_axis(m, samples=2_000_000_000)
+    with pytest.raises(ValueError, match="count"):
+        matgrasp.sample_surface(m, 10**9)
     with pytest.raises(ValueError, match="method"):
         matgrasp.medial_axis(m, method="shrinking_ball")
     open_box = matgrasp.load_mesh((shapes.box()[0], shapes.box()[1][1:]), allow_open=True)

@@ -84,6 +84,10 @@ struct SamplingOptions {
   double phong_alpha = 0.75;
 };
 
+// More samples than this are refused rather than risking the process on memory: the medial
+// axis needs about 0.5 GB per million (reference/medial-axis-facts.md), so 20 million is ~10 GB.
+constexpr int kMaxSamples = 20'000'000;
+
 // Area-uniform random points on the surface; same mesh + options -> same samples, bit for bit.
 SurfaceSamples sample_surface(const TriangleMesh& mesh, int count, const SamplingOptions& options = {});
 
