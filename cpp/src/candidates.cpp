@@ -36,7 +36,8 @@ std::vector<std::int32_t> thin_out(const MedialAxis& ma, const std::vector<std::
 }  // namespace
 
 Candidates candidate_grasps(const MedialAxis& ma, const LocalSymmetry& sym, const CandidateOptions& o) {
-  if (o.axis_directions < 1) throw std::invalid_argument("candidate_grasps: axis_directions must be >= 1");
+  if (o.axis_directions < 1 || o.axis_directions > 360)
+    throw std::invalid_argument("candidate_grasps: axis_directions must be in 1..360, got " + std::to_string(o.axis_directions));
   if (!(o.spread >= 0) || o.max_seeds < 0) throw std::invalid_argument("candidate_grasps: spread and max_seeds must be >= 0");
   if (sym.classes.size() != ma.size()) throw std::invalid_argument("candidate_grasps: symmetry does not belong to this medial axis");
 

@@ -116,9 +116,13 @@ Wrenches contact_wrenches(const Points& points, const Points& normals,
   if (!(std::isfinite(options.mu) && options.mu >= 0))
     bad(std::string(where) + ": mu must be a finite number >= 0, got " +
         std::to_string(options.mu));
-  if (options.cone_edges < 3)
-    bad(std::string(where) + ": cone_edges must be at least 3, got " +
+  if (options.cone_edges < 3 || options.cone_edges > 1024)
+    bad(std::string(where) + ": cone_edges must be in 3..1024, got " +
         std::to_string(options.cone_edges));
+  // Bound the wrench array (and the hull work on it) instead of exhausting memory.
+  if (static_cast<double>(points.rows()) * options.cone_edges > 1e6)
+    bad(std::string(where) + ": contacts x cone_edges must be at most 1,000,000, got " +
+        std::to_string(points.rows()) + " x " + std::to_string(options.cone_edges));
   require_finite(points, "points", where);
   require_finite(normals, "normals", where);
   const Eigen::Index N = points.rows();

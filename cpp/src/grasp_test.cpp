@@ -38,6 +38,11 @@ void check_options(const GraspTestOptions& o) {
   if (o.cone_edges < 3) bad("cone_edges must be >= 3, got " + std::to_string(o.cone_edges));
   if (!finite(o.retract_step) || o.retract_step <= 0) bad("retract_step must be > 0");
   if (!finite(o.max_retract) || o.max_retract < 0) bad("max_retract must be >= 0");
+  // The retract and every finger's closing walk in steps of retract_step: bound their number
+  // so a tiny step is an error, not a hang.
+  if (std::max(o.max_retract, 0.3) / o.retract_step > 1e5)
+    bad("retract_step is too small: more than 100,000 steps to cover max_retract (or 0.3 m of finger travel)");
+  if (o.cone_edges > 64) bad("cone_edges must be <= 64, got " + std::to_string(o.cone_edges));
   if (!finite(o.gap_tolerance) || o.gap_tolerance <= 0) bad("gap_tolerance must be > 0");
   if (!finite(o.contact_distance) || o.contact_distance <= o.gap_tolerance)
     bad("contact_distance must exceed gap_tolerance (a touching finger ends up to gap_tolerance away)");

@@ -108,8 +108,8 @@ def candidate_grasps(
     o = _core.CandidateOptions()
     o.symmetry = _symmetry_options(r_n, k, min_object_angle, max_diameter, axis_threshold,
                                    plane_threshold, min_neighbours, threads)
-    if int(axis_directions) < 1:
-        raise ValueError(f"axis_directions must be >= 1, got {axis_directions!r}")
+    if not 1 <= int(axis_directions) <= 360:
+        raise ValueError(f"axis_directions must be in 1..360, got {axis_directions!r}")
     o.axis_directions = int(axis_directions)
     o.flipped = bool(flipped)
     o.spread = 0.0 if spread is None else _positive("spread", spread)

@@ -187,5 +187,7 @@ def test_bad_parameters_raise(figurine_ma):
         matgrasp.candidate_grasps(figurine_ma, k=1.5)
     with pytest.raises(ValueError, match="axis_directions"):
         matgrasp.candidate_grasps(figurine_ma, axis_directions=0)
+    with pytest.raises(ValueError, match="axis_directions"):
+        matgrasp.candidate_grasps(figurine_ma, axis_directions=10**9)  # memory, not a hang
     with pytest.raises(TypeError):
         matgrasp.candidate_grasps("not a medial axis")

@@ -350,3 +350,10 @@ def test_concurrent_calls_match_serial():
     with ThreadPoolExecutor(4) as pool:
         parallel = list(pool.map(lambda j: quality(j[0], j[1], mu=0.6, method=j[2]).epsilon, jobs))
     assert parallel == serial
+
+
+def test_oversized_cone_is_refused_not_allocated():
+    """1e7 edges per contact would be gigabytes of wrenches: a ValueError instead."""
+    p = np.array([[1.0, 0, 0], [-1.0, 0, 0], [0, 1.0, 0], [0, -1.0, 0]])
+    with pytest.raises(ValueError, match="cone_edges"):
+        matgrasp.grasp_quality(p, -p, cone_edges=10**7, center=np.zeros(3))

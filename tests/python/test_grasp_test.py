@@ -144,6 +144,8 @@ def test_serial_equals_parallel_on_bottle():
     dict(mu=-1), dict(mu="a"), dict(cone_edges=2), dict(retract_step=0), dict(gap_tolerance=-1),
     dict(contact_distance=1e-5), dict(method="nope"), dict(threads=-1), dict(cluster_radius=np.nan),
     dict(patch_grid=-1), dict(patch_grid=1.5),
+    dict(retract_step=1e-12),  # would be ~1e11 steps: refused, not a hang
+    dict(cone_edges=10**6),  # would be 1e6 wrenches per contact
 ])
 def test_bad_options_raise(cube, kwargs):
     hand = matgrasp.load_hand("parallel_jaw")
