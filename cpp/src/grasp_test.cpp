@@ -288,18 +288,26 @@ class Tester {
                 const Eigen::Isometry3d& pose, Workspace& w) const {
     const fcl::AABBd& box = w.object->getAABB();
     for (int s : ids) {
-      const HandFclShape& sh = setup_.shapes[s];
-      fcl::CollisionObjectd& obj = *w.hand[s];
-      const Eigen::Isometry3d t = pose * links[sh.link] * sh.local;
-      obj.setTransform(t);
-      obj.computeAABB();
-      if (!obj.getAABB().overlap(box)) continue;
+      Eigen::Isometry3d t;
+      if (!place_near(s, links, pose, box, w, t)) continue;
       fcl::CollisionRequestd req;
       fcl::CollisionResultd out;
-      if (fcl::collide(w.object.get(), &obj, req, out) > 0) return true;
+      if (fcl::collide(w.object.get(), w.hand[s].get(), req, out) > 0) return true;
       if (queries_.inside(t.translation())) return true;
     }
     return false;
+  }
+
+  // Moves shape s to its pose in the object frame (returned in t) and says whether its
+  // bounding box meets `box`: the cheap test before any FCL query.
+  bool place_near(int s, const std::vector<Eigen::Isometry3d>& links, const Eigen::Isometry3d& pose,
+                  const fcl::AABBd& box, Workspace& w, Eigen::Isometry3d& t) const {
+    const HandFclShape& sh = setup_.shapes[s];
+    fcl::CollisionObjectd& obj = *w.hand[s];
+    t = pose * links[sh.link] * sh.local;
+    obj.setTransform(t);
+    obj.computeAABB();
+    return obj.getAABB().overlap(box);
   }
 
   // Whether closing DoF k is blocked at these link poses: one of its shapes touches the object
@@ -390,12 +398,9 @@ class Tester {
     };
     const auto& cs = hand_.collision_shapes();
     for (size_t s = 0; s < setup_.shapes.size(); ++s) {
-      const HandFclShape& sh = setup_.shapes[s];
+      Eigen::Isometry3d t;
+      if (!place_near(static_cast<int>(s), links, pose, box, w, t)) continue;
       fcl::CollisionObjectd& obj = *w.hand[s];
-      const Eigen::Isometry3d t = pose * links[sh.link] * sh.local;
-      obj.setTransform(t);
-      obj.computeAABB();
-      if (!obj.getAABB().overlap(box)) continue;
       fcl::DistanceRequestd req(true);  // nearest points
       fcl::DistanceResultd out;
       fcl::distance(w.object.get(), &obj, req, out);

@@ -61,11 +61,15 @@ def cmd_demo(args) -> int:
     print("-" * len(SUMMARY_HEADER))
     for name, path in objects.items():
         mesh = matgrasp.load_mesh(path)
-        gs = _plan(mesh, args, progress=False)
+        t = time.perf_counter()
+        ma = matgrasp.medial_axis(mesh, samples=args.samples, seed=args.seed)
+        mat_seconds = time.perf_counter() - t
+        gs = _plan(mesh, args, progress=False, ma=ma)  # the figures below reuse this MAT
+        gs.info["seconds"]["medial_axis"] = mat_seconds
+        gs.info["seconds"]["total"] += mat_seconds
         gs.save(out / f"{name}_grasps.json")
         print(_summary(name, gs), flush=True)
         if not args.no_figures:
-            ma = matgrasp.medial_axis(mesh, samples=args.samples, seed=args.seed)
             sym = matgrasp.local_symmetry(ma, r_n=args.r_n, k=args.k)
             cands = matgrasp.candidate_grasps(ma, r_n=args.r_n, k=args.k, symmetry=sym)
             medial_axis_figure(ma, title=f"{name}: medial spheres (red small, blue big)",
@@ -79,10 +83,11 @@ def cmd_demo(args) -> int:
     return EXIT_OK
 
 
-def _plan(mesh, args, progress):
+def _plan(mesh, args, progress, ma=None):
     from matgrasp.planner import plan_grasps
     return plan_grasps(mesh, hand=args.hand, r_n=args.r_n, k=args.k, mu=args.mu, seed=args.seed,
-                       samples=args.samples, max_seeds=args.max_seeds or None, progress=progress)
+                       samples=args.samples, max_seeds=args.max_seeds or None, progress=progress,
+                       precomputed_medial_axis=ma)
 
 
 def _summary(name, gs):

@@ -38,6 +38,7 @@ def plan_grasps(
     method: str = "expanding",
     threads: int = 0,
     progress: bool = False,
+    precomputed_medial_axis: Optional[_core.MedialAxis] = None,
 ) -> GraspSet:
     """Plan grasps of a known object (paper Sec. II).
 
@@ -47,7 +48,8 @@ def plan_grasps(
     cone_edges, method: the grasp test's quality measure (see test_grasps). samples, seed: the
     medial axis. max_seeds (default 64, so at most 512 candidates) and spread thin out the
     candidate seeds evenly; pass max_seeds=None to test every candidate (tens of thousands on
-    real objects). progress: print one line per stage.
+    real objects). progress: print one line per stage. precomputed_medial_axis: reuse a
+    MedialAxis of this mesh (then samples and seed do not apply to it).
 
     Returns a GraspSet with one tested grasp per candidate: poses (G, 4, 4) in the object
     frame, joint values, contacts, epsilon, volume, force_closure, status, the candidate it
@@ -58,7 +60,8 @@ def plan_grasps(
     mesh = as_mesh(mesh)
     say = print if progress else (lambda *a, **k: None)
     t0 = time.perf_counter()
-    ma = medial_axis(mesh, samples=samples, seed=seed, threads=threads)
+    ma = (precomputed_medial_axis if precomputed_medial_axis is not None
+          else medial_axis(mesh, samples=samples, seed=seed, threads=threads))
     t1 = time.perf_counter()
     say(f"medial axis: {len(ma)} spheres in {t1 - t0:.2f} s")
     sym = local_symmetry(ma, r_n=r_n, k=k, min_object_angle=min_object_angle, max_diameter=max_diameter,
