@@ -37,9 +37,8 @@ target_link_libraries(matgrasp
 target_compile_options(matgrasp PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
 target_compile_definitions(matgrasp PRIVATE MATGRASP_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-# Hand URDFs live inside the Python package so they ship in the wheel (data/README.md).
 target_compile_definitions(matgrasp PRIVATE
-  MATGRASP_HANDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/python/matgrasp/data/hands")
+  MATGRASP_HANDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/hands")
 
 if(MATGRASP_BUILD_PYTHON)
   find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
@@ -51,6 +50,11 @@ if(MATGRASP_BUILD_PYTHON)
   # The project's own test objects ship inside the package so `matgrasp demo` needs no checkout.
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/data/objects/ DESTINATION matgrasp/data/objects
           OPTIONAL FILES_MATCHING PATTERN "*.obj")
+  # Robot and hand models: one data home (data/), shipped in the wheel as matgrasp/data/.
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/data/hands/ DESTINATION matgrasp/data/hands
+          FILES_MATCHING PATTERN "*.urdf")
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/data/robots/ DESTINATION matgrasp/data/robots
+          OPTIONAL FILES_MATCHING PATTERN "*.urdf")
 endif()
 
 if(MATGRASP_BUILD_TESTS)

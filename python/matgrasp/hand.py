@@ -9,11 +9,11 @@ from typing import Union
 import numpy as np
 
 from matgrasp import _core
+from matgrasp.resources import data_dir
 from matgrasp._core import CollisionShape, HandJoint, HandLink, HandModel, JointType, ShapeType
 
-#: The bundled hand URDFs, shipped inside the package (the C++ library's compiled-in source
-#: tree path would not exist in an installed wheel).
-HANDS_DIR = Path(__file__).resolve().parent / "data" / "hands"
+#: The bundled hand URDFs (data/hands in the source tree, matgrasp/data/hands in a wheel).
+HANDS_DIR = data_dir() / "hands"
 
 
 def bundled_hands() -> list:

@@ -1,4 +1,8 @@
-"""Where the package's bundled data lives: hand URDFs and the project's own test objects."""
+"""Where the package's bundled data lives: hand and robot URDFs and the project's own objects.
+
+An installed wheel carries them in ``matgrasp/data/``; a source checkout (``PYTHONPATH=python``
+during development) finds them in the repository's ``data/`` folder.
+"""
 
 from __future__ import annotations
 
@@ -8,13 +12,11 @@ _PACKAGE = pathlib.Path(__file__).resolve().parent
 
 
 def data_dir() -> pathlib.Path:
-    """The installed package's data folder (hands/, objects/)."""
-    return _PACKAGE / "data"
+    """The data folder (hands/, robots/, objects/)."""
+    installed = _PACKAGE / "data"
+    return installed if installed.is_dir() else _PACKAGE.parents[1] / "data"
 
 
 def bundled_objects() -> dict:
     """Name -> path of the project's own test objects (OBJ, metres), sorted by name."""
-    folder = data_dir() / "objects"
-    if not folder.is_dir():  # a source checkout without an install
-        folder = _PACKAGE.parents[1] / "data" / "objects"
-    return {p.stem: p for p in sorted(folder.glob("*.obj"))}
+    return {p.stem: p for p in sorted((data_dir() / "objects").glob("*.obj"))}
