@@ -14,6 +14,7 @@ from matgrasp.grasp_test import test_grasps, GraspTestResults
 
 from matgrasp.graspset import GraspSet
 from matgrasp.planner import plan_grasps
+from matgrasp.fingerprint import mesh_hash
 
 __version__ = "0.1.0"
 
@@ -24,5 +25,5 @@ __all__ = [
     "HandModel", "load_hand", "bundled_hands",
     "grasp_quality", "epsilon_from_wrenches",
     "test_grasps", "GraspTestResults",
-    "GraspSet", "plan_grasps",
+    "GraspSet", "plan_grasps", "mesh_hash",
 ]
