@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.18)
-project(matgrasp VERSION 0.1.0 LANGUAGES CXX)
+project(matgrasp VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -26,7 +26,7 @@ find_package(Threads REQUIRED)
 find_library(TINYXML_LIBRARY NAMES tinyxml REQUIRED)
 
 # One static library holds the whole engine; the extension, tests and benchmarks link it.
-file(GLOB MATGRASP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/*.cpp)
+file(GLOB_RECURSE MATGRASP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/*.cpp)
 add_library(matgrasp STATIC ${MATGRASP_SOURCES})
 target_include_directories(matgrasp
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp/include
@@ -36,14 +36,11 @@ target_link_libraries(matgrasp
   PRIVATE CGAL::CGAL assimp::assimp fcl Qhull::qhull_r ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY})
 target_compile_options(matgrasp PRIVATE -Wall -Wextra -Wno-unused-parameter)
 
-target_compile_definitions(matgrasp PRIVATE MATGRASP_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-target_compile_definitions(matgrasp PRIVATE
-  MATGRASP_HANDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/hands")
 
 if(MATGRASP_BUILD_PYTHON)
   find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
   find_package(pybind11 CONFIG REQUIRED)
-  file(GLOB MATGRASP_BINDINGS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/*.cpp)
+  file(GLOB_RECURSE MATGRASP_BINDINGS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/*.cpp)
   pybind11_add_module(_core ${MATGRASP_BINDINGS})
   target_link_libraries(_core PRIVATE matgrasp)
   install(TARGETS _core DESTINATION matgrasp)
@@ -61,9 +58,12 @@ if(MATGRASP_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  file(GLOB MATGRASP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/cpp/*.cpp)
+  file(GLOB_RECURSE MATGRASP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/cpp/*.cpp)
   add_executable(matgrasp_tests ${MATGRASP_TESTS})
   target_link_libraries(matgrasp_tests PRIVATE matgrasp GTest::gtest GTest::gtest_main)
+  # Tests reach private helpers (cpp/src) and the source tree's data (test inputs only; the
+  # library itself knows no source path).
+  target_include_directories(matgrasp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src)
   target_compile_definitions(matgrasp_tests PRIVATE
     MATGRASP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   gtest_discover_tests(matgrasp_tests DISCOVERY_TIMEOUT 60)

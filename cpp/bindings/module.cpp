@@ -1,15 +1,18 @@
 #include "bindings.hpp"
-#include "matgrasp/types.hpp"
+#include "matgrasp/core/types.hpp"
 
 PYBIND11_MODULE(_core, m) {
-  m.doc() = "matgrasp C++ core: meshes, medial axis, grasp candidates and tests";
+  m.doc() = "matgrasp C++ core: meshes, medial axis, grasp candidates, trials and the planner";
   // Bad input to any C++ stage surfaces as matgrasp.MeshError, a ValueError.
   py::register_exception<matgrasp::MeshError>(m, "MeshError", PyExc_ValueError);
-  bind_mesh(m);
-  bind_medial_axis(m);
-  bind_sphere_grid(m);
-  bind_candidates(m);
-  bind_hand(m);
-  bind_grasp_quality(m);
-  bind_grasp_test(m);
+  expose_mesh(m);
+  expose_prepared_object(m);
+  expose_sphere_grid(m);
+  expose_medial_axis(m);
+  expose_symmetry(m);
+  expose_hand(m);
+  expose_candidates(m);
+  expose_quality(m);
+  expose_trial(m);
+  expose_planner(m);
 }

@@ -6,6 +6,7 @@ Exit codes: 0 success, 1 the work failed, 2 bad usage, 3 bad input (a mesh, a fi
 from __future__ import annotations
 
 import argparse
+import os
 import pathlib
 import sys
 import time
@@ -15,16 +16,22 @@ import numpy as np
 EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_BAD_INPUT = 0, 1, 2, 3
 
 
-def _load(path, args):
+class _Formatter(argparse.ArgumentDefaultsHelpFormatter, argparse.RawDescriptionHelpFormatter):
+    """Shows every default and keeps the examples' line breaks."""
+
+
+def _load(path, args, allow_open=None):
     import matgrasp
-    return matgrasp.load_mesh(path, units=args.units, target_size=args.target_size)
+    return matgrasp.load_mesh(path, units=args.units, target_size=args.target_size,
+                              allow_open=args.allow_open if allow_open is None else allow_open)
 
 
 def cmd_info(args) -> int:
     import matgrasp
-    mesh = _load(args.mesh, args)
-    r = matgrasp.validate_mesh(mesh)
-    lr = mesh.load_report
+    from matgrasp import _core
+    # The report is printed for open meshes too: that is when it is most wanted.
+    mesh = _load(args.mesh, args, allow_open=True)
+    r = mesh.report
     size = r.bbox_max - r.bbox_min
     rows = [
         ("file", str(args.mesh)),
@@ -34,12 +41,107 @@ def cmd_info(args) -> int:
         ("components", str(r.components)),
         ("size (m)", " x ".join(f"{s:.4g}" for s in size)),
         ("volume (m^3) / area (m^2)", f"{r.volume:.6g} / {r.area:.6g}"),
-        ("repair on load", f"{lr.merged_vertices} vertices merged, {lr.removed_degenerate_faces} "
-                           f"degenerate faces dropped, {lr.flipped_faces} faces flipped"),
+        ("repair on load", f"{r.merged_vertices} vertices merged, {r.split_vertices} split, "
+                           f"{r.removed_degenerate_faces} degenerate faces dropped, {r.flipped_faces} faces flipped"),
+        ("content hash", matgrasp.mesh_hash(mesh)),
     ]
     width = max(len(k) for k, _ in rows)
     for k, v in rows:
         print(f"{k:<{width}}  {v}")
+    verdict = []
+    if not r.closed:
+        verdict.append("not a closed solid: planning refuses it (--allow-open loads it anyway, at your risk)")
+    scale = _core._scale_problem(r, _core.PlannerOptions())
+    if scale:
+        verdict.append(scale)
+    for v in verdict:
+        print(f"warning: {v}")
+    if not verdict:
+        print("ok: a closed solid of hand size, ready to plan")
+    return EXIT_OK
+
+
+def _output_path(args) -> pathlib.Path:
+    """Where `plan` saves, checked before any work: -o, else <mesh stem>.grasps.json beside it."""
+    out = pathlib.Path(args.output) if args.output else pathlib.Path(args.mesh).with_suffix("").with_name(
+        pathlib.Path(args.mesh).stem + ".grasps.json")
+    if out.suffix.lower() not in (".json", ".npz"):
+        raise ValueError(f"output {out}: use a .json or .npz file name")
+    folder = out.parent if str(out.parent) else pathlib.Path(".")
+    if not folder.is_dir():
+        raise ValueError(f"output {out}: the folder {folder} does not exist")
+    if not os.access(folder, os.W_OK):
+        raise ValueError(f"output {out}: the folder {folder} is not writable")
+    if out.is_dir():
+        raise ValueError(f"output {out}: is a folder; give a file name ending in .json or .npz")
+    return out
+
+
+def _plan(mesh, args, progress, ma=None):
+    from matgrasp.planning.planner import run_planner
+    return run_planner(mesh, hand=args.hand, r_n=args.r_n, k=args.k, mu=args.mu, seed=args.seed,
+                       samples=args.samples, max_seeds=args.max_seeds or None, progress=progress, medial_axis=ma)
+
+
+SUMMARY_HEADER = (f"{'object':<12}{'spheres':>8}{'candidates':>12}{'tried':>7}{'closure':>9}{'best eps':>9}"
+                  f"{'median':>9}{'MAT s':>7}{'trial s':>8}{'total':>7}")
+
+
+def _summary(name, gs):
+    eps = gs.epsilon[gs.force_closure]
+    best = f"{eps.max():.4f}" if len(eps) else "-"
+    median = f"{np.median(eps):.4f}" if len(eps) else "-"
+    s, c = gs.info["seconds"], gs.info["counts"]
+    return (f"{name:<12}{c['spheres']:>8}{c['candidates_all']:>12,}{len(gs):>7}{int(gs.force_closure.sum()):>9}"
+            f"{best:>9}{median:>9}{s['medial_axis']:>7.2f}{s['trials']:>8.2f}{s['total']:>7.2f}")
+
+
+def _legend():
+    print("candidates: all the symmetry gives; tried: those tested with the hand after thinning to "
+          "--max-seeds seed spheres (8 candidates per seed at most)")
+
+
+def cmd_plan(args) -> int:
+    out = _output_path(args)  # before the work, not after
+    mesh = _load(args.mesh, args)
+    _, gs = _plan(mesh, args, progress=not args.quiet)
+    print(SUMMARY_HEADER)
+    print(_summary(pathlib.Path(args.mesh).stem, gs))
+    _legend()
+    print(f"saved {gs.save(out)}")
+    return EXIT_OK
+
+
+def cmd_show(args) -> int:
+    import matgrasp
+    from matgrasp.planning.graspset import GraspSet
+    from matgrasp.viz import candidates_figure, export_html, grasp_figure, interactive_view, medial_axis_figure
+    out = pathlib.Path(args.output)
+    stem = pathlib.Path(args.mesh).stem
+    mesh = _load(args.mesh, args)
+    written = []
+    gs = hand = None
+    if args.grasps:
+        gs = GraspSet.load(args.grasps)
+        hand = matgrasp.load_hand(args.hand)
+        gs.check_matches(mesh, hand)  # a grasp set drawn on another object would mislead
+        indices = args.grasp if args.grasp else None
+        grasp_figure(mesh, hand, gs, indices=indices, title=f"{stem}: grasps", path=out / f"{stem}_grasps.png")
+        written.append(out / f"{stem}_grasps.png")
+    elif args.grasp:
+        raise ValueError("--grasp needs --grasps FILE (a saved grasp set)")
+    ma = matgrasp.medial_axis(mesh, samples=args.samples, seed=args.seed)
+    medial_axis_figure(ma, title=f"{stem}: medial spheres", path=out / f"{stem}_medial_axis.png")
+    sym = matgrasp.local_symmetry(ma, r_n=args.r_n, k=args.k)
+    cands = matgrasp.candidate_grasps(ma, symmetry=sym)
+    candidates_figure(ma, sym, cands, title=f"{stem}: r_N = {args.r_n} m, k = {args.k}",
+                      path=out / f"{stem}_candidates.png", mesh=mesh)
+    written += [out / f"{stem}_medial_axis.png", out / f"{stem}_candidates.png"]
+    if args.html:
+        fig = interactive_view(mesh, ma, cands, gs, hand, indices=args.grasp or None, title=stem)
+        written.append(pathlib.Path(export_html(fig, out / f"{stem}.html")))
+    for w in written:
+        print(f"wrote {w}")
     return EXIT_OK
 
 
@@ -61,142 +163,120 @@ def cmd_demo(args) -> int:
     print("-" * len(SUMMARY_HEADER))
     for name, path in objects.items():
         mesh = matgrasp.load_mesh(path)
-        t = time.perf_counter()
-        ma = matgrasp.medial_axis(mesh, samples=args.samples, seed=args.seed)
-        mat_seconds = time.perf_counter() - t
-        gs = _plan(mesh, args, progress=False, ma=ma)  # the figures below reuse this MAT
-        gs.info["seconds"]["medial_axis"] = mat_seconds
-        gs.info["seconds"]["total"] += mat_seconds
+        plan, gs = _plan(mesh, args, progress=False)
         gs.save(out / f"{name}_grasps.json")
         print(_summary(name, gs), flush=True)
         if not args.no_figures:
-            sym = matgrasp.local_symmetry(ma, r_n=args.r_n, k=args.k)
-            cands = matgrasp.candidate_grasps(ma, r_n=args.r_n, k=args.k, symmetry=sym)
-            medial_axis_figure(ma, title=f"{name}: medial spheres (red small, blue big)",
-                               path=out / f"{name}_medial_axis.png")
+            ma, sym = plan.medial_axis, plan.symmetry
+            cands = matgrasp.candidate_grasps(ma, symmetry=sym)  # all of them, not the tried ones
+            medial_axis_figure(ma, title=f"{name}: medial spheres", path=out / f"{name}_medial_axis.png")
             candidates_figure(ma, sym, cands, title=f"{name}: r_N = {args.r_n} m, k = {args.k}",
-                              path=out / f"{name}_candidates.png")
+                              path=out / f"{name}_candidates.png", mesh=mesh)
             grasp_figure(mesh, hand, gs, title=f"{name}: best grasps", path=out / f"{name}_grasps.png")
+    _legend()
     print(f"grasp sets: {out}/*_grasps.json (matgrasp.GraspSet.load)")
     if not args.no_figures:
         print(f"figures: {out}/*_medial_axis.png, *_candidates.png, *_grasps.png")
     return EXIT_OK
 
 
-def _plan(mesh, args, progress, ma=None):
-    from matgrasp.planner import plan_grasps
-    return plan_grasps(mesh, hand=args.hand, r_n=args.r_n, k=args.k, mu=args.mu, seed=args.seed,
-                       samples=args.samples, max_seeds=args.max_seeds or None, progress=progress,
-                       precomputed_medial_axis=ma)
-
-
-def _summary(name, gs):
-    eps = gs.epsilon[gs.force_closure]
-    best = f"{eps.max():.4f}" if len(eps) else "-"
-    median = f"{np.median(eps):.4f}" if len(eps) else "-"
-    s = gs.info["seconds"]
-    return (f"{name:<12}{gs.info['counts']['spheres']:>8}{len(gs):>11}{int(gs.force_closure.sum()):>9}"
-            f"{best:>9}{median:>9}{s['medial_axis']:>7.2f}{s['test']:>7.2f}{s['total']:>7.2f}")
-
-
-SUMMARY_HEADER = (f"{'object':<12}{'spheres':>8}{'candidates':>11}{'closure':>9}{'best eps':>9}"
-                  f"{'median':>9}{'MAT s':>7}{'test s':>7}{'total':>7}")
-
-
-def cmd_plan(args) -> int:
-    mesh = _load(args.mesh, args)
-    gs = _plan(mesh, args, progress=not args.quiet)
-    print(SUMMARY_HEADER)
-    print(_summary(pathlib.Path(args.mesh).stem, gs))
-    if args.output:
-        path = gs.save(args.output)
-        print(f"saved {path}")
-    return EXIT_OK
-
-
-def cmd_show(args) -> int:
-    import matgrasp
-    from matgrasp.graspset import GraspSet
-    from matgrasp.viz import candidates_figure, grasp_figure, medial_axis_figure
-    out = pathlib.Path(args.output)
-    stem = pathlib.Path(args.mesh).stem
-    mesh = _load(args.mesh, args)
-    written = []
-    if args.grasps:
-        gs = GraspSet.load(args.grasps)
-        hand = matgrasp.load_hand(args.hand)
-        grasp_figure(mesh, hand, gs, title=f"{stem}: best grasps", path=out / f"{stem}_grasps.png")
-        written.append(out / f"{stem}_grasps.png")
-    ma = matgrasp.medial_axis(mesh, samples=args.samples, seed=args.seed)
-    medial_axis_figure(ma, title=f"{stem}: medial spheres (red small, blue big)", path=out / f"{stem}_medial_axis.png")
-    sym = matgrasp.local_symmetry(ma, r_n=args.r_n, k=args.k)
-    cands = matgrasp.candidate_grasps(ma, r_n=args.r_n, k=args.k, symmetry=sym)
-    candidates_figure(ma, sym, cands, title=f"{stem}: r_N = {args.r_n} m, k = {args.k}",
-                      path=out / f"{stem}_candidates.png")
-    written += [out / f"{stem}_medial_axis.png", out / f"{stem}_candidates.png"]
-    for w in written:
-        print(f"wrote {w}")
-    return EXIT_OK
-
-
 def build_parser() -> argparse.ArgumentParser:
+    import matgrasp
+    from matgrasp.planning.hand import bundled_hands
+    from matgrasp.planning.planner import _P
+
+    hands = ", ".join(bundled_hands())
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("--verbose", action="store_true", default=argparse.SUPPRESS,
+                        help="show tracebacks on errors")
     p = argparse.ArgumentParser(
-        prog="matgrasp",
+        prog="matgrasp", parents=[common],
         description="Grasp planning for known objects from the medial axis transform "
-                    "(Przybylski, Asfour, Dillmann 2012). Units: metres, radians.",
+                    "(Przybylski, Asfour, Dillmann 2012). Units: metres, radians.\n"
+                    f"Bundled hands: {hands}.",
         epilog="Examples:\n  matgrasp info mug.obj --units mm\n  matgrasp plan mug.obj --units mm -o mug.json\n"
-               "  matgrasp show mug.obj --units mm --grasps mug.json --output figures/\n  matgrasp demo --output out/",
-        formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--verbose", action="store_true", help="show tracebacks on errors")
+               "  matgrasp show mug.obj --units mm --grasps mug.json --grasp 0 4 --output figures/\n"
+               "  matgrasp demo --output out/",
+        formatter_class=_Formatter)
+    p.add_argument("--version", action="version", version=f"matgrasp {matgrasp.__version__}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
 
     def mesh_options(sp):
-        sp.add_argument("--units", default=None, help="units of the file: m (default), cm, mm, or a factor")
+        sp.add_argument("--units", default=None, help="units of the file: m, cm, mm, or a factor (default: m)")
         sp.add_argument("--target-size", type=float, default=None,
                         help="rescale so the largest extent is this many metres")
+        sp.add_argument("--allow-open", action="store_true", help="accept a mesh with boundary edges (at your risk)")
 
-    sp = sub.add_parser("info", help="validation report of a mesh file")
+    sp = sub.add_parser("info", parents=[common], formatter_class=_Formatter,
+                        help="validation report of a mesh file (also for open meshes)")
     sp.add_argument("mesh", help="mesh file (OBJ, STL, PLY, OFF, glTF/GLB, DAE, ...)")
     mesh_options(sp)
     sp.set_defaults(run=cmd_info)
 
     def plan_options(sp):
-        sp.add_argument("--hand", default="armar3_right", help="bundled hand name or URDF path (default: %(default)s)")
-        sp.add_argument("--r-n", type=float, default=0.01, help="neighbourhood radius r_N, metres (default: %(default)s)")
-        sp.add_argument("--k", type=float, default=0.0, help="radius filter: keep spheres with r >= k r_max")
-        sp.add_argument("--mu", type=float, default=0.5, help="friction coefficient (default: %(default)s)")
-        sp.add_argument("--samples", type=int, default=20000, help="surface samples for the medial axis")
-        sp.add_argument("--max-seeds", type=int, default=64,
-                        help="at most this many seed spheres, evenly spread (0 = all; default: %(default)s)")
-        sp.add_argument("--seed", type=int, default=0)
+        sp.add_argument("--hand", default="armar3_right", help=f"bundled hand ({hands}) or a URDF path")
+        sp.add_argument("--r-n", type=float, default=_P.candidates.symmetry.r_n, help="neighbourhood radius r_N, metres")
+        sp.add_argument("--k", type=float, default=_P.candidates.symmetry.filter.min_radius_ratio,
+                        help="radius filter: keep spheres with r >= k r_max, k in [0, 1]")
+        sp.add_argument("--mu", type=float, default=_P.trial.quality.mu, help="friction coefficient")
+        sp.add_argument("--samples", type=int, default=_P.medial_axis.samples, help="surface samples for the medial axis")
+        sp.add_argument("--max-seeds", type=int, default=_P.candidates.max_seeds,
+                        help="try the candidates of at most this many seed spheres, spread evenly over the "
+                             "object (each seed gives up to 8 candidates: 4 approaches x 2 hand orientations); "
+                             "0 tries all candidates (tens of thousands on real objects, minutes)")
+        sp.add_argument("--seed", type=int, default=0, help="random seed (surface samples, thinning)")
 
-    sp = sub.add_parser("plan", help="plan grasps of a mesh and save the GraspSet")
+    sp = sub.add_parser("plan", parents=[common], formatter_class=_Formatter,
+                        help="plan grasps of a mesh and save the GraspSet")
     sp.add_argument("mesh", help="mesh file")
     mesh_options(sp)
     plan_options(sp)
-    sp.add_argument("-o", "--output", help="write the GraspSet here (.json or .npz)")
-    sp.add_argument("--quiet", action="store_true", help="no progress lines")
+    sp.add_argument("-o", "--output", help="write the GraspSet here (.json or .npz; default: MESH.grasps.json "
+                                           "beside the mesh)")
+    sp.add_argument("--quiet", action="store_true", help="no progress line")
     sp.set_defaults(run=cmd_plan)
 
-    sp = sub.add_parser("show", help="write figures (PNG) for a mesh, and its saved grasps")
+    sp = sub.add_parser("show", parents=[common], formatter_class=_Formatter,
+                        help="write figures (PNG, optionally interactive HTML) of a mesh and its saved grasps")
     sp.add_argument("mesh", help="mesh file")
-    sp.add_argument("--grasps", help="a saved GraspSet (.json / .npz) to draw the best grasps of")
+    sp.add_argument("--grasps", help="a saved GraspSet (.json / .npz) of this mesh to draw")
+    sp.add_argument("--grasp", type=int, nargs="+", metavar="N",
+                    help="which grasps of --grasps to draw (default: the three best)")
+    sp.add_argument("--html", action="store_true", help="also write an interactive 3D view, MESH.html")
     mesh_options(sp)
     plan_options(sp)
-    sp.add_argument("--output", default=".", help="folder for the PNGs (default: current)")
+    sp.add_argument("--output", default=".", help="folder for the figures")
     sp.set_defaults(run=cmd_show)
 
-    sp = sub.add_parser("demo", help="plan grasps of the bundled objects, write grasp sets and figures")
+    sp = sub.add_parser("demo", parents=[common], formatter_class=_Formatter,
+                        help="plan grasps of the bundled objects, write grasp sets and figures")
     plan_options(sp)
-    sp.add_argument("--output", default="matgrasp-demo", help="folder for results (default: %(default)s)")
+    sp.add_argument("--output", default="matgrasp-demo", help="folder for results")
     sp.add_argument("--no-figures", action="store_true", help="print the summary only")
     sp.set_defaults(run=cmd_demo)
+
+    for add in _optional_commands():
+        add(sub, [common], _Formatter)
     return p
+
+
+def _optional_commands():
+    """Commands of the subpackages that bring their own (execution, batch), when present."""
+    found = []
+    for module, name in (("matgrasp.execution.command", "add_execute_command"),
+                         ("matgrasp.batch.command", "add_batch_command")):
+        try:
+            mod = __import__(module, fromlist=[name])
+        except ImportError:
+            continue
+        found.append(getattr(mod, name))
+    return found
 
 
 def main(argv=None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    verbose = getattr(args, "verbose", False)
     if not getattr(args, "run", None):
         parser.print_help()
         return EXIT_USAGE
@@ -206,12 +286,12 @@ def main(argv=None) -> int:
         print("matgrasp: interrupted", file=sys.stderr)
         return EXIT_FAILED
     except (ValueError, OSError) as e:  # MeshError is a ValueError
-        if args.verbose:
+        if verbose:
             raise
         print(f"matgrasp {args.command}: {e}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except Exception as e:  # noqa: BLE001 - one clear line, traceback on --verbose
-        if args.verbose:
+        if verbose:
             raise
         print(f"matgrasp {args.command}: failed: {type(e).__name__}: {e}", file=sys.stderr)
         return EXIT_FAILED

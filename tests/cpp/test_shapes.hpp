@@ -2,10 +2,15 @@
 #pragma once
 
 #include <cmath>
+#include <string>
 
-#include "matgrasp/mesh.hpp"
+#include "matgrasp/geometry/mesh.hpp"
 
 namespace matgrasp::test {
+
+// The source tree's data: test inputs only (the library knows no data path).
+inline const std::string kSourceDir = MATGRASP_SOURCE_DIR;
+inline const std::string kHandsDir = kSourceDir + "/data/hands";
 
 using LongFaces = Eigen::Matrix<std::int64_t, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
@@ -23,7 +28,7 @@ inline TriangleMesh box(double a = 1.0, double b = 0.75, double c = 0.5) {
   Points v;
   LongFaces f;
   box_arrays(a, b, c, v, f);
-  return make_mesh(v, f).mesh;
+  return make_mesh(v, f);
 }
 
 // Torus around z, major radius R, tube radius r, nu x nv quads.
@@ -39,7 +44,7 @@ inline TriangleMesh torus(double R = 1.0, double r = 0.3, int nu = 240, int nv =
       f.row(2 * p) << p, q, s;
       f.row(2 * p + 1) << p, s, t;
     }
-  return make_mesh(v, f).mesh;  // repair orients it outward
+  return make_mesh(v, f);  // repair orients it outward
 }
 
 }  // namespace matgrasp::test

@@ -1,0 +1,81 @@
+// Triangle meshes of known objects: import, repair, validation.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "matgrasp/core/types.hpp"
+
+namespace matgrasp {
+
+using LongFaces = Eigen::Matrix<std::int64_t, Eigen::Dynamic, 3, Eigen::RowMajor>;
+
+
+struct MeshReport {
+  int num_vertices = 0;
+  int num_faces = 0;
+  int boundary_edges = 0;       // edges used by one face
+  int non_manifold_edges = 0;   // edges used by three or more faces
+  int misoriented_edges = 0;    // interior edges whose two faces run the same way
+  int components = 0;           // edge-connected face components
+  bool closed = false;          // boundary_edges == 0 && non_manifold_edges == 0
+  bool manifold = false;        // non_manifold_edges == 0
+  bool oriented = false;        // misoriented_edges == 0
+  bool outward = false;         // signed volume > 0
+  Vec3 bbox_min = Vec3::Zero();
+  Vec3 bbox_max = Vec3::Zero();
+  double volume = 0.0;          // signed, m^3
+  double area = 0.0;            // m^2
+  // What repair did on load (zero for a report of an unrepaired mesh).
+  int merged_vertices = 0;
+  int removed_degenerate_faces = 0;
+  int flipped_faces = 0;
+  int split_vertices = 0;  // copies made to undo pinches of a weld (closed STL exports)
+
+  double diagonal() const { return (bbox_max - bbox_min).norm(); }
+};
+
+struct TriangleMesh {
+  Points vertices;  // (V, 3) metres
+  Faces faces;      // (F, 3) vertex indices, counter-clockwise seen from outside
+  std::string source = "mesh";  // the file or what the arrays were, for messages
+  // What load_mesh / make_mesh found (and repaired); empty for a mesh built field by field.
+  std::optional<MeshReport> report;
+};
+
+
+struct MeshOptions {
+  // Multiplies every coordinate (e.g. 0.001 for a file in millimetres). Applied before
+  // target_size. Never guessed: 1.0 means "the file is in metres".
+  double scale = 1.0;
+  // If > 0, rescale uniformly so the largest bounding-box extent equals this (metres).
+  double target_size = 0.0;
+  // Vertices closer than this fraction of the bounding-box diagonal are merged.
+  double merge_tolerance = 1e-9;
+  // A mesh with boundary edges is refused unless this is set (the MAT assumes a solid).
+  bool allow_open = false;
+  // Flip components whose signed volume is negative (inward-facing scans).
+  bool fix_orientation = true;
+};
+
+
+
+// Reads OBJ and OFF (own readers, which keep a closed scan's indexing) and any format assimp
+// knows (STL, PLY, glTF/GLB, COLLADA, ...), repairs it (merge duplicates, drop degenerate
+// faces, split vertices pinched by a weld, orient outward) and validates it. The result's
+// source names the file and its report says what was found and repaired.
+// Throws MeshError naming the file and the problem.
+TriangleMesh load_mesh(const std::string& path, const MeshOptions& options = {});
+
+// The same repair and validation for in-memory arrays. `what` names the source in errors.
+TriangleMesh make_mesh(const Points& vertices, const LongFaces& faces, const MeshOptions& options = {},
+                       const std::string& what = "mesh");
+
+// Reports on a mesh as it is, changing nothing.
+MeshReport validate_mesh(const TriangleMesh& mesh);
+
+// Per-face unit normals (F, 3) and areas (F,).
+Points face_normals(const TriangleMesh& mesh);
+Vector face_areas(const TriangleMesh& mesh);
+
+}  // namespace matgrasp

@@ -1,0 +1,40 @@
+// Candidate grasps from the local symmetry of the medial axis (paper Sec. II-D).
+#pragma once
+
+#include "matgrasp/mat/symmetry.hpp"
+
+namespace matgrasp {
+
+struct CandidateOptions {
+  LocalSymmetryOptions symmetry;
+  int axis_directions = 4;  // approach directions on the circle around a symmetry axis
+  bool flipped = true;      // each candidate also with the hand orientation negated
+  // Fewer, well-spread candidates: at most one seed sphere per cube of this size (metres,
+  // 0 = off), and at most max_seeds seed spheres (0 = off; the cube size then grows until
+  // the count fits). Ties are broken by a seeded shuffle: deterministic.
+  double spread = 0.0;
+  int max_seeds = 0;
+  std::uint64_t seed = 0;
+};
+
+struct Candidates {
+  Points targets;       // (M, 3) target points (sphere centres), metres
+  Points approaches;    // (M, 3) unit approach directions, from the hand toward the object
+  Points orientations;  // (M, 3) unit hand orientations: the hand's +y axis (index -> pinky)
+  Eigen::Matrix<std::int8_t, Eigen::Dynamic, 1> classes;  // (M,) SymmetryClass axis or plane_rim
+  IndexVector sphere_index;  // (M,) into the MedialAxis
+  Vector rho;                // (M,) rho_N of the seed sphere
+
+  Eigen::Index size() const { return targets.rows(); }
+};
+
+void check(const CandidateOptions& options);
+
+// Candidates from a precomputed symmetry analysis (so notebooks can reuse one). Throws
+// std::invalid_argument when the symmetry was computed with other parameters than
+// options.symmetry.
+Candidates candidate_grasps(const MedialAxis& ma, const LocalSymmetry& symmetry, const CandidateOptions& options = {});
+// The whole stage: filter, neighbourhoods, PCA, candidates.
+Candidates candidate_grasps(const MedialAxis& ma, const CandidateOptions& options = {});
+
+}  // namespace matgrasp

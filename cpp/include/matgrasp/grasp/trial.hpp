@@ -1,0 +1,89 @@
+// The grasp trial: place the hand at a candidate, back it out of the object, close the fingers
+// until they touch, and rate the resulting contacts (paper Sec. II-E; the procedure, its
+// conventions and FCL pitfalls: docs/grasp-trial.md).
+#pragma once
+
+#include "matgrasp/geometry/prepared_object.hpp"
+#include "matgrasp/grasp/candidates.hpp"
+#include "matgrasp/grasp/quality.hpp"
+#include "matgrasp/robot/hand.hpp"
+
+namespace matgrasp {
+
+struct GraspTrialOptions {
+  // The quality measure of the final contacts: mu, cone_edges, method (Expanding: the same
+  // epsilon as Hull, faster, volume NaN). Its center and torque_scale must stay unset: the
+  // trial takes them from the object (volume centroid, 1 / largest centroid-to-vertex
+  // distance: GraspIt's convention).
+  QualityOptions quality = [] {
+    QualityOptions q;
+    q.method = EpsilonMethod::Expanding;
+    return q;
+  }();
+  // Coarse step of the retract (metres) and of every finger's closing motion (metres of
+  // travel of the finger's farthest point), refined by bisection to gap_tolerance.
+  double retract_step = 0.003;
+  double max_retract = 0.3;  // give up (collision_after_retract) beyond this, metres
+  // Bisection stops when the hand (or a finger) is collision-free and less than this from the
+  // pose where it collides, metres: the hand touches but does not penetrate.
+  double gap_tolerance = 1e-4;
+  // Shapes closer than this to the object count as touching it, metres. Must exceed
+  // gap_tolerance, or a bisected finger may end just outside the contact band.
+  double contact_distance = 1e-3;
+  // Contacts (object-side points) closer than this are merged into one, metres.
+  double cluster_radius = 0.003;
+  // 0: one contact per touching shape (its nearest object point): point contacts, as Simox
+  // and GraspIt rate grasps. n > 0: a touching box also contributes the object points
+  // nearest to an n x n grid over its face toward the object, where within contact_distance:
+  // a flat jaw on a flat face becomes a patch of contacts (which resists torsion).
+  int patch_grid = 0;
+  // A closing DoF also stops when a link it moves touches another link of the hand (adjacent
+  // links, and pairs already touching when open, excepted). Off: fingers may pass through
+  // each other, as in a contact-only simulation.
+  bool self_collision = true;
+  int threads = 0;  // 0 = all hardware threads; results do not depend on it
+};
+
+// Throws std::invalid_argument naming the field and its limits.
+void check(const GraspTrialOptions& options);
+
+enum class GraspStatus : std::int8_t {
+  force_closure = 0,            // epsilon > 0
+  not_force_closure = 1,        // >= 2 contacts, epsilon == 0
+  no_contact = 2,               // fewer than 2 contacts after closing
+  collision_after_retract = 3,  // still colliding after max_retract: nothing else tested
+};
+
+const char* to_string(GraspStatus s);
+
+// The tried grasps, one row per candidate (G rows, D hand DoFs), in candidate order.
+struct GraspTrials {
+  // (G, 16) row-major 4x4: hand base in the object frame after the retract (the pose the
+  // grasp is executed from).
+  Eigen::Matrix<double, Eigen::Dynamic, 16, Eigen::RowMajor> poses;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> joint_values;  // (G, D) closed DoFs
+  Vector epsilon;  // (G,) 0 unless force closure
+  // (G,) GWS volume: NaN for rated grasps unless quality.method == Hull; 0 when nothing was
+  // rated (no_contact, collision_after_retract).
+  Vector volume;
+  Vector retract;  // (G,) how far the hand was backed out along -approach, metres
+  Eigen::Matrix<std::int8_t, Eigen::Dynamic, 1> status;  // (G,) GraspStatus
+  // Contacts of grasp g: rows contact_offsets[g] .. contact_offsets[g + 1] of the arrays
+  // below: object-side points (object frame) and unit inward object normals, after clustering.
+  Eigen::Matrix<std::int64_t, Eigen::Dynamic, 1> contact_offsets;  // (G + 1,)
+  Points contact_points;
+  Points contact_normals;
+
+  Eigen::Index size() const { return epsilon.size(); }
+};
+
+// One trial per candidate. Hand placement: the gcp frame's z axis along the approach, its y
+// axis along the candidate orientation made perpendicular to the approach (for the bundled
+// hands gcp y = hand +y), the gcp origin at the target. The object's inside test guards
+// against hand links hidden inside it, which FCL does not see. Throws std::invalid_argument
+// on bad options, candidates with non-finite or zero directions, or an orientation parallel
+// to its approach.
+GraspTrials try_grasps(const PreparedObject& object, const HandModel& hand, const Candidates& candidates,
+                       const GraspTrialOptions& options = {});
+
+}  // namespace matgrasp

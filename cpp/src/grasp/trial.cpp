@@ -1,0 +1,181 @@
+// The grasp trial of one candidate: place the hand, retract it out of the object, close the
+// fingers (closing.cpp), collect contacts (contacts.cpp), rate them; and all candidates in
+// parallel, each written to its own row (identical to a serial run).
+#include <fcl/narrowphase/collision.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "core/parallel.hpp"
+#include "grasp/trial_scene.hpp"
+
+namespace matgrasp {
+
+namespace detail {
+
+TrialWorkspace TrialScene::workspace() const {
+  TrialWorkspace w;
+  w.hand = make_fcl_objects(setup.shapes);
+  w.object = std::make_unique<fcl::CollisionObjectd>(object.impl().collision_geometry());
+  w.object->computeAABB();
+  return w;
+}
+
+bool TrialScene::place_near(int s, const LinkPoses& links, const Eigen::Isometry3d& pose, const fcl::AABBd& box,
+                            TrialWorkspace& w, Eigen::Isometry3d& t) const {
+  const HandFclShape& sh = setup.shapes[s];
+  fcl::CollisionObjectd& obj = *w.hand[s];
+  t = pose * links[sh.link] * sh.local;
+  obj.setTransform(t);
+  obj.computeAABB();
+  return obj.getAABB().overlap(box);
+}
+
+bool TrialScene::collides(const std::vector<int>& ids, const LinkPoses& links, const Eigen::Isometry3d& pose,
+                          TrialWorkspace& w) const {
+  const fcl::AABBd& box = w.object->getAABB();
+  for (int s : ids) {
+    Eigen::Isometry3d t;
+    if (!place_near(s, links, pose, box, w, t)) continue;
+    fcl::CollisionRequestd req;
+    fcl::CollisionResultd out;
+    if (fcl::collide(w.object.get(), w.hand[s].get(), req, out) > 0) return true;
+    if (object.queries().inside(t.translation())) return true;
+  }
+  return false;
+}
+
+}  // namespace detail
+
+namespace {
+
+struct Trial {
+  Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
+  Vector dofs;
+  Points contacts, normals;
+  double epsilon = 0, volume = 0, retract = 0;
+  GraspStatus status = GraspStatus::no_contact;
+};
+
+Trial run_trial(const detail::TrialScene& scene, const Candidates& c, Eigen::Index index, detail::TrialWorkspace& w) {
+  const GraspTrialOptions& o = scene.options;
+  const HandCollision& setup = scene.setup;
+  Trial res;
+  const Vec3 a = c.approaches.row(index).transpose().normalized();
+  const Vec3 orient = c.orientations.row(index).transpose();
+  const Vec3 y = (orient - orient.dot(a) * a).normalized();
+  Eigen::Isometry3d gcp = Eigen::Isometry3d::Identity();
+  gcp.linear().col(0) = y.cross(a);
+  gcp.linear().col(1) = y;
+  gcp.linear().col(2) = a;
+  gcp.translation() = c.targets.row(index).transpose();
+  const Eigen::Isometry3d start = gcp * setup.gcp_in_hand.inverse();
+  auto retracted = [&](double d) {
+    Eigen::Isometry3d t = start;
+    t.translation() -= d * a;
+    return t;
+  };
+
+  Vector q = setup.open;
+  detail::LinkPoses links = scene.hand.link_poses(q);
+  // Retract: coarse steps out of the object, then bisect back to the first touch.
+  double d = 0, prev = 0;  // prev: the last distance found colliding
+  bool failed = false;
+  while (scene.collides(setup.all_shapes, links, retracted(d), w)) {
+    if (d >= o.max_retract) {
+      failed = true;
+      break;
+    }
+    prev = d;
+    d = std::min(d + o.retract_step, o.max_retract);
+  }
+  if (!failed && d > 0) {
+    double lo = prev, hi = d;  // lo collides, hi is free
+    while (hi - lo > o.gap_tolerance) {
+      const double mid = 0.5 * (lo + hi);
+      (scene.collides(setup.all_shapes, links, retracted(mid), w) ? lo : hi) = mid;
+    }
+    d = hi;
+  }
+  const Eigen::Isometry3d pose = retracted(d);
+  res.pose = pose.matrix();
+  res.retract = d;
+  res.dofs = q;
+  if (failed) {
+    res.status = GraspStatus::collision_after_retract;
+    return res;
+  }
+
+  detail::close_fingers(scene, q, pose, w);
+  res.dofs = q;
+  links = scene.hand.link_poses(q);
+  detail::collect_contacts(scene, links, pose, w, res.contacts, res.normals);
+  if (res.contacts.rows() < 2) {
+    res.status = GraspStatus::no_contact;
+    return res;
+  }
+  QualityOptions qo = o.quality;
+  qo.center = scene.object.centroid();
+  qo.torque_scale = 1.0 / scene.object.max_radius();
+  const QualityResult qr = grasp_quality(res.contacts, res.normals, qo);
+  res.epsilon = qr.epsilon;
+  res.volume = qr.volume;
+  res.status = qr.epsilon > 0 ? GraspStatus::force_closure : GraspStatus::not_force_closure;
+  return res;
+}
+
+// Rows of the per-candidate trials, contacts concatenated in candidate order.
+GraspTrials assemble(const std::vector<Trial>& trials, int num_dofs) {
+  const Eigen::Index g = static_cast<Eigen::Index>(trials.size());
+  GraspTrials out;
+  out.poses.resize(g, 16);
+  out.joint_values.resize(g, num_dofs);
+  out.epsilon.resize(g);
+  out.volume.resize(g);
+  out.retract.resize(g);
+  out.status.resize(g);
+  out.contact_offsets.resize(g + 1);
+  out.contact_offsets[0] = 0;
+  for (Eigen::Index i = 0; i < g; ++i)
+    out.contact_offsets[i + 1] = out.contact_offsets[i] + trials[i].contacts.rows();
+  out.contact_points.resize(out.contact_offsets[g], 3);
+  out.contact_normals.resize(out.contact_offsets[g], 3);
+  for (Eigen::Index i = 0; i < g; ++i) {
+    const Trial& t = trials[i];
+    for (int r = 0; r < 4; ++r)
+      for (int k = 0; k < 4; ++k) out.poses(i, 4 * r + k) = t.pose(r, k);
+    out.joint_values.row(i) = t.dofs.transpose();
+    out.epsilon[i] = t.epsilon;
+    out.volume[i] = t.volume;
+    out.retract[i] = t.retract;
+    out.status[i] = static_cast<std::int8_t>(t.status);
+    const Eigen::Index at = out.contact_offsets[i], n = t.contacts.rows();
+    if (n) {
+      out.contact_points.middleRows(at, n) = t.contacts;
+      out.contact_normals.middleRows(at, n) = t.normals;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+GraspTrials try_grasps(const PreparedObject& object, const HandModel& hand, const Candidates& candidates,
+                       const GraspTrialOptions& options) {
+  check(options);
+  detail::check_candidates(candidates);
+  const detail::TrialScene scene{object, hand, hand.collision(), options};
+  const size_t m = static_cast<size_t>(candidates.size());
+  std::vector<Trial> trials(m);
+  detail::parallel_chunks(
+      m, options.threads,
+      [&](size_t begin, size_t end) {
+        detail::TrialWorkspace w = scene.workspace();
+        for (size_t i = begin; i < end; ++i) trials[i] = run_trial(scene, candidates, static_cast<Eigen::Index>(i), w);
+      },
+      1);
+  return assemble(trials, hand.num_dofs());
+}
+
+}  // namespace matgrasp

@@ -1,0 +1,336 @@
+// Voronoi poles on a CGAL Delaunay triangulation of surface samples, guarded against slivers
+// (inside test plus a protrusion check, docs/medial-axis.md).
+#include "matgrasp/mat/medial_axis.hpp"
+
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+
+#include "matgrasp/geometry/mesh_queries.hpp"
+#include "matgrasp/geometry/sphere_grid.hpp"
+#include "core/checks.hpp"
+#include "core/parallel.hpp"
+
+namespace matgrasp {
+
+namespace {
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::int32_t, K>;
+using Tds = CGAL::Triangulation_data_structure_3<Vb>;
+using Delaunay = CGAL::Delaunay_triangulation_3<K, Tds>;
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+inline Vec3 to_vec(const K::Point_3& p) { return {p.x(), p.y(), p.z()}; }
+
+// A pole before filtering: its Delaunay cell's four samples and circumcentre.
+struct Pole {
+  Vec3 center;
+  double radius;
+  std::int32_t samples[4];
+};
+
+// The few farthest circumcentres of a sample's incident cells on its inner (-n) side, farthest
+// first. The first is the inner Voronoi pole (Amenta, Choi, Kolluri: The power crust); the
+// others stand in when it is a sliver that the guards reject.
+Vec3 circumcentre(Delaunay::Cell_handle c) {
+  return to_vec(CGAL::circumcenter(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(),
+                                   c->vertex(3)->point()));
+}
+
+// The few farthest circumcentres of a sample's incident cells on its inner (-n) side,
+// farthest first. The first is the inner Voronoi pole (Amenta, Choi, Kolluri: The power
+// crust); the others stand in when it is a sliver the guards reject. The serial triangulation
+// lists its cells in the same order every run, so ties (equal distances) resolve the same way.
+template <int N>
+struct PoleCandidates {
+  double d2[N];
+  Delaunay::Cell_handle cell[N];
+  int count = 0;
+
+  void offer(double dist2, Delaunay::Cell_handle c) {
+    if (count == N && dist2 <= d2[N - 1]) return;
+    int i = count < N ? count++ : N - 1;
+    while (i > 0 && d2[i - 1] < dist2) {
+      d2[i] = d2[i - 1];
+      cell[i] = cell[i - 1];
+      --i;
+    }
+    d2[i] = dist2;
+    cell[i] = c;
+  }
+};
+constexpr int kMaxCandidates = 4;
+
+std::vector<PoleCandidates<kMaxCandidates>> pole_candidates(const Delaunay& dt, const SurfaceSamples& s) {
+  std::vector<PoleCandidates<kMaxCandidates>> cand(static_cast<size_t>(s.points.rows()));
+  for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
+    const Vec3 cc = circumcentre(c);
+    for (int k = 0; k < 4; ++k) {
+      const std::int32_t i = c->vertex(k)->info();
+      const Vec3 d = cc - s.points.row(i).transpose();
+      if (d.dot(s.normals.row(i).transpose()) >= 0) continue;
+      cand[i].offer(d.squaredNorm(), c);
+    }
+  }
+  return cand;
+}
+
+Pole make_pole(Delaunay::Cell_handle c, double d2) {
+  Pole p;
+  p.center = circumcentre(c);
+  p.radius = std::sqrt(d2);
+  for (int k = 0; k < 4; ++k) p.samples[k] = c->vertex(k)->info();
+  return p;
+}
+
+}  // namespace
+
+double largest_angle(const std::vector<Vec3>& directions) {
+  double min_cos = 1.0;
+  for (size_t a = 0; a < directions.size(); ++a)
+    for (size_t b = a + 1; b < directions.size(); ++b) min_cos = std::min(min_cos, directions[a].dot(directions[b]));
+  return std::acos(std::clamp(min_cos, -1.0, 1.0));
+}
+
+void check(const MedialAxisOptions& o) {
+  using detail::require;
+  const char* at = "medial_axis";
+  require(o.samples >= 8 && o.samples <= kMaxSamples, at, "samples",
+          "be in 8..20,000,000 (about 0.5 GB of memory per million)", o.samples);
+  check(o.sampling);
+  require(o.touch_tolerance >= 0 && o.touch_tolerance <= 1, at, "touch_tolerance", "be in [0, 1]", o.touch_tolerance);
+  require(o.protrusion_tolerance >= 0 && o.protrusion_tolerance <= 1, at, "protrusion_tolerance", "be in [0, 1]",
+          o.protrusion_tolerance);
+  require(o.tangency_tolerance >= 0 && o.tangency_tolerance <= 3.15, at, "tangency_tolerance",
+          "be an angle in [0, pi] radians", o.tangency_tolerance);
+  require(o.thin_radius >= 0 && detail::finite(o.thin_radius), at, "thin_radius", "be >= 0 (sample spacings)",
+          o.thin_radius);
+  require(o.pole_candidates >= 1 && o.pole_candidates <= 4, at, "pole_candidates", "be in 1..4", o.pole_candidates);
+  require(o.threads >= 0 && o.threads <= 1024, at, "threads", "be in 0..1024 (0 = all cores)", o.threads);
+}
+
+MedialAxis medial_axis(const TriangleMesh& mesh, const MedialAxisOptions& o) {
+  check(o);
+  return medial_axis(PreparedObject(mesh), o);
+}
+
+MedialAxis medial_axis(const PreparedObject& object, const MedialAxisOptions& o) {
+  check(o);
+  const TriangleMesh& mesh = object.mesh();
+  const MeshQueries& queries = object.queries();
+  MedialAxis ma;
+  MedialAxisStats& st = ma.stats;
+
+  auto t = Clock::now();
+  ma.samples = sample_surface(mesh, o.samples, o.sampling);
+  const SurfaceSamples& s = ma.samples;
+  st.samples = o.samples;
+  st.seconds_sampling = seconds_since(t);
+
+  t = Clock::now();
+  std::vector<std::pair<K::Point_3, std::int32_t>> input;
+  input.reserve(o.samples);
+  for (int i = 0; i < o.samples; ++i) input.emplace_back(K::Point_3(s.points(i, 0), s.points(i, 1), s.points(i, 2)), i);
+  const Delaunay dt(input.begin(), input.end());
+  st.seconds_delaunay = seconds_since(t);
+
+  t = Clock::now();
+  const auto candidates = pole_candidates(dt, s);
+  st.seconds_poles = seconds_since(t);
+
+  t = Clock::now();
+  const Vec3 lo = mesh.vertices.colwise().minCoeff().transpose();
+  const Vec3 hi = mesh.vertices.colwise().maxCoeff().transpose();
+  ma.diagonal = (hi - lo).norm();
+  const double protrusion = o.protrusion_tolerance * ma.diagonal;
+  // No inscribed ball is wider than the box's smallest extent (up to the protrusion we
+  // tolerate): a cheap first sliver guard.
+  const double max_radius = 0.5 * (hi - lo).minCoeff() + protrusion;
+  const double check_cos = std::cos(o.tangency_tolerance);
+
+  // Nearest-sample grid for the antipodal touching points; h = mean sample spacing.
+  const double area = face_areas(mesh).sum();
+  const double spacing = std::sqrt(area / o.samples);
+  const SphereGrid sample_grid(s.points, 2 * spacing);
+
+  enum class Verdict : std::uint8_t { kept, outside, protruding };
+  struct Judged {
+    Verdict verdict = Verdict::outside;
+    bool checked = false;
+    int count = 0;
+    std::int32_t touching[8];
+    double angle = 0;
+  };
+  // Where a ball touches the surface it is tangent to it, so the direction from the centre to
+  // the true foot point is the surface normal there. A touching sample sits up to a sample
+  // spacing off the foot, which biases the angle between centre-to-sample vectors upward by
+  // ~h / r; its normal does not move on a flat face. So: the normal where the sample is
+  // tangent within the tolerance. Samples the ball meets without being tangent (sharp edges,
+  // slivers) are no foot points; only if fewer than two are tangent do the centre-to-sample
+  // directions of all touching samples stand in, for balls wide enough to trust them.
+  auto foot_directions = [&](const Vec3& center, double radius, const Judged& j) {
+    std::vector<Vec3> tangent, radial;
+    for (int k = 0; k < j.count; ++k) {
+      const Vec3 u = (s.points.row(j.touching[k]).transpose() - center).normalized();
+      const Vec3 n = s.normals.row(j.touching[k]).transpose();
+      if (n.dot(u) >= check_cos) tangent.push_back(n);
+      radial.push_back(u);
+    }
+    if (tangent.size() >= 2) return tangent;
+    // A small ball tangent at one sample only sits in a sharp corner: its angle is not
+    // resolved at this sample spacing, so it gets none (and never passes an angle filter).
+    return radius >= o.thin_radius * spacing ? radial : std::vector<Vec3>{};
+  };
+  // Inside test, protrusion guard, touching samples and object angle of one pole.
+  auto judge = [&](const Pole& p, Judged& j, std::vector<Vec3>& pts) {
+    if (p.radius > max_radius || (p.center.array() < lo.array()).any() || (p.center.array() > hi.array()).any())
+      return;
+    pts.clear();
+    for (int k = 0; k < 4; ++k) pts.push_back(s.points.row(p.samples[k]).transpose());
+    // A medial ball is tangent to the surface where it touches it: the sample normals point
+    // radially. Slivers and balls slipping past sharp edges or through thin walls break that;
+    // so do balls barely wider than the sample spacing, which the samples cannot pin down.
+    // Only those pay for the exact tests (inside test of the centre, closest point on the
+    // mesh). A trusted ball is empty of samples and tangent from the inside at all four, so
+    // for its centre to be outside, or for it to poke out, a sample-free patch of the surface
+    // about as wide as the ball would have to lie inside it: not at this sample density.
+    double min_cos = 1;
+    for (int k = 0; k < 4; ++k)
+      min_cos = std::min(min_cos, s.normals.row(p.samples[k]).dot((pts[k] - p.center).transpose()) / p.radius);
+    if (o.check_all || min_cos < check_cos || p.radius < o.thin_radius * spacing) {
+      if (!queries.inside(p.center)) return;
+      j.checked = true;
+      const std::int32_t h = p.samples[0];
+      if (p.radius - queries.closest(p.center, s.points.row(h).transpose(), s.face_ids[h]).distance > protrusion) {
+        j.verdict = Verdict::protruding;
+        return;
+      }
+    }
+    // The cell's samples lie on the ball; add the sample opposite each of them when it
+    // touches too, so a ball pinched between two sides gets its object angle near 180 deg.
+    for (int k = 0; k < 4; ++k) j.touching[j.count++] = p.samples[k];
+    const double reach = p.radius * (1 + o.touch_tolerance);
+    for (int k = 0; k < 4; ++k) {
+      const std::int32_t q = sample_grid.nearest(2 * p.center - pts[k], 2 * spacing);
+      if (q < 0 || (s.points.row(q).transpose() - p.center).norm() > reach) continue;
+      if (std::find(j.touching, j.touching + j.count, q) != j.touching + j.count) continue;
+      j.touching[j.count++] = q;
+    }
+    j.angle = largest_angle(foot_directions(p.center, p.radius, j));
+    j.verdict = Verdict::kept;
+  };
+
+  // Rounds: every sample offers its farthest candidate; samples whose pole was rejected offer
+  // their next one, up to pole_candidates rounds. Poles are numbered by (round, first sample),
+  // and each is judged once, in parallel, so the result is deterministic.
+  const int rounds = std::clamp(o.pole_candidates, 1, kMaxCandidates);
+  std::vector<Pole> poles;
+  std::vector<Judged> judged;
+  std::unordered_map<const void*, std::int32_t> pole_of_cell;
+  pole_of_cell.reserve(static_cast<size_t>(o.samples) * 2);
+  std::vector<std::int32_t> waiting(static_cast<size_t>(o.samples));
+  std::iota(waiting.begin(), waiting.end(), 0);
+  std::vector<std::int32_t> offered(waiting.size());
+  for (int r = 0; r < rounds && !waiting.empty(); ++r) {
+    const size_t first_new = poles.size();
+    for (size_t w = 0; w < waiting.size(); ++w) {
+      const auto& c = candidates[waiting[w]];
+      offered[w] = -1;
+      if (r >= c.count) continue;
+      auto [it, fresh] = pole_of_cell.try_emplace(&*c.cell[r], static_cast<std::int32_t>(poles.size()));
+      if (fresh) poles.push_back(make_pole(c.cell[r], c.d2[r]));
+      offered[w] = it->second;
+    }
+    judged.resize(poles.size());
+    detail::parallel_chunks(poles.size() - first_new, o.threads, [&](size_t begin, size_t end) {
+      std::vector<Vec3> pts;
+      for (size_t i = first_new + begin; i < first_new + end; ++i) judge(poles[i], judged[i], pts);
+    });
+    size_t still = 0;
+    for (size_t w = 0; w < waiting.size(); ++w)
+      if (offered[w] >= 0 && judged[offered[w]].verdict != Verdict::kept) waiting[still++] = waiting[w];
+    waiting.resize(still);
+  }
+  st.poles = static_cast<int>(poles.size());
+
+  // Samples left without a pole (sharp edges, thin walls) get the largest ball tangent to the
+  // mesh at the sample: balls tangent at one point along one normal are nested, so the
+  // radius is found by bisection on "still inside" against the exact triangles.
+  std::vector<Pole> exact(o.exact_fallback ? waiting.size() : 0);
+  std::vector<Judged> exact_judged(exact.size());
+  detail::parallel_chunks(exact.size(), o.threads, [&](size_t begin, size_t end) {
+    for (size_t w = begin; w < end; ++w) {
+      const std::int32_t i = waiting[w];
+      const Vec3 p = s.points.row(i).transpose(), n = s.normals.row(i).transpose();
+      const std::int32_t face = s.face_ids[i];
+      auto inside = [&](double r) {
+        return queries.closest(p - r * n, p, face).distance >= r * (1 - 1e-9) - 1e-12 * ma.diagonal;
+      };
+      // Grow from one spacing until the ball pokes out (these balls are small: thin walls,
+      // sharp edges), then bisect: fewer closest-point queries than bisecting from max_radius.
+      double a = 0, b = std::min(spacing, max_radius);
+      while (b < max_radius && inside(b)) {
+        a = b;
+        b = std::min(2 * b, max_radius);
+      }
+      if (b == max_radius && inside(b)) a = b;
+      while (b - a > 0.02 * spacing) {
+        const double mid = 0.5 * (a + b);
+        (inside(mid) ? a : b) = mid;
+      }
+      Pole& ball = exact[w];
+      ball.center = p - a * n;
+      ball.radius = a;
+      // Touching: the sample, and the samples nearest where the ball meets the mesh again.
+      const Vec3 other = queries.closest(p - b * n, p, face).point;
+      const std::int32_t q = sample_grid.nearest(other, 2 * spacing);
+      ball.samples[0] = ball.samples[1] = i;
+      ball.samples[2] = ball.samples[3] = q >= 0 ? q : i;
+      Judged& j = exact_judged[w];
+      if (a < 0.02 * spacing) continue;  // no room: a sample on a sharp edge
+      j.touching[j.count++] = i;
+      if (q >= 0 && q != i && (s.points.row(q).transpose() - ball.center).norm() <= a * (1 + o.touch_tolerance))
+        j.touching[j.count++] = q;
+      j.angle = largest_angle(foot_directions(ball.center, ball.radius, j));
+      j.verdict = Verdict::kept;
+    }
+  });
+  st.exact_fallbacks = static_cast<int>(exact.size());
+  poles.insert(poles.end(), exact.begin(), exact.end());
+  judged.insert(judged.end(), exact_judged.begin(), exact_judged.end());
+
+  std::vector<Vec3> centers;
+  std::vector<double> radii, angles;
+  std::vector<std::int32_t> offsets{0}, touching;
+  for (std::size_t i = 0; i < poles.size(); ++i) {
+    const Judged& j = judged[i];
+    st.protrusion_checked += j.checked;
+    if (j.verdict == Verdict::outside) ++st.rejected_outside;
+    if (j.verdict == Verdict::protruding) ++st.rejected_protruding;
+    if (j.verdict != Verdict::kept) continue;
+    centers.push_back(poles[i].center);
+    radii.push_back(poles[i].radius);
+    angles.push_back(j.angle);
+    touching.insert(touching.end(), j.touching, j.touching + j.count);
+    offsets.push_back(static_cast<std::int32_t>(touching.size()));
+  }
+  const Eigen::Index m = static_cast<Eigen::Index>(centers.size());
+  ma.centers.resize(m, 3);
+  for (Eigen::Index i = 0; i < m; ++i) ma.centers.row(i) = centers[i].transpose();
+  ma.radii = Eigen::Map<const Vector>(radii.data(), m);
+  ma.object_angles = Eigen::Map<const Vector>(angles.data(), m);
+  ma.touching_offsets = Eigen::Map<const IndexVector>(offsets.data(), m + 1);
+  ma.touching_indices = Eigen::Map<const IndexVector>(touching.data(), static_cast<Eigen::Index>(touching.size()));
+  st.seconds_filter = seconds_since(t);
+  return ma;
+}
+
+}  // namespace matgrasp

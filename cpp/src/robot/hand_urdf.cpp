@@ -1,0 +1,365 @@
+// HandModel from URDF (through urdfdom and TinyXML): links, joints, mimic chains, DoF limits, frames.
+#include "matgrasp/robot/hand.hpp"
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace matgrasp {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+[[noreturn]] void fail(const std::string& source, const std::string& what) {
+  throw std::invalid_argument(source + ": " + what);
+}
+
+[[noreturn]] void fail_mesh(const std::string& source, const std::string& link, const std::string& file) {
+  fail(source, "link '" + link + "': collision geometry is a mesh (" + file +
+                   "); matgrasp hand models accept only box, cylinder and sphere primitives "
+                   "(approximate the mesh by primitives)");
+}
+
+// urdfdom reports why a file does not parse only through console_bridge's log and then
+// returns null. Catch the log so the exception can say why, and so tests and notebooks do
+// not get stray stderr lines. console_bridge's handler is process-global, hence the lock.
+class CaptureLog : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR) return;
+    if (!messages.empty()) messages += "; ";
+    messages += text;
+  }
+  std::string messages;
+};
+
+urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const std::string& source) {
+  static std::mutex log_mutex;
+  CaptureLog capture;
+  urdf::ModelInterfaceSharedPtr model;
+  std::string thrown;
+  {
+    std::lock_guard<std::mutex> lock(log_mutex);
+    console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
+    console_bridge::useOutputHandler(&capture);
+    try {
+      model = urdf::parseURDF(xml);
+    } catch (const std::exception& e) {
+      thrown = e.what();
+    }
+    console_bridge::useOutputHandler(previous);
+  }
+  if (!model) {
+    std::string why = !thrown.empty() ? thrown : capture.messages;
+    fail(source, "not a valid URDF" + (why.empty() ? std::string() : " (urdfdom: " + why + ")"));
+  }
+  return model;
+}
+
+// What urdfdom does not keep: the document order of the joints (DoFs are numbered in the order
+// the URDF lists them, as a reader expects, not urdfdom's alphabetical child order), and a
+// clear message for XML that is not well formed or for collision meshes (which we reject
+// before urdfdom would complain about, say, a missing filename).
+struct XmlScan {
+  std::vector<std::string> joint_order;
+};
+
+XmlScan scan_xml(const std::string& xml, const std::string& source) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error()) {
+    std::ostringstream o;
+    o << "not well-formed XML: " << doc.ErrorDesc() << " (line " << doc.ErrorRow() << ", column "
+      << doc.ErrorCol() << ")";
+    fail(source, o.str());
+  }
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (!robot) fail(source, "not a URDF: no <robot> element");
+  XmlScan scan;
+  for (const TiXmlElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint"))
+    if (const char* n = j->Attribute("name")) scan.joint_order.emplace_back(n);
+  for (const TiXmlElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
+    const char* link = l->Attribute("name");
+    for (const TiXmlElement* c = l->FirstChildElement("collision"); c; c = c->NextSiblingElement("collision")) {
+      const TiXmlElement* g = c->FirstChildElement("geometry");
+      const TiXmlElement* mesh = g ? g->FirstChildElement("mesh") : nullptr;
+      if (!mesh) continue;
+      const char* file = mesh->Attribute("filename");
+      fail_mesh(source, link ? link : "?", file ? "'" + std::string(file) + "'" : "no filename given");
+    }
+  }
+  return scan;
+}
+
+Eigen::Isometry3d to_isometry(const urdf::Pose& p) {
+  Eigen::Quaterniond q(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z);
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = q.normalized().toRotationMatrix();
+  t.translation() = Vec3(p.position.x, p.position.y, p.position.z);
+  return t;
+}
+
+bool finite_positive(double v) { return std::isfinite(v) && v > 0.0; }
+
+}  // namespace
+
+// Builds a HandModel step by step; a friend so HandModel itself stays without setters.
+struct HandModelBuilder {
+  HandModel m;
+  const std::string& src;
+
+  std::vector<std::string> order;  // joint names in document order
+
+  HandModelBuilder(const std::string& source, std::vector<std::string> joint_order)
+      : src(source), order(std::move(joint_order)) {
+    m.source_ = source;
+    for (size_t i = 0; i < order.size(); ++i) order_index.emplace(order[i], i);
+  }
+
+  std::unordered_map<std::string, size_t> order_index;
+
+  size_t position(const std::string& joint) const {
+    auto it = order_index.find(joint);
+    return it == order_index.end() ? order.size() : it->second;
+  }
+
+  void add_shapes(const urdf::Link& link, int index) {
+    for (const auto& c : link.collision_array) {
+      if (!c || !c->geometry) fail(src, "link '" + link.name + "': collision without geometry");
+      CollisionShape s;
+      s.link = index;
+      s.local = to_isometry(c->origin);
+      switch (c->geometry->type) {
+        case urdf::Geometry::BOX: {
+          const auto& d = static_cast<const urdf::Box&>(*c->geometry).dim;
+          s.type = ShapeType::Box;
+          s.size = Vec3(d.x, d.y, d.z);
+          if (!(finite_positive(d.x) && finite_positive(d.y) && finite_positive(d.z)))
+            fail(src, "link '" + link.name + "': box sizes must be positive");
+          break;
+        }
+        case urdf::Geometry::CYLINDER: {
+          const auto& g = static_cast<const urdf::Cylinder&>(*c->geometry);
+          s.type = ShapeType::Cylinder;
+          s.size = Vec3(g.radius, g.length, 0.0);
+          if (!(finite_positive(g.radius) && finite_positive(g.length)))
+            fail(src, "link '" + link.name + "': cylinder radius and length must be positive");
+          break;
+        }
+        case urdf::Geometry::SPHERE: {
+          const auto& g = static_cast<const urdf::Sphere&>(*c->geometry);
+          s.type = ShapeType::Sphere;
+          s.size = Vec3(g.radius, 0.0, 0.0);
+          if (!finite_positive(g.radius))
+            fail(src, "link '" + link.name + "': sphere radius must be positive");
+          break;
+        }
+        case urdf::Geometry::MESH: {
+          // scan_xml rejects collision meshes first; kept in case urdfdom finds one it missed.
+          fail_mesh(src, link.name, "'" + static_cast<const urdf::Mesh&>(*c->geometry).filename + "'");
+        }
+        default:
+          fail(src, "link '" + link.name + "': unsupported collision geometry type");
+      }
+      m.shapes_.push_back(s);
+    }
+  }
+
+  void add_joint(const urdf::Joint& j, int parent, int child) {
+    HandJoint h;
+    h.name = j.name;
+    h.parent_link = parent;
+    h.child_link = child;
+    h.origin = to_isometry(j.parent_to_joint_origin_transform);
+    switch (j.type) {
+      case urdf::Joint::FIXED: h.type = JointType::Fixed; break;
+      case urdf::Joint::REVOLUTE: h.type = JointType::Revolute; break;
+      case urdf::Joint::CONTINUOUS: h.type = JointType::Continuous; break;
+      case urdf::Joint::PRISMATIC: h.type = JointType::Prismatic; break;
+      default:
+        fail(src, "joint '" + j.name + "': only fixed, revolute, continuous and prismatic "
+                  "joints are supported (floating and planar are not)");
+    }
+    if (h.type != JointType::Fixed) {
+      Vec3 a(j.axis.x, j.axis.y, j.axis.z);
+      if (!a.allFinite() || a.norm() < 1e-12) fail(src, "joint '" + j.name + "': zero axis");
+      h.axis = a.normalized();
+      if (h.type == JointType::Continuous) {
+        h.lower = -M_PI;
+        h.upper = M_PI;
+      } else {
+        if (!j.limits) fail(src, "joint '" + j.name + "': no <limit>");
+        h.lower = j.limits->lower;
+        h.upper = j.limits->upper;
+        if (!std::isfinite(h.lower) || !std::isfinite(h.upper) || h.lower > h.upper) {
+          std::ostringstream o;
+          o << "joint '" << j.name << "': limits must be finite with lower <= upper, got "
+            << h.lower << " .. " << h.upper;
+          fail(src, o.str());
+        }
+      }
+      h.mimic = j.mimic != nullptr;
+    }
+    m.joints_.push_back(h);
+  }
+
+  // Depth first from the root, so a parent link always precedes its children and joint i
+  // moves link i + 1: forward kinematics is then a single pass. An explicit stack, not
+  // recursion, so a pathologically deep URDF cannot overflow the call stack.
+  void add_tree(const urdf::Link& root) {
+    struct Pending {
+      const urdf::Link* link;
+      const urdf::Joint* joint;  // null for the root
+      int parent_link;
+    };
+    std::vector<Pending> stack{{&root, nullptr, -1}};
+    while (!stack.empty()) {
+      const Pending p = stack.back();
+      stack.pop_back();
+      const int index = static_cast<int>(m.links_.size());
+      int parent_joint = -1;
+      if (p.joint) {
+        parent_joint = static_cast<int>(m.joints_.size());
+        add_joint(*p.joint, p.parent_link, index);
+      }
+      m.links_.push_back(HandLink{p.link->name, parent_joint});
+      add_shapes(*p.link, index);
+      std::vector<urdf::JointSharedPtr> children = p.link->child_joints;
+      // Reverse document order on the stack pops the first-listed child first.
+      std::stable_sort(children.begin(), children.end(),
+                       [&](const urdf::JointSharedPtr& a, const urdf::JointSharedPtr& b) {
+                         return position(a->name) > position(b->name);
+                       });
+      for (const auto& j : children) {
+        auto child = std::find_if(p.link->child_links.begin(), p.link->child_links.end(),
+                                  [&](const urdf::LinkSharedPtr& l) { return l->name == j->child_link_name; });
+        if (child == p.link->child_links.end())
+          fail(src, "joint '" + j->name + "': child link '" + j->child_link_name + "' not found");
+        stack.push_back(Pending{child->get(), j.get(), index});
+      }
+    }
+  }
+
+  // Every mimic joint, through any chain of mimics, ends at an actuated joint; loops and
+  // missing or fixed targets are errors.
+  void resolve_mimics(const urdf::ModelInterface& model) {
+    std::vector<int> actuated;
+    for (int i = 0; i < static_cast<int>(m.joints_.size()); ++i)
+      if (m.joints_[i].type != JointType::Fixed && !m.joints_[i].mimic) actuated.push_back(i);
+    std::stable_sort(actuated.begin(), actuated.end(), [&](int a, int b) {
+      return position(m.joints_[a].name) < position(m.joints_[b].name);
+    });
+    for (int i : actuated) {
+      HandJoint& h = m.joints_[i];
+      h.dof = static_cast<int>(m.dofs_.size());
+      m.dofs_.push_back(HandDof{h.name, i, h.lower, h.upper});
+    }
+    std::unordered_map<std::string, int> joint_of;
+    for (int i = 0; i < static_cast<int>(m.joints_.size()); ++i) joint_of.emplace(m.joints_[i].name, i);
+    for (HandJoint& h : m.joints_) {
+      if (h.type == JointType::Fixed || !h.mimic) continue;
+      std::vector<std::string> chain{h.name};
+      std::unordered_set<std::string> seen{h.name};
+      double mult = 1.0, off = 0.0;
+      const HandJoint* cur = &h;
+      while (cur->mimic) {
+        const urdf::JointMimic& mim = *model.getJoint(cur->name)->mimic;
+        const auto found = joint_of.find(mim.joint_name);
+        if (found == joint_of.end())
+          fail(src, "joint '" + cur->name + "' mimics '" + mim.joint_name + "', which does not exist");
+        const HandJoint& target = m.joints_[found->second];
+        if (target.type == JointType::Fixed)
+          fail(src, "joint '" + cur->name + "' mimics '" + mim.joint_name + "', a fixed joint");
+        // q_cur = mult_cur * q_target + off_cur, composed into q_h = mult * q_target + off.
+        off += mult * mim.offset;
+        mult *= mim.multiplier;
+        if (!seen.insert(target.name).second) {
+          std::string loop;
+          for (const auto& n : chain) loop += n + " -> ";
+          fail(src, "<mimic> loop: " + loop + target.name);
+        }
+        chain.push_back(target.name);
+        cur = &target;
+      }
+      h.dof = cur->dof;
+      h.multiplier = mult;
+      h.offset = off;
+    }
+    // Checked after the walk so that a URDF whose joints all mimic each other reports the loop.
+    if (m.dofs_.empty())
+      fail(src, "no actuated joint: every joint is fixed or a <mimic> (a hand needs at least one "
+                "revolute, continuous or prismatic joint without <mimic>)");
+  }
+
+  // A DoF value is only valid if every joint it drives stays inside that joint's limits.
+  void narrow_dof_limits() {
+    for (const HandJoint& h : m.joints_) {
+      if (h.type == JointType::Fixed || h.type == JointType::Continuous || !h.mimic) continue;
+      HandDof& d = m.dofs_[h.dof];
+      if (h.multiplier == 0.0) {
+        if (h.offset < h.lower || h.offset > h.upper)
+          fail(src, "joint '" + h.name + "': its <mimic> holds it at its offset, outside its limits");
+        continue;
+      }
+      double lo = (h.lower - h.offset) / h.multiplier;
+      double hi = (h.upper - h.offset) / h.multiplier;
+      if (lo > hi) std::swap(lo, hi);
+      d.lower = std::max(d.lower, lo);
+      d.upper = std::min(d.upper, hi);
+      // Tolerate rounding in limits written as decimals (J1 = 2 x J0 with both in radians).
+      if (d.lower > d.upper + 1e-12) {
+        std::ostringstream o;
+        o << "DoF '" << d.name << "': no value keeps every joint it drives inside its limits "
+          << "(joint '" << h.name << "' allows DoF values " << lo << " .. " << hi << ")";
+        fail(src, o.str());
+      }
+      d.upper = std::max(d.upper, d.lower);
+    }
+  }
+
+  void find_frames() {
+    m.gcp_ = m.link_index("gcp");
+    m.tcp_ = m.link_index("tcp");
+    if (m.gcp_ < 0)
+      fail(src, "no 'gcp' link: a hand model needs a grasp centre point frame named 'gcp' "
+                "(a fixed link whose z axis is the approach direction)");
+  }
+
+  HandModel build(const urdf::ModelInterface& model) {
+    m.name_ = model.getName();
+    if (!model.getRoot()) fail(src, "no root link");
+    add_tree(*model.getRoot());
+    resolve_mimics(model);
+    narrow_dof_limits();
+    find_frames();
+    return std::move(m);
+  }
+};
+
+HandModel HandModel::from_urdf_string(const std::string& xml, const std::string& source) {
+  XmlScan scan = scan_xml(xml, source);
+  auto model = parse(xml, source);
+  return HandModelBuilder(source, std::move(scan.joint_order)).build(*model);
+}
+
+HandModel HandModel::from_urdf_file(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) fail(path, "no such URDF file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, "cannot open the URDF file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return from_urdf_string(text.str(), path);
+}
+
+}  // namespace matgrasp

@@ -1,0 +1,172 @@
+"""GraspSet: the planner's result with its provenance, saved and loaded losslessly (JSON for
+people, NPZ for arrays)."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import os
+import tempfile
+from typing import Any, Dict, List
+
+import numpy as np
+
+_ARRAYS = ("poses", "joint_values", "epsilon", "volume", "force_closure", "candidate",
+           "targets", "approaches", "orientations", "contact_offsets", "contact_points", "contact_normals")
+FORMAT = "matgrasp.GraspSet/1"
+
+
+@dataclasses.dataclass(eq=False)
+class GraspSet:
+    """Tried grasps of one object, in the object frame (metres, radians).
+
+    poses (G, 4, 4): hand base frame in the object frame; joint_values (G, D): the hand's DoFs;
+    epsilon, volume (G,): Ferrari-Canny epsilon and GWS volume; force_closure (G,) bool;
+    status (G,) str: why a grasp failed ("force_closure" when it did not; names of
+    ``matgrasp.GraspStatus``); candidate (G,) int: the candidate it came from, whose targets /
+    approaches / orientations (G, 3) are kept too; contacts of grasp g:
+    contact_points[contact_offsets[g]:contact_offsets[g+1]] (C, 3), with inward normals
+    contact_normals; info: parameters, counts, timings and provenance: ``info["object"]``
+    (source, mesh_hash of the mesh at its scale, extent), ``info["hand"]`` (name, source),
+    ``info["software"]``.
+    """
+
+    poses: np.ndarray
+    joint_values: np.ndarray
+    epsilon: np.ndarray
+    volume: np.ndarray
+    force_closure: np.ndarray
+    status: np.ndarray
+    candidate: np.ndarray
+    targets: np.ndarray
+    approaches: np.ndarray
+    orientations: np.ndarray
+    contact_offsets: np.ndarray
+    contact_points: np.ndarray
+    contact_normals: np.ndarray
+    dof_names: List[str] = dataclasses.field(default_factory=list)
+    info: Dict[str, Any] = dataclasses.field(default_factory=dict)
+
+    def __len__(self) -> int:
+        return len(self.epsilon)
+
+    def contacts(self, g: int):
+        """(C, 3) contact points and (C, 3) inward normals of grasp g."""
+        a, b = self.contact_offsets[g], self.contact_offsets[g + 1]
+        return self.contact_points[a:b], self.contact_normals[a:b]
+
+    def best(self, n: int = 5) -> np.ndarray:
+        """Indices of the n force-closure grasps with the largest epsilon, best first."""
+        idx = np.flatnonzero(self.force_closure)
+        return idx[np.argsort(-self.epsilon[idx], kind="stable")][:n]
+
+    def __repr__(self) -> str:
+        fc = int(np.sum(self.force_closure))
+        best = f", best epsilon {self.epsilon[self.best(1)[0]]:.4f}" if fc else ""
+        obj = self.info.get("object", {}).get("source")
+        hand = self.info.get("hand", {}).get("name")
+        about = f" of {os.path.basename(str(obj))}" if obj else ""
+        about += f" with {hand}" if hand else ""
+        return f"<GraspSet{about}: {len(self)} grasps, {fc} force closure{best}>"
+
+    # --- provenance ------------------------------------------------------------------------
+
+    def check_matches(self, mesh=None, hand=None) -> None:
+        """Raises ValueError unless this set was planned for ``mesh`` (same content hash: the
+        same vertices at the same scale) and ``hand`` (same name and DoFs). Sets from files
+        without provenance are refused too: nothing says what they belong to."""
+        from matgrasp.fingerprint import mesh_hash
+
+        if mesh is not None:
+            recorded = self.info.get("object", {}).get("mesh_hash")
+            if recorded is None:
+                raise ValueError("this grasp set records no object (saved by an older matgrasp?): "
+                                 "cannot tell which mesh it belongs to; plan it again")
+            actual = mesh_hash(mesh)
+            if actual != recorded:
+                src = self.info.get("object", {}).get("source", "?")
+                raise ValueError(
+                    f"this grasp set was planned for another object or scale ({src}, mesh hash {recorded}); "
+                    f"the mesh given has hash {actual}. Load the same file with the same --units / "
+                    "--target-size, or plan again")
+        if hand is not None:
+            recorded = self.info.get("hand", {})
+            if recorded.get("name") != hand.name or list(self.dof_names) != list(hand.dof_names):
+                raise ValueError(f"this grasp set was planned for the hand {recorded.get('name')!r} "
+                                 f"({len(self.dof_names)} DoFs), not {hand.name!r} ({hand.num_dofs} DoFs)")
+
+    # --- persistence -----------------------------------------------------------------------
+
+    def save(self, path) -> str:
+        """Write to ``path``: ``.json`` (readable, every number round-trips exactly) or
+        ``.npz`` (arrays). Atomic: a temporary file beside it, then a rename; an interrupted
+        save leaves the old file (or none), never a partial one. The file gets the usual
+        permissions (0666 less the umask), not the temporary file's 0600."""
+        path = os.fspath(path)
+        kind = os.path.splitext(path)[1].lower()
+        if kind not in (".json", ".npz"):
+            raise ValueError(f"GraspSet.save: use a .json or .npz path, got {path!r}")
+        directory = os.path.dirname(os.path.abspath(path))
+        if not os.path.isdir(directory):
+            raise ValueError(f"GraspSet.save: the folder {directory} does not exist")
+        fd, tmp = tempfile.mkstemp(prefix=".graspset-", suffix=kind, dir=directory)
+        try:
+            with os.fdopen(fd, "wb") as f:
+                if kind == ".json":
+                    f.write(json.dumps(self._to_json(), indent=1).encode())
+                else:
+                    np.savez(f, format=np.array(FORMAT), status=self.status.astype(str),
+                             dof_names=np.array(self.dof_names, dtype=str),
+                             info=np.array(json.dumps(self.info)),
+                             **{k: getattr(self, k) for k in _ARRAYS})
+                f.flush()
+                os.fsync(f.fileno())
+            umask = os.umask(0)
+            os.umask(umask)
+            os.chmod(tmp, 0o666 & ~umask)
+            os.replace(tmp, path)
+        except BaseException as e:
+            if os.path.exists(tmp):
+                os.remove(tmp)
+            if isinstance(e, OSError):
+                raise OSError(f"GraspSet.save: cannot write {path}: {e.strerror or e}") from None
+            raise
+        return path
+
+    @classmethod
+    def load(cls, path) -> "GraspSet":
+        path = os.fspath(path)
+        kind = os.path.splitext(path)[1].lower()
+        if kind == ".json":
+            with open(path) as f:
+                d = json.load(f)
+            if d.get("format") != FORMAT:
+                raise ValueError(f"{path}: not a {FORMAT} file")
+            return cls._from_json(d)
+        if kind == ".npz":
+            with np.load(path, allow_pickle=False) as z:
+                if str(z["format"]) != FORMAT:
+                    raise ValueError(f"{path}: not a {FORMAT} file")
+                return cls(status=z["status"].astype(str), dof_names=[str(s) for s in z["dof_names"]],
+                           info=json.loads(str(z["info"])), **{k: z[k] for k in _ARRAYS})
+        raise ValueError(f"GraspSet.load: use a .json or .npz path, got {path!r}")
+
+    def _to_json(self) -> dict:
+        d = {"format": FORMAT, "dof_names": list(self.dof_names), "info": self.info,
+             "status": [str(s) for s in self.status]}
+        for k in _ARRAYS:
+            a = getattr(self, k)
+            d[k] = {"dtype": str(a.dtype), "shape": list(a.shape), "data": a.ravel().tolist()}
+        return d
+
+    @classmethod
+    def _from_json(cls, d) -> "GraspSet":
+        arrays = {k: np.array(d[k]["data"], dtype=d[k]["dtype"]).reshape(d[k]["shape"]) for k in _ARRAYS}
+        return cls(status=np.array(d["status"], dtype=str), dof_names=list(d["dof_names"]), info=d["info"], **arrays)
+
+    def __eq__(self, other) -> bool:
+        if not isinstance(other, GraspSet):
+            return NotImplemented
+        return (all(np.array_equal(getattr(self, k), getattr(other, k)) for k in _ARRAYS)
+                and np.array_equal(self.status, other.status) and self.dof_names == other.dof_names
+                and self.info == other.info)

@@ -1,0 +1,56 @@
+"""Hand models: URDF hands with primitive collision shapes, forward kinematics, frames."""
+
+from __future__ import annotations
+
+import functools
+import os
+from pathlib import Path
+from typing import Union
+
+from matgrasp import _core
+from matgrasp.resources import data_dir
+from matgrasp._core import CollisionShape, HandJoint, HandLink, HandModel, JointType, ShapeType
+
+#: The bundled hand URDFs (data/hands in the source tree, matgrasp/data/hands in a wheel).
+HANDS_DIR = data_dir() / "hands"
+
+
+def bundled_hands() -> list:
+    """Names accepted by ``load_hand``: the URDF files shipped with matgrasp."""
+    return _core._bundled_hands(str(HANDS_DIR))
+
+
+def load_hand(name_or_path: Union[str, os.PathLike]) -> HandModel:
+    """A hand model: a bundled hand by name (``"armar3_right"``, ``"parallel_jaw"``, see
+    ``bundled_hands()``) or any URDF file by path.
+
+    The URDF must use box, cylinder and sphere collision geometry only, have at least one
+    movable joint without ``<mimic>``, and a link named ``gcp`` (grasp centre point).
+    Convention: q = 0 is the open hand, +q closes. The returned HandModel is immutable:
+    ``dof_names``, ``lower_limits``/``upper_limits`` (num_dofs,), ``link_poses(dofs)``
+    (L, 4, 4), ``frame_pose(name, dofs)`` (4, 4), ``collision_shapes``; metres, radians.
+    Raises ValueError naming the file and the problem.
+    """
+    if isinstance(name_or_path, os.PathLike):
+        name_or_path = os.fspath(name_or_path)
+    if not isinstance(name_or_path, str):
+        raise ValueError(f"load_hand: expected a hand name or a URDF path, got {type(name_or_path).__name__}")
+    path = name_or_path if ("/" in name_or_path or name_or_path.endswith(".urdf")) else str(HANDS_DIR / f"{name_or_path}.urdf")
+    try:
+        stamp = os.stat(path).st_mtime_ns
+    except OSError:
+        stamp = None  # let the C++ loader name the problem
+    return _load_cached(name_or_path, stamp)
+
+
+@functools.lru_cache(maxsize=16)
+def _load_cached(name_or_path: str, stamp) -> HandModel:
+    # HandModel is immutable, so one model per file (and modification time) is shared: its
+    # collision set-up, built on the first grasp trial, then serves every later call.
+    return _core._load_hand(name_or_path, str(HANDS_DIR))
+
+
+__all__ = [
+    "HandModel", "HandLink", "HandJoint", "CollisionShape", "JointType", "ShapeType",
+    "HANDS_DIR", "bundled_hands", "load_hand",
+]

@@ -1,0 +1,141 @@
+"""plan_grasps: mesh -> medial axis -> candidates -> grasp trials -> GraspSet, in one call.
+
+The chain runs in C++ (``matgrasp::plan_grasps``, one crossing of the Python/C++ boundary);
+this module converts the arguments into its options and wraps the arrays it returns.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Optional, Tuple
+
+import numpy as np
+
+from matgrasp import _core, arguments
+from matgrasp.fingerprint import mesh_hash
+from matgrasp.planning.candidates import candidate_options
+from matgrasp.planning.graspset import GraspSet
+from matgrasp.planning.hand import load_hand
+from matgrasp.planning.medial_axis import medial_axis_options
+from matgrasp.planning.mesh import MeshLike, prepare
+from matgrasp.planning.trial import trial_options
+
+_P = _core.PlannerOptions()  # defaults, from the C++ options structs
+
+
+def planner_options(r_n: float = _P.candidates.symmetry.r_n, k: float = _P.candidates.symmetry.filter.min_radius_ratio,
+                    mu: float = _P.trial.quality.mu, seed: int = 0, *, samples: int = _P.medial_axis.samples,
+                    min_object_angle: float = _P.candidates.symmetry.filter.min_object_angle,
+                    max_diameter: Optional[float] = None, max_seeds: Optional[int] = _P.candidates.max_seeds,
+                    spread: Optional[float] = None, cone_edges: int = _P.trial.quality.cone_edges,
+                    method: str = "expanding", threads: int = 0, min_extent: float = _P.min_extent,
+                    max_extent: float = _P.max_extent) -> _core.PlannerOptions:
+    """A checked PlannerOptions from the keyword arguments of ``plan_grasps``."""
+    o = _core.PlannerOptions()
+    o.medial_axis = medial_axis_options(samples, seed, stage="plan_grasps")
+    o.candidates = candidate_options(r_n, k, min_object_angle, max_diameter, max_seeds=max_seeds,
+                                     spread=spread, seed=seed, stage="plan_grasps")
+    if max_seeds is None:
+        o.candidates.max_seeds = 0  # every candidate
+    o.trial = trial_options(mu, cone_edges, method=method, stage="plan_grasps")
+    arguments.fill(o, "plan_grasps", threads=threads, min_extent=min_extent, max_extent=max_extent)
+    return arguments.checked(o)
+
+
+def run_planner(mesh: MeshLike, hand="armar3_right", r_n: float = _P.candidates.symmetry.r_n,
+                k: float = _P.candidates.symmetry.filter.min_radius_ratio, mu: float = _P.trial.quality.mu,
+                seed: int = 0, *, medial_axis: Optional[_core.MedialAxis] = None, progress: bool = False,
+                **options) -> Tuple[_core.Plan, GraspSet]:
+    """``plan_grasps`` that also returns the C++ Plan: every stage's result (medial axis,
+    symmetry, candidates, trials), for figures and notebooks."""
+    if not isinstance(hand, _core.HandModel):
+        hand = load_hand(hand)
+    o = planner_options(r_n, k, mu, seed, **options)
+    t0 = time.perf_counter()
+    obj = prepare(mesh)
+    if medial_axis is not None and not isinstance(medial_axis, _core.MedialAxis):
+        raise TypeError(f"plan_grasps: medial_axis must be a MedialAxis, got {type(medial_axis).__name__}")
+    plan = _core._plan_grasps(obj, hand, o, medial_axis)
+    seconds = time.perf_counter() - t0
+    gs = grasp_set(plan, obj.mesh, hand, o, seconds)
+    if progress:
+        c = gs.info["counts"]
+        s = plan.seconds
+        print(f"medial axis: {c['spheres']} spheres in {s.medial_axis:.2f} s; candidates: "
+              f"{c['candidates_all']:,} ({c['axis_candidates']} axis, {c['rim_candidates']} rim), "
+              f"{c['tried']} tried (max_seeds {options.get('max_seeds', _P.candidates.max_seeds)}) in "
+              f"{s.candidates:.2f} s; trials: {c['force_closure']} force closure in {s.trials:.2f} s")
+    return plan, gs
+
+
+def plan_grasps(mesh: MeshLike, hand="armar3_right", r_n: float = _P.candidates.symmetry.r_n,
+                k: float = _P.candidates.symmetry.filter.min_radius_ratio, mu: float = _P.trial.quality.mu,
+                seed: int = 0, **options) -> GraspSet:
+    """Plan grasps of a known object (paper Sec. II).
+
+    mesh: a path, (V, F) arrays, a TriangleMesh, a PreparedObject or a trimesh-like object
+    (metres). hand: a HandModel, a bundled hand name ("armar3_right", "parallel_jaw") or a
+    URDF path. r_n, k (and min_object_angle, max_diameter): the candidate stage (see
+    candidate_grasps); mu (and cone_edges, method): the trials' quality measure (see
+    try_grasps); samples, seed: the medial axis. max_seeds (default 64, so at most 512
+    candidates are tried) and spread thin out the candidate seeds evenly; max_seeds=None tries
+    every candidate (tens of thousands on real objects). min_extent / max_extent (metres,
+    default 0.01 / 1.0): objects outside are refused as a probable unit mistake. threads:
+    0 = all cores. progress: print a line of counts and timings. medial_axis: reuse a
+    MedialAxis of this mesh (samples and seed then do not apply to it).
+
+    Returns a GraspSet with one tried grasp per candidate: poses (G, 4, 4) in the object
+    frame, joint values, contacts, epsilon, volume, force_closure, status, the candidate it
+    came from, and ``info`` with the parameters, counts, per-stage timings and provenance.
+    """
+    return run_planner(mesh, hand, r_n, k, mu, seed, **options)[1]
+
+
+def grasp_set(plan: _core.Plan, mesh: _core.TriangleMesh, hand: _core.HandModel, o: _core.PlannerOptions,
+              seconds: float) -> GraspSet:
+    """The GraspSet of a Plan, with parameters, counts, timings and provenance."""
+    import matgrasp
+
+    trials, cands = plan.trials, plan.candidates
+    sym = plan.symmetry
+    classes = np.asarray(cands.classes)
+    return GraspSet(
+        poses=trials.poses, joint_values=np.asarray(trials.joint_values, dtype=np.float64),
+        epsilon=np.asarray(trials.epsilon), volume=np.asarray(trials.volume),
+        force_closure=np.asarray(trials.force_closure, dtype=bool), status=np.asarray(trials.status),
+        candidate=np.arange(len(cands), dtype=np.int64), targets=np.asarray(cands.targets),
+        approaches=np.asarray(cands.approaches), orientations=np.asarray(cands.orientations),
+        contact_offsets=np.asarray(trials.contact_offsets, dtype=np.int64),
+        contact_points=np.asarray(trials.contact_points), contact_normals=np.asarray(trials.contact_normals),
+        dof_names=list(hand.dof_names),
+        info={
+            "object": {"source": mesh.source, "mesh_hash": mesh_hash(mesh),
+                       "extent": float(np.ptp(np.asarray(mesh.vertices), axis=0).max())},
+            "hand": {"name": hand.name, "source": hand.source},
+            "software": {"matgrasp": matgrasp.__version__},
+            "parameters": {"r_n": sym.r_n, "k": sym.k, "mu": o.trial.quality.mu, "seed": o.medial_axis.sampling.seed,
+                           "samples": o.medial_axis.samples,
+                           "min_object_angle": o.candidates.symmetry.filter.min_object_angle,
+                           "max_diameter": o.candidates.symmetry.filter.max_diameter or None,
+                           "max_seeds": o.candidates.max_seeds or None, "spread": o.candidates.spread or None,
+                           "cone_edges": o.trial.quality.cone_edges, "method": o.trial.quality.method.name},
+            "counts": {"spheres": len(plan.medial_axis), "candidates_all": _all_candidates(plan, o),
+                       "tried": len(cands), "candidates": len(cands),
+                       "force_closure": int(np.sum(trials.force_closure)),
+                       "axis_candidates": int(np.sum(classes == "axis")),
+                       "rim_candidates": int(np.sum(classes == "plane_rim"))},
+            "seconds": {"medial_axis": plan.seconds.medial_axis, "candidates": plan.seconds.candidates,
+                        "test": plan.seconds.trials, "trials": plan.seconds.trials, "total": seconds},
+        },
+    )
+
+
+def _all_candidates(plan: _core.Plan, o: _core.PlannerOptions) -> int:
+    """How many candidates the symmetry gives before thinning by max_seeds / spread."""
+    if not o.candidates.max_seeds and not o.candidates.spread:
+        return len(plan.candidates)
+    full = _core.CandidateOptions()
+    full.symmetry = o.candidates.symmetry
+    full.axis_directions = o.candidates.axis_directions
+    full.flipped = o.candidates.flipped
+    return len(_core._candidate_grasps(plan.medial_axis, plan.symmetry, full))

@@ -1,0 +1,86 @@
+"""The grasp trial: place the hand at each candidate, back it out of the object, close the
+fingers until they touch, and rate the contacts (epsilon of the grasp wrench space).
+
+Procedure and pitfalls: docs/grasp-trial.md. The work is done in C++ (FCL), in parallel over
+candidates, with results identical to a serial run; the result is one ``GraspTrials`` of
+arrays, a row per candidate.
+"""
+
+from __future__ import annotations
+
+from matgrasp import _core, arguments
+from matgrasp.planning.mesh import MeshLike, prepare
+from matgrasp.planning.quality import METHODS
+
+_T = _core.GraspTrialOptions()  # defaults, from the C++ options struct
+
+#: Status names in code order, from the bound C++ enum.
+STATUS_NAMES = tuple(name for name, _ in sorted(_core.GraspStatus.__members__.items(), key=lambda kv: int(kv[1])))
+
+
+def trial_options(mu: float = _T.quality.mu, cone_edges: int = _T.quality.cone_edges, *,
+                  retract_step: float = _T.retract_step, max_retract: float = _T.max_retract,
+                  gap_tolerance: float = _T.gap_tolerance, contact_distance: float = _T.contact_distance,
+                  cluster_radius: float = _T.cluster_radius, patch_grid: int = _T.patch_grid,
+                  self_collision: bool = _T.self_collision, method: str = "expanding", threads: int = _T.threads,
+                  stage: str = "try_grasps") -> _core.GraspTrialOptions:
+    """A checked GraspTrialOptions from keyword arguments (see ``try_grasps``)."""
+    if method not in METHODS:
+        raise ValueError(f"{stage}: method must be one of {sorted(METHODS)}, got {method!r}")
+    o = arguments.fill(_core.GraspTrialOptions(), stage, **{"quality.mu": mu, "quality.cone_edges": cone_edges},
+                       retract_step=retract_step, max_retract=max_retract, gap_tolerance=gap_tolerance,
+                       contact_distance=contact_distance, cluster_radius=cluster_radius, patch_grid=patch_grid,
+                       self_collision=self_collision, threads=threads)
+    o.quality.method = METHODS[method]
+    return arguments.checked(o)
+
+
+def try_grasps(mesh: MeshLike, hand: _core.HandModel, candidates, mu: float = _T.quality.mu,
+               cone_edges: int = _T.quality.cone_edges, **options) -> _core.GraspTrials:
+    """Try every candidate grasp on the object.
+
+    mesh: a closed mesh (path, arrays, TriangleMesh) or a PreparedObject (``matgrasp.prepare``:
+    built once, reused by repeated calls). hand: a HandModel (``load_hand``; its collision
+    set-up is built on first use and reused). candidates: a Candidates (``candidate_grasps``)
+    or a tuple (targets, approaches, orientations) of (M, 3) arrays: target points, unit
+    directions from the hand toward the object, the hand's +y.
+
+    The gcp frame is placed at the target with its z axis along the approach; the hand is
+    backed out in ``retract_step`` steps until collision-free, then bisected back to touching
+    within ``gap_tolerance``; every DoF then closes until the links it moves touch. Links
+    within ``contact_distance`` give one contact each (nearest object point), merged within
+    ``cluster_radius``. ``patch_grid`` n > 0: a touching box shape also adds the object points
+    nearest an n x n grid over its face toward the object. ``self_collision``: a closing DoF
+    also stops when its links touch other links of the hand. method: "expanding" (fast,
+    volume NaN) or "hull" (epsilon and volume). threads: 0 = all cores.
+
+    Returns GraspTrials: ``poses`` (G, 4, 4) hand base in the object frame, ``joint_values``
+    (G, D), ``epsilon``, ``volume``, ``retract`` (G,), ``status`` (G,) names of GraspStatus,
+    ``force_closure`` (G,), contacts as ``contact_offsets`` (G + 1,) into ``contact_points``
+    and ``contact_normals`` (C, 3). Raises ValueError on bad input.
+    """
+    if not isinstance(hand, _core.HandModel):
+        raise ValueError(f"try_grasps: hand must be a HandModel (load_hand), got {type(hand).__name__}")
+    if not isinstance(candidates, _core.Candidates):
+        try:
+            t, a, o = candidates
+        except (TypeError, ValueError):
+            raise ValueError("try_grasps: candidates must be a Candidates or a tuple "
+                             "(targets, approaches, orientations)") from None
+        t = arguments.points(t, "targets")
+        a = arguments.points(a, "approaches")
+        o = arguments.points(o, "orientations")
+        if not len(t) == len(a) == len(o):
+            raise ValueError(f"try_grasps: {len(t)} targets, {len(a)} approaches and {len(o)} orientations")
+        candidates = _core._candidates_from_arrays(t, a, o)
+    opts = trial_options(mu, cone_edges, **options)
+    return _core._try_grasps(prepare(mesh), hand, candidates, opts)
+
+
+def trial_contacts(trials: _core.GraspTrials, g: int):
+    """(C, 3) contact points and (C, 3) inward normals of trial g."""
+    a, b = trials.contact_offsets[g], trials.contact_offsets[g + 1]
+    return trials.contact_points[a:b], trials.contact_normals[a:b]
+
+
+__all__ = ["try_grasps", "trial_options", "trial_contacts", "STATUS_NAMES"]
