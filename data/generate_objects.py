@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Regenerate the project's test objects: data/objects/<name>.obj from matgrasp.objects.
+"""Regenerate the project's test objects: data/objects/<name>.obj from data/generator/objects.py.
 
 Usage (from the repository root, with matgrasp installed or PYTHONPATH=python):
 
@@ -19,8 +19,10 @@ import os
 import sys
 import time
 
-from matgrasp import objects
-from matgrasp._isosurface import volume
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # data/: the generator package
+
+from generator import objects  # noqa: E402
+from generator.isosurface import volume  # noqa: E402
 
 
 def main(argv=None) -> int:

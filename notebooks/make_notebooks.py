@@ -23,7 +23,8 @@ analysis and the candidate generation, which take milliseconds.
 
 Set `MATGRASP_NOTEBOOK_QUICK=1` for a fast run with fewer samples and objects (the test suite
 does)."""),
-    new_code_cell("""import json, os, time
+    new_code_cell("""%matplotlib inline
+import json, os, time
 import numpy as np
 import matplotlib.pyplot as plt
 import matgrasp
@@ -42,7 +43,7 @@ mats = {name: matgrasp.medial_axis(matgrasp.load_mesh(bundled_objects()[name]), 
 MAX_SEEDS = 8 if QUICK else 32   # candidates are tested on an even spread of seed spheres
 rows = []
 for name, ma in mats.items():
-    mesh = matgrasp.load_mesh(bundled_objects()[name])
+    prepared = matgrasp.prepare(matgrasp.load_mesh(bundled_objects()[name]))  # queries and BVH built once
     for r_n in R_N:
         for k in K:
             t = time.perf_counter()
@@ -51,7 +52,7 @@ for name, ma in mats.items():
             cands = matgrasp.candidate_grasps(ma, r_n=r_n, k=k, symmetry=sym, max_seeds=MAX_SEEDS)
             t_cand = time.perf_counter() - t
             t = time.perf_counter()
-            tested = matgrasp.test_grasps(mesh, hand, cands, mu=0.5)
+            tested = matgrasp.try_grasps(prepared, hand, cands, mu=0.5)
             t_test = time.perf_counter() - t
             eps = tested.epsilon[tested.force_closure]
             cls = sym.classes
@@ -85,8 +86,8 @@ plt.show()"""),
 
 Rows: r_N = 1 cm and 3 cm; columns: r_min = 0, 0.3, 0.5, 0.7 r_max. Orange rays come from
 symmetry axes, green from plane rims; magenta marks show the hand orientation."""),
-    new_code_cell("""fig = parameter_grid_figure(mats["clown"], title="clown: approach directions")
-plt.show()"""),
+    new_code_cell("""clown = matgrasp.load_mesh(bundled_objects()["clown"])
+parameter_grid_figure(mats["clown"], title="clown: approach directions", mesh=clown)"""),
     new_markdown_cell("""## Reading the sweep
 
 - **r_min removes the thin parts.** Raising k from 0 to 0.5 drops the spheres of the limbs,
@@ -102,7 +103,7 @@ plt.show()"""),
   (8 candidates per axis seed, 2 per rim seed). Axis grasps around thick round parts (bottle
   body, torso, legs) close most often and score the best epsilon; rim grasps on flat objects
   (moon, star) close less often and score lower, since the hand meets a thin edge.
-- **Cost.** The candidate stage takes milliseconds on a computed medial axis and the grasp test
+- **Cost.** The candidate stage takes milliseconds on a computed medial axis and the grasp trial
   about 2-4 ms per candidate: sweeps belong here, on one MAT per object."""),
 ]
 
@@ -110,26 +111,31 @@ QUICKSTART = [
     new_markdown_cell("""# Quickstart
 
 Load an object, compute its medial axis, look at it, generate candidate grasps and save them."""),
-    new_code_cell("""import os
+    new_code_cell("""%matplotlib inline
+import os
 import numpy as np
-import matplotlib.pyplot as plt
 import matgrasp
 from matgrasp.resources import bundled_objects
-from matgrasp.viz import medial_axis_figure, candidates_figure
+from matgrasp.viz import medial_axis_figure, candidates_figure, grasp_figure, interactive_view
 
 QUICK = os.environ.get("MATGRASP_NOTEBOOK_QUICK") == "1"
 mesh = matgrasp.load_mesh(bundled_objects()["dog"])      # or any OBJ/STL/PLY/... path, units="mm"
 report = matgrasp.validate_mesh(mesh)
 print(f"closed {report.closed}, volume {report.volume * 1e6:.1f} cm^3, size {report.bbox_max - report.bbox_min} m")"""),
     new_code_cell("""ma = matgrasp.medial_axis(mesh, samples=5000 if QUICK else 20000, seed=0)
-print(len(ma), "spheres;", int(np.sum(ma.object_angles >= np.deg2rad(120))), "with alpha_o >= 120 deg")
-medial_axis_figure(ma, title="dog: medial spheres (red small, blue big)")
-plt.show()"""),
+print(ma, "|", int(np.sum(ma.object_angles >= np.deg2rad(120))), "with alpha_o >= 120 deg")
+medial_axis_figure(ma, title="dog: medial spheres")"""),
     new_code_cell("""sym = matgrasp.local_symmetry(ma, r_n=0.01)
 cands = matgrasp.candidate_grasps(ma, r_n=0.01, symmetry=sym, spread=0.01)
-print(len(cands), "candidates:", dict(zip(*np.unique(cands.classes, return_counts=True))))
-candidates_figure(ma, sym, cands, title="dog: candidates, one seed sphere per 1 cm cube")
-plt.show()"""),
+print(sym)
+print(cands, dict(zip(*np.unique(cands.classes, return_counts=True))))
+candidates_figure(ma, sym, cands, title="dog: candidates, one seed sphere per 1 cm cube", mesh=mesh)"""),
+    new_markdown_cell("""Plan grasps with the ARMAR-IIIb hand (the medial axis computed above is reused) and
+draw any of them; then turn the object, its skeleton and the best grasps around in 3D."""),
+    new_code_cell("""gs = matgrasp.plan_grasps(mesh, hand="armar3_right", medial_axis=ma, max_seeds=16 if QUICK else 64)
+print(gs)
+grasp_figure(mesh, matgrasp.load_hand("armar3_right"), gs, indices=gs.best(4), columns=2)"""),
+    new_code_cell("""interactive_view(mesh, ma, cands, gs, matgrasp.load_hand("armar3_right"), title="dog")"""),
     new_code_cell("""np.savez("dog_candidates.npz", targets=cands.targets, approaches=cands.approaches,
          orientations=cands.orientations, classes=cands.classes, sphere_index=cands.sphere_index)
 back = np.load("dog_candidates.npz")

@@ -345,53 +345,33 @@ def project(f: Implicit, p, max_step, iters=2):
     return p
 
 
-def components(faces, nv):
-    """Number of edge-connected face components (label propagation with pointer jumping)."""
-    if len(faces) == 0:
-        return 0
-    lab = np.arange(nv)
-    e = unique_edges(faces)
-    while True:
-        m = np.minimum(lab[e[:, 0]], lab[e[:, 1]])
-        new = lab.copy()
-        np.minimum.at(new, e[:, 0], m)
-        np.minimum.at(new, e[:, 1], m)
-        new = new[new]
-        if np.array_equal(new, lab):
-            break
-        lab = new
-    used = np.unique(faces)
-    return len(np.unique(lab[used]))
-
-
 def volume(V, faces):
-    a, b, c = V[faces[:, 0]], V[faces[:, 1]], V[faces[:, 2]]
-    return float(np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0)
+    """Signed volume, m^3, by the engine's own validation (matgrasp.validate_mesh)."""
+    import matgrasp
+    return float(matgrasp.validate_mesh((V, faces)).volume)
 
 
 def topology_report(V, faces):
-    """Counts that decide whether (V, faces) is a closed oriented manifold surface."""
-    he = edges_of(faces)
-    key = np.sort(he, axis=1)
-    uk, inv, cnt = np.unique(key, axis=0, return_inverse=True, return_counts=True)
-    inv = inv.ravel()
-    # Orientation: the two uses of an edge must run opposite ways: exactly one forward use.
-    fwd = np.bincount(inv, weights=(he[:, 0] < he[:, 1]).astype(float), minlength=len(uk))
+    """Counts that decide whether (V, faces) is a closed oriented manifold surface: the
+    engine's own validation (matgrasp.validate_mesh: boundary, non-manifold and misoriented
+    edges, components, volume) plus what it does not count (pinch vertices, duplicate faces,
+    the Euler characteristic)."""
+    import matgrasp
+    r = matgrasp.validate_mesh((V, faces))
     nv = len(np.unique(faces))
-    # A vertex is a manifold vertex when its faces form one fan: count fans per vertex as the
-    # cycles of the "next face around the vertex" map; a closed manifold has exactly one each.
+    edges = len(unique_edges(faces))
     return dict(
         vertices=nv,
-        edges=len(uk),
+        edges=edges,
         faces=len(faces),
-        boundary_edges=int((cnt == 1).sum()),
-        nonmanifold_edges=int((cnt > 2).sum()),
-        misoriented_edges=int(((cnt == 2) & (fwd != 1)).sum()),
+        boundary_edges=r.boundary_edges,
+        nonmanifold_edges=r.non_manifold_edges,
+        misoriented_edges=r.misoriented_edges,
         duplicate_faces=len(faces) - len(np.unique(np.sort(faces, axis=1), axis=0)),
-        euler=nv - len(uk) + len(faces),
-        components=components(faces, int(faces.max()) + 1),
+        euler=nv - edges + len(faces),
+        components=r.components,
         singular_vertices=singular_vertices(faces),
-        volume=volume(V, faces),
+        volume=r.volume,
     )
 
 

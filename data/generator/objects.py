@@ -25,8 +25,8 @@ from typing import Callable, Dict, Tuple
 
 import numpy as np
 
-from matgrasp import _isosurface as iso
-from matgrasp._isosurface import (
+from generator import isosurface as iso
+from generator.isosurface import (
     rot,
     sd_capsule,
     sd_ellipsoid,

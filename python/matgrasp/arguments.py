@@ -41,12 +41,14 @@ def _convert(stage: str, name: str, value: Any, like: Any) -> Any:
     return value
 
 
-def fill(options, stage: str, **fields):
+def fill(options, stage: str, *, none_keeps_default: bool = True, **fields):
     """Sets ``fields`` on a bound Options struct (dotted names reach nested structs:
-    ``**{"sampling.seed": 3}``), converting each value to the field's type, then runs the
-    struct's C++ check. Returns the struct. A None value leaves the default."""
+    ``**{"sampling.seed": 3}``), converting each value to the field's type. Returns the
+    struct. A None value leaves the default (or, with none_keeps_default=False, is refused)."""
     for dotted, value in fields.items():
         if value is None:
+            if not none_keeps_default:
+                raise ValueError(f"{stage}: {dotted.split('.')[-1]} must be given, got None")
             continue
         *path, leaf = dotted.split(".")
         target = options

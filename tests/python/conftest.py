@@ -5,6 +5,8 @@ import sys
 import pytest
 
 sys.path.insert(0, os.path.dirname(__file__))  # the analytic shapes module
+# The object generator is a development tool in data/generator, not installed code.
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "data"))
 
 # Real meshes made by others live beside the checkout for developers and CI only.
 SHARED_MESHES = pathlib.Path(__file__).resolve().parents[2].parent / "shared" / "meshes"

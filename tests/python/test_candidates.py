@@ -11,7 +11,7 @@ import pytest
 
 import matgrasp
 import shapes
-from matgrasp import _isosurface as iso
+from generator import isosurface as iso
 
 DEG = np.pi / 180
 

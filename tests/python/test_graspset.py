@@ -6,7 +6,7 @@ import os
 import numpy as np
 import pytest
 
-from matgrasp.graspset import GraspSet
+from matgrasp.planning.graspset import GraspSet
 
 
 def random_set(g=7, d=8, seed=0):

@@ -42,7 +42,7 @@ def dofs(hand, **values):
 def test_bundled_hands_ship_inside_the_package():
     assert {"armar3_right", "parallel_jaw"} <= set(matgrasp.bundled_hands())
     for name in ("armar3_right", "parallel_jaw"):
-        path = Path(matgrasp.hand.HANDS_DIR) / f"{name}.urdf"
+        path = Path(matgrasp.planning.hand.HANDS_DIR) / f"{name}.urdf"
         assert path.is_file()
         assert Path(path).resolve().is_relative_to(Path(matgrasp.__file__).resolve().parent)
         assert load_hand(path).num_dofs == load_hand(name).num_dofs
@@ -105,7 +105,7 @@ def test_fingers_close_toward_the_palm_side(armar):
 def test_collision_shapes(armar):
     shapes = armar.collision_shapes
     assert len(shapes) == 12
-    assert all(s.type == matgrasp.hand.ShapeType.box for s in shapes)
+    assert all(s.type == matgrasp._core.ShapeType.box for s in shapes)
     palm = next(s for s in shapes if armar.link_names[s.link] == "palm")
     np.testing.assert_allclose(palm.size, [0.073, 0.092, 0.046])
     poses = armar.shape_poses()

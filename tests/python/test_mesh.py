@@ -45,7 +45,7 @@ def test_box_from_arrays_reports_exact_volume_and_bbox():
 def test_inward_mesh_is_flipped_outward():
     V, F = shapes.box()
     m = matgrasp.load_mesh((V, F[:, ::-1]))
-    assert m.load_report.flipped_faces == len(F)
+    assert m.report.flipped_faces == len(F)
     assert matgrasp.validate_mesh(m).volume == pytest.approx(3.0)
 
 
@@ -66,7 +66,7 @@ def test_stl_soup_is_welded(tmp_path):
     write_stl(p, V, F)
     m = matgrasp.load_mesh(p)
     assert m.vertices.shape == (8, 3) and m.faces.shape == (12, 3)
-    assert m.load_report.merged_vertices == 36 - 8
+    assert m.report.merged_vertices == 36 - 8
     assert matgrasp.validate_mesh(m).closed
 
 
@@ -97,8 +97,8 @@ def test_degenerate_face_is_dropped_and_duplicate_vertex_merged():
     F2 = np.vstack([F, [[0, 8, 1]]])  # ... used only by a zero-area face
     F2[0, 0] = 8  # and by one real face, so the raw mesh has a crack
     m = matgrasp.load_mesh((V2, F2))
-    assert m.load_report.merged_vertices == 1
-    assert m.load_report.removed_degenerate_faces == 1
+    assert m.report.merged_vertices == 1
+    assert m.report.removed_degenerate_faces == 1
     assert matgrasp.validate_mesh(m).closed
 
 
@@ -197,7 +197,7 @@ def test_non_finite_coordinates(bad):
     V, F = shapes.box()
     V = V.copy()
     V[5, 1] = bad
-    with pytest.raises(matgrasp.MeshError, match="vertex 5 has a NaN or infinite"):
+    with pytest.raises(matgrasp.MeshError, match="vertex 5 is not finite"):
         matgrasp.load_mesh((V, F))
 
 

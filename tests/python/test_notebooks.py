@@ -15,20 +15,40 @@ NOTEBOOKS = pathlib.Path(__file__).resolve().parents[2] / "notebooks"
 def run(name, tmp_path):
     nb = nbformat.read(NOTEBOOKS / name, as_version=4)
     os.environ["MATGRASP_NOTEBOOK_QUICK"] = "1"
-    os.environ.setdefault("MPLBACKEND", "Agg")
+    # No MPLBACKEND here: the kernel must use its inline backend, as a user's does.
+    os.environ.pop("MPLBACKEND", None)
     client = nbclient.NotebookClient(nb, timeout=600, kernel_name="python3",
                                      resources={"metadata": {"path": str(tmp_path)}})
     client.execute()  # raises CellExecutionError on the first failing cell
     return nb
 
 
+def figure_cells(nb, call):
+    return [c for c in nb.cells if c.cell_type == "code" and call in c.source]
+
+
+def has_image(cell):
+    return any("image/png" in o.get("data", {}) for o in cell.get("outputs", []))
+
+
 def test_quickstart(tmp_path):
-    run("quickstart.ipynb", tmp_path)
+    nb = run("quickstart.ipynb", tmp_path)
     assert (tmp_path / "dog_candidates.npz").exists()
+    # Every figure cell shows its figure inline (a backend switch would leave them empty).
+    for call in ("medial_axis_figure(", "candidates_figure(", "grasp_figure("):
+        cells = figure_cells(nb, call)
+        assert cells and all(has_image(c) for c in cells), call
+    # The interactive view renders as plotly output.
+    (view,) = figure_cells(nb, "interactive_view(mesh")
+    assert any("application/vnd.plotly.v1+json" in o.get("data", {}) or "text/html" in o.get("data", {})
+               for o in view.outputs)
 
 
 def test_parameter_sweep_shows_the_radius_filter_effect(tmp_path):
-    run("parameter_sweep.ipynb", tmp_path)
+    nb = run("parameter_sweep.ipynb", tmp_path)
+    for call in ("parameter_grid_figure(mats", "plt.subplots("):
+        cells = figure_cells(nb, call)
+        assert cells and all(has_image(c) for c in cells), call
     rows = json.loads((tmp_path / "parameter_sweep.json").read_text())
     by = {(r["object"], r["r_n"], r["k"]): r for r in rows}
     # A larger r_min only removes spheres: the filtered count never grows with k.

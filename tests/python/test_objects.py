@@ -11,8 +11,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import matgrasp.objects as objects
-from matgrasp import _isosurface
+from generator import objects
+from generator import isosurface as _isosurface
 
 DATA = Path(__file__).resolve().parents[2] / "data" / "objects"
 NAMES = list(objects.OBJECTS)
@@ -235,7 +235,7 @@ def test_project_loader_accepts_the_files_unchanged(name):
     import matgrasp
 
     m = matgrasp.load_mesh(str(DATA / f"{name}.obj"))
-    r = m.load_report
+    r = m.report
     assert r.closed and r.oriented and r.outward and r.manifold
     assert r.components == 1
     assert r.merged_vertices == 0 and r.removed_degenerate_faces == 0 and r.flipped_faces == 0

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 import matgrasp
-from matgrasp.graspset import GraspSet
-from matgrasp.planner import plan_grasps
+from matgrasp.planning.graspset import GraspSet
+from matgrasp.planning.planner import plan_grasps
 from matgrasp.resources import bundled_objects
 
 

@@ -53,6 +53,12 @@ void expose_trial(py::module_& m) {
                     "(G + 1,) int64: contacts of grasp g are rows offsets[g]:offsets[g+1]")
       .def_readonly("contact_points", &GraspTrials::contact_points, "(C, 3) object-side contact points, metres")
       .def_readonly("contact_normals", &GraspTrials::contact_normals, "(C, 3) unit inward object normals")
+      .def("contacts", [](const GraspTrials& t, Eigen::Index g) {
+             if (g < 0 || g >= t.size())
+               throw py::index_error("contacts: trial " + std::to_string(g) + " of " + std::to_string(t.size()));
+             const auto a = t.contact_offsets[g], n = t.contact_offsets[g + 1] - a;
+             return py::make_tuple(Points(t.contact_points.middleRows(a, n)), Points(t.contact_normals.middleRows(a, n)));
+           }, py::arg("g"), "(C, 3) contact points and (C, 3) inward normals of trial g")
       .def("__len__", &GraspTrials::size)
       .def("__repr__", [](const GraspTrials& t) {
         Eigen::Index fc = 0;

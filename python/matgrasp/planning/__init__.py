@@ -8,13 +8,13 @@ from matgrasp.planning.medial_axis import medial_axis
 from matgrasp.planning.candidates import local_symmetry, candidate_grasps, CLASS_NAMES
 from matgrasp.planning.hand import load_hand, bundled_hands
 from matgrasp.planning.quality import grasp_quality, epsilon_from_wrenches, contact_wrenches
-from matgrasp.planning.trial import try_grasps, trial_contacts, STATUS_NAMES
+from matgrasp.planning.trial import try_grasps, STATUS_NAMES
 from matgrasp.planning.graspset import GraspSet
 from matgrasp.planning.planner import plan_grasps, run_planner
 
 __all__ = [
     "load_mesh", "validate_mesh", "prepare", "sample_surface", "points_inside", "closest_points", "UNITS",
     "medial_axis", "local_symmetry", "candidate_grasps", "CLASS_NAMES", "load_hand", "bundled_hands",
-    "grasp_quality", "epsilon_from_wrenches", "contact_wrenches", "try_grasps", "trial_contacts",
+    "grasp_quality", "epsilon_from_wrenches", "contact_wrenches", "try_grasps",
     "STATUS_NAMES", "GraspSet", "plan_grasps", "run_planner",
 ]

@@ -56,8 +56,9 @@ def try_grasps(mesh: MeshLike, hand: _core.HandModel, candidates, mu: float = _T
 
     Returns GraspTrials: ``poses`` (G, 4, 4) hand base in the object frame, ``joint_values``
     (G, D), ``epsilon``, ``volume``, ``retract`` (G,), ``status`` (G,) names of GraspStatus,
-    ``force_closure`` (G,), contacts as ``contact_offsets`` (G + 1,) into ``contact_points``
-    and ``contact_normals`` (C, 3). Raises ValueError on bad input.
+    ``force_closure`` (G,), ``contacts(g)`` -> (points, inward normals), all contacts as
+    ``contact_offsets`` (G + 1,) into ``contact_points`` and ``contact_normals`` (C, 3).
+    Raises ValueError on bad input.
     """
     if not isinstance(hand, _core.HandModel):
         raise ValueError(f"try_grasps: hand must be a HandModel (load_hand), got {type(hand).__name__}")
@@ -77,10 +78,4 @@ def try_grasps(mesh: MeshLike, hand: _core.HandModel, candidates, mu: float = _T
     return _core._try_grasps(prepare(mesh), hand, candidates, opts)
 
 
-def trial_contacts(trials: _core.GraspTrials, g: int):
-    """(C, 3) contact points and (C, 3) inward normals of trial g."""
-    a, b = trials.contact_offsets[g], trials.contact_offsets[g + 1]
-    return trials.contact_points[a:b], trials.contact_normals[a:b]
-
-
-__all__ = ["try_grasps", "trial_options", "trial_contacts", "STATUS_NAMES"]
+__all__ = ["try_grasps", "trial_options", "STATUS_NAMES"]

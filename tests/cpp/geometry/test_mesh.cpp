@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "matgrasp/geometry/mesh.hpp"
+#include "matgrasp/geometry/sampling.hpp"
 #include "../test_shapes.hpp"
 
 using namespace matgrasp;
@@ -68,4 +69,31 @@ TEST(Sampling, SeededAndOnTheSurface) {
     ASSERT_LT(off, 1e-12);
     ASSERT_GT(a.normals.row(i).dot(p), 0);  // outward
   }
+}
+
+// Two unit cubes sharing one edge, as an STL writer would leave them (every triangle with its
+// own three vertices): the weld pinches the shared edge into a non-manifold one (four faces),
+// and splitting the pinched vertices gives back two closed cubes.
+TEST(MeshRepair, SplitsVerticesPinchedByAWeld) {
+  Points cube;
+  test::LongFaces cf;
+  test::box_arrays(0.5, 0.5, 0.5, cube, cf);
+  Points soup(72, 3);
+  test::LongFaces faces(24, 3);
+  for (int c = 0; c < 2; ++c)
+    for (Eigen::Index f = 0; f < 12; ++f)
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Index row = 36 * c + 3 * f + k;
+        // The second cube sits diagonally: it touches the first along the edge x = y = 0.5.
+        soup.row(row) = cube.row(cf(f, k)) + (c ? Eigen::RowVector3d(1, 1, 0) : Eigen::RowVector3d::Zero());
+        faces(12 * c + f, k) = row;
+      }
+  const TriangleMesh m = make_mesh(soup, faces);
+  ASSERT_TRUE(m.report);
+  EXPECT_TRUE(m.report->closed);
+  EXPECT_EQ(m.report->non_manifold_edges, 0);
+  EXPECT_EQ(m.report->components, 2);
+  EXPECT_EQ(m.report->split_vertices, 2);  // the shared edge's two end points
+  EXPECT_EQ(m.vertices.rows(), 16);
+  EXPECT_NEAR(m.report->volume, 2.0, 1e-12);
 }

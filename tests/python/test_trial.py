@@ -55,13 +55,13 @@ def test_parallel_jaw_on_cube(cube, approach, orientation, axis):
     # Through the centre; the open hand clears the cube, so there is no retract. The jaws
     # close along hand x = orientation x approach.
     hand = matgrasp.load_hand("parallel_jaw")
-    r = matgrasp.test_grasps(cube, hand, one([0, 0, 0], approach, orientation))
+    r = matgrasp.try_grasps(cube, hand, one([0, 0, 0], approach, orientation))
     assert len(r) == 1 and r.poses.shape == (1, 4, 4) and r.joint_values.shape == (1, 1)
     assert r.retract[0] == pytest.approx(0.0, abs=1e-12)
     assert 0.025 - 2e-4 < r.joint_values[0, 0] <= 0.025  # jaws at 20 mm, gap < 0.2 mm
     for box in shape_boxes(hand, r.poses[0], r.joint_values[0]):
         assert not overlaps(box, 0.02)
-    c, n = r.contacts[0], r.normals[0]
+    c, n = r.contacts(0)
     assert c.shape == (2, 3)
     order = np.argsort(c[:, axis])
     np.testing.assert_allclose(c[order, axis], [-0.02, 0.02], atol=2e-4)
@@ -76,8 +76,8 @@ def test_parallel_jaw_patches_on_cube(cube):
     # With contact patches each jaw lies flat on its face at several points: torsion about the
     # jaw axis is resisted and the grasp is force closure.
     hand = matgrasp.load_hand("parallel_jaw")
-    r = matgrasp.test_grasps(cube, hand, one([0, 0, 0], [0, 0, -1], [0, 1, 0]), patch_grid=3, method="hull")
-    c, n = r.contacts[0], r.normals[0]
+    r = matgrasp.try_grasps(cube, hand, one([0, 0, 0], [0, 0, -1], [0, 1, 0]), patch_grid=3, method="hull")
+    c, n = r.contacts(0)
     np.testing.assert_allclose(np.abs(c[:, 0]), 0.02, atol=1e-12)
     np.testing.assert_allclose(n[:, 0], -np.sign(c[:, 0]), atol=1e-9)
     assert (c[:, 0] > 0).sum() >= 3 and (c[:, 0] < 0).sum() >= 3
@@ -86,11 +86,11 @@ def test_parallel_jaw_patches_on_cube(cube):
 
 def test_armar_on_cylinder(cylinder_y):
     hand = matgrasp.load_hand("armar3_right")
-    r = matgrasp.test_grasps(cylinder_y, hand, one([0, 0, 0], [0, 0, -1], [0, 1, 0]), method="hull")
-    assert len(r.contacts[0]) >= 3
+    r = matgrasp.try_grasps(cylinder_y, hand, one([0, 0, 0], [0, 0, -1], [0, 1, 0]), method="hull")
+    assert len(r.contacts(0)[0]) >= 3
     assert r.status[0] == "force_closure" and r.force_closure[0] and r.epsilon[0] > 0
     assert r.volume[0] > 0
-    c = r.contacts[0]
+    c = r.contacts(0)[0]
     assert np.all(np.hypot(c[:, 0], c[:, 2]) <= 0.025 + 1e-9)
     assert not matgrasp.points_inside(cylinder_y, shape_centres(hand, r.poses[0], r.joint_values[0])).any()
     assert r.poses[0][:3, 1] @ [0, 1, 0] == pytest.approx(1.0)
@@ -102,8 +102,8 @@ def test_self_collision_stops_fingers_on_air():
     cube = matgrasp.load_mesh(shapes.box(0.01, 0.01, 0.01))
     hand = matgrasp.load_hand("armar3_right")
     far = one([0, 0, 0.5], [0, 0, -1], [0, 1, 0])
-    off = matgrasp.test_grasps(cube, hand, far, self_collision=False)
-    on = matgrasp.test_grasps(cube, hand, far)
+    off = matgrasp.try_grasps(cube, hand, far, self_collision=False)
+    on = matgrasp.try_grasps(cube, hand, far)
     np.testing.assert_allclose(off.joint_values[0], hand.upper_limits)
     assert on.joint_values[0].sum() < off.joint_values[0].sum()
     assert on.status[0] == off.status[0] == "no_contact"
@@ -113,12 +113,12 @@ def test_start_inside_retracts_until_free():
     # The whole open hand starts inside a 50 cm cube (FCL sees no surface crossing there).
     big = matgrasp.load_mesh(shapes.box(0.25, 0.25, 0.25))
     hand = matgrasp.load_hand("parallel_jaw")
-    r = matgrasp.test_grasps(big, hand, one([0, 0, 0], [0, 0, -1], [0, 1, 0]))
+    r = matgrasp.try_grasps(big, hand, one([0, 0, 0], [0, 0, -1], [0, 1, 0]))
     assert 0.27 - 1e-9 <= r.retract[0] <= 0.27 + 2e-4  # fingertips 2 cm past the gcp
     assert not matgrasp.points_inside(big, shape_centres(hand, r.poses[0], r.joint_values[0])).any()
     for box in shape_boxes(hand, r.poses[0], r.joint_values[0]):
         assert not overlaps(box, 0.25)
-    r = matgrasp.test_grasps(big, hand, one([0, 0, 0], [0, 0, -1], [0, 1, 0]), max_retract=0.1)
+    r = matgrasp.try_grasps(big, hand, one([0, 0, 0], [0, 0, -1], [0, 1, 0]), max_retract=0.1)
     assert r.status[0] == "collision_after_retract"
 
 
@@ -126,16 +126,16 @@ def test_serial_equals_parallel_on_bottle():
     mesh = matgrasp.load_mesh(ROOT / "data" / "objects" / "bottle.obj")
     cands = matgrasp.candidate_grasps(matgrasp.medial_axis(mesh), max_seeds=50)
     hand = matgrasp.load_hand("armar3_right")
-    a = matgrasp.test_grasps(mesh, hand, cands, threads=1)
-    b = matgrasp.test_grasps(mesh, hand, cands, threads=2)
+    a = matgrasp.try_grasps(mesh, hand, cands, threads=1)
+    b = matgrasp.try_grasps(mesh, hand, cands, threads=2)
     assert len(a) == len(cands) > 0
     np.testing.assert_array_equal(a.poses, b.poses)
     np.testing.assert_array_equal(a.joint_values, b.joint_values)
     np.testing.assert_array_equal(a.epsilon, b.epsilon)
     np.testing.assert_array_equal(a.status, b.status)
-    for x, y in zip(a.contacts, b.contacts):
+    for x, y in zip((a.contacts(g)[0] for g in range(len(a))), (b.contacts(g)[0] for g in range(len(b)))):
         np.testing.assert_array_equal(x, y)
-    assert set(a.status) <= set(matgrasp.grasp_test.STATUS_NAMES)
+    assert set(a.status) <= set(matgrasp.STATUS_NAMES)
     assert a.force_closure.any()
     np.testing.assert_array_equal(a.force_closure, a.epsilon > 0)
 
@@ -150,7 +150,7 @@ def test_serial_equals_parallel_on_bottle():
 def test_bad_options_raise(cube, kwargs):
     hand = matgrasp.load_hand("parallel_jaw")
     with pytest.raises(ValueError):
-        matgrasp.test_grasps(cube, hand, one([0, 0, 0], [0, 0, -1], [0, 1, 0]), **kwargs)
+        matgrasp.try_grasps(cube, hand, one([0, 0, 0], [0, 0, -1], [0, 1, 0]), **kwargs)
 
 
 def test_bad_candidates_raise(cube):
@@ -164,10 +164,10 @@ def test_bad_candidates_raise(cube):
     ]
     for c in bad:
         with pytest.raises(ValueError):
-            matgrasp.test_grasps(cube, hand, c)
+            matgrasp.try_grasps(cube, hand, c)
     with pytest.raises(ValueError):
-        matgrasp.test_grasps(cube, "parallel_jaw", one([0, 0, 0], [0, 0, -1], [0, 1, 0]))
+        matgrasp.try_grasps(cube, "parallel_jaw", one([0, 0, 0], [0, 0, -1], [0, 1, 0]))
     V, F = shapes.box(0.02, 0.02, 0.02)
     opened = matgrasp.load_mesh((V, F[:-2]), allow_open=True)
     with pytest.raises(ValueError):
-        matgrasp.test_grasps(opened, hand, one([0, 0, 0], [0, 0, -1], [0, 1, 0]))
+        matgrasp.try_grasps(opened, hand, one([0, 0, 0], [0, 0, -1], [0, 1, 0]))

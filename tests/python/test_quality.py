@@ -6,7 +6,7 @@ import pytest
 from scipy.spatial import ConvexHull, QhullError
 
 import matgrasp
-from matgrasp.quality import contact_wrenches
+from matgrasp.planning.quality import contact_wrenches
 
 KNOWN = 1e-6  # the facts' answers are given to 9 digits
 EXACT = 1e-9  # two exact hull routines on the same input
