@@ -1,5 +1,6 @@
 // Splitting vertices pinched by a weld: see split_pinched_vertices in mesh_topology.hpp.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 #include <vector>
@@ -61,7 +62,11 @@ int split_pinched_vertices(Points& vertices, Faces& faces) {
         // Sweeping counter-clockwise about u from this face enters its inner side?
         around.push_back({std::atan2(wp.dot(e2), wp.dot(e1)), f, u.cross(wp).dot(normal) < 0});
       }
-      std::sort(around.begin(), around.end(), [](const Around& x, const Around& y) { return x.angle < y.angle; });
+      // Back-to-back faces (a zero-thickness fin left by two coincident vertices) share an
+      // angle: the one closing the wedge before them (inner side clockwise) goes first.
+      std::sort(around.begin(), around.end(), [](const Around& x, const Around& y) {
+        return x.angle != y.angle ? x.angle < y.angle : (!x.inner_ccw && y.inner_ccw);
+      });
       const size_t offset = around[0].inner_ccw ? 0 : 1;
       for (size_t k = 0; k < n; k += 2) {
         linked.emplace_back(around[(k + offset) % n].face, around[(k + offset + 1) % n].face);
@@ -111,6 +116,42 @@ int split_pinched_vertices(Points& vertices, Faces& faces) {
     for (size_t i = 0; i < added.size(); ++i) vertices.row(nv + static_cast<Eigen::Index>(i)) = added[i].transpose();
   }
   return static_cast<int>(added.size());
+}
+
+int remove_back_to_back_faces(Faces& faces) {
+  struct Keyed { std::array<std::int32_t, 3> sorted; int face; bool even; };
+  std::vector<Keyed> keys;
+  keys.reserve(static_cast<size_t>(faces.rows()));
+  for (Eigen::Index f = 0; f < faces.rows(); ++f) {
+    std::array<std::int32_t, 3> v{faces(f, 0), faces(f, 1), faces(f, 2)};
+    // The parity of the sorting permutation tells the orientation.
+    int swaps = 0;
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2 - i; ++j)
+        if (v[j] > v[j + 1]) std::swap(v[j], v[j + 1]), ++swaps;
+    keys.push_back({v, static_cast<int>(f), swaps % 2 == 0});
+  }
+  std::sort(keys.begin(), keys.end(), [](const Keyed& a, const Keyed& b) {
+    return a.sorted != b.sorted ? a.sorted < b.sorted : a.face < b.face;
+  });
+  std::vector<char> drop(static_cast<size_t>(faces.rows()), 0);
+  for (size_t i = 0; i < keys.size();) {
+    size_t j = i;
+    while (j < keys.size() && keys[j].sorted == keys[i].sorted) ++j;
+    // Pair each face running one way with one running the other way.
+    std::vector<int> even, odd;
+    for (size_t k = i; k < j; ++k) (keys[k].even ? even : odd).push_back(keys[k].face);
+    for (size_t k = 0; k < std::min(even.size(), odd.size()); ++k) drop[even[k]] = drop[odd[k]] = 1;
+    i = j;
+  }
+  int removed = 0;
+  Faces kept(faces.rows(), 3);
+  for (Eigen::Index f = 0; f < faces.rows(); ++f)
+    if (drop[f]) ++removed;
+    else kept.row(f - removed) = faces.row(f);
+  kept.conservativeResize(faces.rows() - removed, 3);
+  faces = std::move(kept);
+  return removed;
 }
 
 }  // namespace matgrasp::detail

@@ -224,17 +224,21 @@ TriangleMesh make_mesh(const Points& vertices, const LongFaces& faces, const Mes
   if (m.faces.rows() == 0) fail("every face is degenerate (zero area)");
   // The weld may have pinched touching surfaces (coincident but distinct vertices of a closed
   // scan written as STL) into non-manifold edges: split them where that closes the surface.
+  // First drop zero-volume fins (back-to-back faces), then split pinched vertices; each is
+  // kept only if the surface ends up closed.
   if (validate_mesh(m).non_manifold_edges > 0) {
-    Points sv = m.vertices;
-    Faces sf = m.faces;
-    const int added = detail::split_pinched_vertices(sv, sf);
-    TriangleMesh split;
-    split.vertices = std::move(sv);
-    split.faces = std::move(sf);
-    if (added > 0 && validate_mesh(split).closed) {
-      m.vertices = std::move(split.vertices);
-      m.faces = std::move(split.faces);
+    TriangleMesh repaired;
+    repaired.vertices = m.vertices;
+    repaired.faces = m.faces;
+    const int fins = detail::remove_back_to_back_faces(repaired.faces);
+    const int added = validate_mesh(repaired).non_manifold_edges > 0
+                          ? detail::split_pinched_vertices(repaired.vertices, repaired.faces)
+                          : 0;
+    if ((fins > 0 || added > 0) && validate_mesh(repaired).closed) {
+      m.vertices = std::move(repaired.vertices);
+      m.faces = std::move(repaired.faces);
       report.split_vertices = added;
+      report.removed_degenerate_faces += fins;
     }
   }
 

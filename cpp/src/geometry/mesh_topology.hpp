@@ -33,4 +33,9 @@ namespace matgrasp::detail {
 // if it is a closed 2-manifold.
 int split_pinched_vertices(Points& vertices, Faces& faces);
 
+// Removes pairs of faces on the same three vertices running opposite ways: a zero-volume fin
+// (left when a weld merges the ends of a closed scan's zero-length edge). Returns the number
+// of faces removed.
+int remove_back_to_back_faces(Faces& faces);
+
 }  // namespace matgrasp::detail

@@ -20,9 +20,7 @@ def _options(units, target_size, merge_tolerance, allow_open, fix_orientation) -
     o = _core.MeshOptions()
     if units is None:
         o.scale = 1.0
-    elif isinstance(units, str):
-        if units not in UNITS:
-            raise MeshError(f"units must be one of {sorted(UNITS)} or a number, got {units!r}")
+    elif isinstance(units, str) and units in UNITS:
         o.scale = UNITS[units]
     else:
         try:
