@@ -13,7 +13,7 @@ option(MATGRASP_BUILD_TESTS "Build the GoogleTest suite and register it with CTe
 option(MATGRASP_BUILD_BENCHMARKS "Build the C++ benchmark programs" OFF)
 
 # Eigen first: CGAL ships its own FindEigen3 module, and if it wins no Eigen3::Eigen target
-# exists and FCL's imported target fails to resolve (reference/build-facts.md).
+# exists and FCL's imported target fails to resolve (docs/building.md).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
 find_package(assimp REQUIRED)

@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!--
   ARMAR-IIIb right hand: matgrasp's own model, written from the numbers in
-  shared/reference/armar3-model-facts.md ("Right hand" and "Frames in the hand base frame").
+  docs/armar3-hand.md (numbers read from the public Simox ArmarIII model).
   No file of Simox was copied. Units: metres, radians.
 
   Frames. The root link hand_base is the wrist centre (where the two wrist axes meet).

@@ -5,7 +5,7 @@
   ARMAR-IIIb hand. Units: metres, radians. Dimensions are made up, of the size of common
   two-finger grippers (80 mm stroke).
 
-  Hand frame as in DESIGN.md: +z toward the fingertips (approach), the jaws close along x,
+  Hand frame as in docs/conventions.md: +z toward the fingertips (approach), the jaws close along x,
   +y across the jaw faces. One DoF: finger_left slides toward -x by q in 0..0.04 m;
   finger_right mimics it (multiplier 1) on the mirrored axis, so the jaws stay symmetric.
   At q = 0 the inner faces are 90 mm apart, at q = 0.04 m 10 mm apart.

@@ -1,13 +1,93 @@
 """
-matgrasp C++ core: meshes, medial axis, grasp candidates and tests
+matgrasp C++ core: meshes, medial axis, grasp candidates, trials and the planner
 """
 from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['CandidateOptions', 'Candidates', 'CollisionShape', 'EpsilonMethod', 'GraspResult', 'GraspStatus', 'GraspTestOptions', 'HandJoint', 'HandLink', 'HandModel', 'JointType', 'LocalSymmetry', 'LocalSymmetryOptions', 'MedialAxis', 'MedialAxisOptions', 'MedialAxisStats', 'MeshError', 'MeshOptions', 'MeshReport', 'QualityOptions', 'QualityResult', 'SamplingOptions', 'ShapeType', 'SphereFilterOptions', 'SphereGrid', 'SurfaceSamples', 'TriangleMesh']
+__all__: list[str] = ['CandidateOptions', 'Candidates', 'CollisionShape', 'EpsilonMethod', 'GraspStatus', 'GraspTrialOptions', 'GraspTrials', 'HandJoint', 'HandLink', 'HandModel', 'JointType', 'LocalSymmetry', 'LocalSymmetryOptions', 'MAX_SAMPLES', 'MedialAxis', 'MedialAxisOptions', 'MedialAxisStats', 'MeshError', 'MeshOptions', 'MeshReport', 'Plan', 'PlanTimings', 'PlannerOptions', 'PreparedObject', 'QualityOptions', 'QualityResult', 'SamplingOptions', 'ShapeType', 'SphereFilterOptions', 'SphereGrid', 'SurfaceSamples', 'SymmetryClass', 'TriangleMesh']
 class MeshError(ValueError):
     pass
+class MeshReport:
+    """
+    Validation report of a triangle mesh.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def area(self) -> float:
+        """
+        surface area, m^2
+        """
+    @property
+    def bbox_max(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (3,) metres
+        """
+    @property
+    def bbox_min(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (3,) metres
+        """
+    @property
+    def boundary_edges(self) -> int:
+        ...
+    @property
+    def closed(self) -> bool:
+        ...
+    @property
+    def components(self) -> int:
+        ...
+    @property
+    def diagonal(self) -> float:
+        """
+        bounding-box diagonal, metres
+        """
+    @property
+    def extent(self) -> float:
+        """
+        largest bounding-box extent, metres
+        """
+    @property
+    def flipped_faces(self) -> int:
+        ...
+    @property
+    def manifold(self) -> bool:
+        ...
+    @property
+    def merged_vertices(self) -> int:
+        ...
+    @property
+    def misoriented_edges(self) -> int:
+        ...
+    @property
+    def non_manifold_edges(self) -> int:
+        ...
+    @property
+    def num_faces(self) -> int:
+        ...
+    @property
+    def num_vertices(self) -> int:
+        ...
+    @property
+    def oriented(self) -> bool:
+        ...
+    @property
+    def outward(self) -> bool:
+        ...
+    @property
+    def removed_degenerate_faces(self) -> int:
+        ...
+    @property
+    def split_vertices(self) -> int:
+        """
+        vertex copies made to undo pinches of a weld (closed meshes exported as STL)
+        """
+    @property
+    def volume(self) -> float:
+        """
+        signed volume, m^3
+        """
 class TriangleMesh:
     """
     A triangle mesh in metres, faces counter-clockwise from outside.
@@ -23,6 +103,19 @@ class TriangleMesh:
         """
     @faces.setter
     def faces(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.int32, "[m, 3]"]) -> None:
+        ...
+    @property
+    def report(self) -> MeshReport | None:
+        """
+        MeshReport of what loading found and repaired; None for a mesh built field by field
+        """
+    @property
+    def source(self) -> str:
+        """
+        the file (or what the arrays were), for messages
+        """
+    @source.setter
+    def source(self, arg0: str) -> None:
         ...
     @property
     def vertices(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
@@ -75,78 +168,14 @@ class MeshOptions:
     @target_size.setter
     def target_size(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
-class MeshReport:
-    """
-    Validation report of a triangle mesh.
-    """
-    @property
-    def area(self) -> float:
-        """
-        surface area, m^2
-        """
-    @property
-    def bbox_max(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        """
-        (3,) metres
-        """
-    @property
-    def bbox_min(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        """
-        (3,) metres
-        """
-    @property
-    def boundary_edges(self) -> int:
-        ...
-    @property
-    def closed(self) -> bool:
-        ...
-    @property
-    def components(self) -> int:
-        ...
-    @property
-    def diagonal(self) -> float:
-        """
-        bounding-box diagonal, metres
-        """
-    @property
-    def flipped_faces(self) -> int:
-        ...
-    @property
-    def manifold(self) -> bool:
-        ...
-    @property
-    def merged_vertices(self) -> int:
-        ...
-    @property
-    def misoriented_edges(self) -> int:
-        ...
-    @property
-    def non_manifold_edges(self) -> int:
-        ...
-    @property
-    def num_faces(self) -> int:
-        ...
-    @property
-    def num_vertices(self) -> int:
-        ...
-    @property
-    def oriented(self) -> bool:
-        ...
-    @property
-    def outward(self) -> bool:
-        ...
-    @property
-    def removed_degenerate_faces(self) -> int:
-        ...
-    @property
-    def volume(self) -> float:
-        """
-        signed volume, m^3
-        """
 class SurfaceSamples:
     """
     Points on a mesh surface with their outward normals.
     """
+    def __len__(self) -> int:
+        ...
+    def __repr__(self) -> str:
+        ...
     @property
     def face_ids(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]:
         """
@@ -163,12 +192,13 @@ class SurfaceSamples:
         (N, 3) float64, metres
         """
 class SamplingOptions:
-    smooth: bool
     def __init__(self) -> None:
         ...
     @property
     def crease_angle(self) -> float:
-        ...
+        """
+        radians; sharper edges stay sharp
+        """
     @crease_angle.setter
     def crease_angle(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
@@ -184,17 +214,73 @@ class SamplingOptions:
     @seed.setter
     def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
+    @property
+    def smooth(self) -> bool:
+        """
+        sample the Phong surface the mesh tessellates
+        """
+    @smooth.setter
+    def smooth(self, arg0: bool) -> None:
+        ...
+class PreparedObject:
+    """
+    A closed mesh prepared once for the medial axis and the grasp trials: inside and closest-point queries, collision BVH (built on first use), volume centroid.
+    """
+    def __init__(self, mesh: TriangleMesh) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def centroid(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (3,) volume centroid, metres
+        """
+    @property
+    def diagonal(self) -> float:
+        """
+        bounding-box diagonal, metres
+        """
+    @property
+    def max_radius(self) -> float:
+        """
+        largest centroid-to-vertex distance, metres
+        """
+    @property
+    def mesh(self) -> TriangleMesh:
+        ...
+    @property
+    def report(self) -> MeshReport:
+        ...
+class SphereGrid:
+    """
+    Uniform 3D grid over points for radius queries.
+    """
+    def __init__(self, points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 3]"], cell_size: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        points: (N, 3) float64 metres; cell_size: metres, about the typical query radius
+        """
+    def __len__(self) -> int:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def nearest(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], max_radius: typing.SupportsFloat | typing.SupportsIndex) -> int:
+        """
+        index of the nearest point within max_radius, or -1
+        """
+    def within(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], radius: typing.SupportsFloat | typing.SupportsIndex) -> list[int]:
+        """
+        sorted indices of points within radius of point
+        """
+    @property
+    def cell_size(self) -> float:
+        ...
+    @property
+    def occupied_cells(self) -> int:
+        ...
 class MedialAxisOptions:
     check_all: bool
     exact_fallback: bool
-    smooth: bool
     def __init__(self) -> None:
-        ...
-    @property
-    def crease_angle(self) -> float:
-        ...
-    @crease_angle.setter
-    def crease_angle(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def pole_candidates(self) -> int:
@@ -210,25 +296,33 @@ class MedialAxisOptions:
         ...
     @property
     def samples(self) -> int:
-        ...
+        """
+        surface samples, 8 .. MAX_SAMPLES
+        """
     @samples.setter
     def samples(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
-    def seed(self) -> int:
-        ...
-    @seed.setter
-    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def sampling(self) -> SamplingOptions:
+        """
+        SamplingOptions: seed, smooth, crease_angle
+        """
+    @sampling.setter
+    def sampling(self, arg0: SamplingOptions) -> None:
         ...
     @property
     def tangency_tolerance(self) -> float:
-        ...
+        """
+        radians
+        """
     @tangency_tolerance.setter
     def tangency_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def thin_radius(self) -> float:
-        ...
+        """
+        sample spacings
+        """
     @thin_radius.setter
     def thin_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
@@ -245,6 +339,8 @@ class MedialAxisOptions:
     def touch_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class MedialAxisStats:
+    def __repr__(self) -> str:
+        ...
     @property
     def exact_fallbacks(self) -> int:
         ...
@@ -279,13 +375,14 @@ class MedialAxis:
     """
     Medial spheres of a solid (paper Sec. II-D).
     """
-    @staticmethod
-    def touching_points(ma: _core.MedialAxis, i: int) -> np.ndarray:
-        """
-        (k, 3) surface samples touching sphere i.
-        """
     def __len__(self) -> int:
         ...
+    def __repr__(self) -> str:
+        ...
+    def touching_points(self, i: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+        """
+        (k, 3) surface samples touching sphere i, metres
+        """
     @property
     def centers(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
         """
@@ -322,29 +419,61 @@ class MedialAxis:
         """
         (N + 1,) int32; sphere i touches samples touching_indices[off[i]:off[i+1]]
         """
-class SphereGrid:
+class SymmetryClass:
     """
-    Uniform 3D grid over points for radius queries.
+    Class of a medial sphere's neighbourhood (paper Sec. II-D).
+    
+    Members:
+    
+      filtered : did not pass the sphere filters
+    
+      too_few : fewer than min_neighbours filtered spheres within r_N
+    
+      axis : rho_N <= axis_threshold: a local symmetry axis
+    
+      plane_rim : between the thresholds: the rim of a symmetry plane
+    
+      plane_inside : rho_N > plane_threshold: inside a plane, no candidate
     """
-    def __init__(self, points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 3]"], cell_size: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        """
-        points: (N, 3) float64 metres; cell_size: metres, about the typical query radius
-        """
-    def __len__(self) -> int:
+    __members__: typing.ClassVar[dict[str, SymmetryClass]]
+    axis: typing.ClassVar[SymmetryClass]
+    filtered: typing.ClassVar[SymmetryClass]
+    plane_inside: typing.ClassVar[SymmetryClass]
+    plane_rim: typing.ClassVar[SymmetryClass]
+    too_few: typing.ClassVar[SymmetryClass]
+    @typing.overload
+    def __eq__(self, other: SymmetryClass) -> bool:
         ...
-    def nearest(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], max_radius: typing.SupportsFloat | typing.SupportsIndex) -> int:
-        """
-        index of the nearest point within max_radius, or -1
-        """
-    def within(self, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], radius: typing.SupportsFloat | typing.SupportsIndex) -> list[int]:
-        """
-        sorted indices of points within radius of point
-        """
-    @property
-    def cell_size(self) -> float:
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: SymmetryClass) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
         ...
     @property
-    def occupied_cells(self) -> int:
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
         ...
 class SphereFilterOptions:
     def __init__(self) -> None:
@@ -397,7 +526,9 @@ class LocalSymmetryOptions:
         ...
     @property
     def r_n(self) -> float:
-        ...
+        """
+        neighbourhood radius, metres
+        """
     @r_n.setter
     def r_n(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
@@ -413,6 +544,8 @@ class LocalSymmetry:
     """
     def __len__(self) -> int:
         ...
+    def __repr__(self) -> str:
+        ...
     @property
     def centroids(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
         """
@@ -421,12 +554,12 @@ class LocalSymmetry:
     @property
     def class_codes(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int8], "[m, 1]"]:
         """
-        (N,) int8: 0 filtered, 1 too few neighbours, 2 axis, 3 plane rim, 4 plane inside
+        (N,) int8 SymmetryClass values
         """
     @property
-    def classes(self) -> np.ndarray:
+    def classes(self) -> typing.Any:
         """
-        (N,) class names
+        (N,) class names (SymmetryClass)
         """
     @property
     def e1(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
@@ -444,9 +577,17 @@ class LocalSymmetry:
         (N, 3) third principal direction
         """
     @property
+    def k(self) -> float:
+        ...
+    @property
     def neighbours(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]:
         """
         (N,) filtered spheres within r_N
+        """
+    @property
+    def options(self) -> LocalSymmetryOptions:
+        """
+        the LocalSymmetryOptions it was computed with
         """
     @property
     def passed(self) -> typing.Annotated[numpy.typing.NDArray[numpy.bool], "[m, 1]"]:
@@ -459,79 +600,14 @@ class LocalSymmetry:
         largest sphere radius, metres
         """
     @property
+    def r_n(self) -> float:
+        """
+        metres
+        """
+    @property
     def rho(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (N,) lambda2 / lambda1, NaN where not computed
-        """
-class CandidateOptions:
-    flipped: bool
-    symmetry: LocalSymmetryOptions
-    def __init__(self) -> None:
-        ...
-    @property
-    def axis_directions(self) -> int:
-        ...
-    @axis_directions.setter
-    def axis_directions(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def max_seeds(self) -> int:
-        ...
-    @max_seeds.setter
-    def max_seeds(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def seed(self) -> int:
-        ...
-    @seed.setter
-    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def spread(self) -> float:
-        ...
-    @spread.setter
-    def spread(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-class Candidates:
-    """
-    Candidate grasps: target, approach and hand orientation.
-    """
-    def __len__(self) -> int:
-        ...
-    @property
-    def approaches(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
-        """
-        (M, 3) unit vectors from the hand toward the object
-        """
-    @property
-    def class_codes(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int8], "[m, 1]"]:
-        """
-        (M,) int8: 2 axis, 3 plane rim
-        """
-    @property
-    def classes(self) -> np.ndarray:
-        """
-        (M,) class names: axis or plane_rim
-        """
-    @property
-    def orientations(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
-        """
-        (M, 3) unit vectors: the hand's +y axis
-        """
-    @property
-    def rho(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        """
-        (M,) rho_N of the seed sphere
-        """
-    @property
-    def sphere_index(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]:
-        """
-        (M,) seed sphere in the MedialAxis
-        """
-    @property
-    def targets(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
-        """
-        (M, 3) target points (sphere centres), metres
         """
 class JointType:
     """
@@ -722,12 +798,6 @@ class HandModel:
     """
     An immutable hand: kinematic tree, actuated DoFs (mimic joints follow them), primitive collision shapes and named frames, all in the hand base frame (+z toward the fingertips, -x palm side, +y index to pinky). Metres and radians. dofs arguments are (num_dofs,) float64; omitted, they mean the open preshape. Safe to share across threads.
     """
-    @staticmethod
-    def shape_poses(hand: HandModel, dofs = None) -> np.ndarray:
-        """
-        (S, 4, 4) pose of every collision shape in the hand base frame, ordered as
-            ``hand.collision_shapes``.
-        """
     def __repr__(self) -> str:
         ...
     def clamp(self, dofs: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -767,6 +837,10 @@ class HandModel:
     def open_preshape(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (num_dofs,) the open hand: per DoF the value inside the limits nearest to 0
+        """
+    def shape_poses(self, dofs: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (S, 4, 4) pose of every collision shape in the hand base frame
         """
     @property
     def collision_shapes(self) -> list[CollisionShape]:
@@ -820,6 +894,82 @@ class HandModel:
     def upper_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (num_dofs,) upper DoF limits
+        """
+class CandidateOptions:
+    flipped: bool
+    symmetry: LocalSymmetryOptions
+    def __init__(self) -> None:
+        ...
+    @property
+    def axis_directions(self) -> int:
+        ...
+    @axis_directions.setter
+    def axis_directions(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_seeds(self) -> int:
+        """
+        0 = all seed spheres
+        """
+    @max_seeds.setter
+    def max_seeds(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def seed(self) -> int:
+        ...
+    @seed.setter
+    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def spread(self) -> float:
+        """
+        metres, 0 = off
+        """
+    @spread.setter
+    def spread(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class Candidates:
+    """
+    Candidate grasps: target, approach and hand orientation.
+    """
+    def __len__(self) -> int:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def approaches(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+        """
+        (M, 3) unit vectors from the hand toward the object
+        """
+    @property
+    def class_codes(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int8], "[m, 1]"]:
+        """
+        (M,) int8 SymmetryClass: axis or plane_rim
+        """
+    @property
+    def classes(self) -> typing.Any:
+        """
+        (M,) class names: axis or plane_rim
+        """
+    @property
+    def orientations(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+        """
+        (M, 3) unit vectors: the hand's +y axis
+        """
+    @property
+    def rho(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (M,) rho_N of the seed sphere
+        """
+    @property
+    def sphere_index(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]:
+        """
+        (M,) seed sphere in the MedialAxis
+        """
+    @property
+    def targets(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+        """
+        (M, 3) target points (sphere centres), metres
         """
 class EpsilonMethod:
     """
@@ -926,15 +1076,17 @@ class QualityResult:
         """
 class GraspStatus:
     """
+    Outcome of a grasp trial.
+    
     Members:
     
-      force_closure
+      force_closure : epsilon > 0
     
-      not_force_closure
+      not_force_closure : >= 2 contacts, epsilon 0
     
-      no_contact
+      no_contact : fewer than 2 contacts after closing
     
-      collision_after_retract
+      collision_after_retract : still colliding after max_retract: nothing else tried
     """
     __members__: typing.ClassVar[dict[str, GraspStatus]]
     collision_after_retract: typing.ClassVar[GraspStatus]
@@ -975,8 +1127,7 @@ class GraspStatus:
     @property
     def value(self) -> int:
         ...
-class GraspTestOptions:
-    method: EpsilonMethod
+class GraspTrialOptions:
     def __init__(self) -> None:
         ...
     @property
@@ -986,12 +1137,6 @@ class GraspTestOptions:
         """
     @cluster_radius.setter
     def cluster_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def cone_edges(self) -> int:
-        ...
-    @cone_edges.setter
-    def cone_edges(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def contact_distance(self) -> float:
@@ -1018,18 +1163,20 @@ class GraspTestOptions:
     def max_retract(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def mu(self) -> float:
-        ...
-    @mu.setter
-    def mu(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
     def patch_grid(self) -> int:
         """
         0 = point contacts; n = n x n grid per touching box face
         """
     @patch_grid.setter
     def patch_grid(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def quality(self) -> QualityOptions:
+        """
+        QualityOptions: mu, cone_edges, method
+        """
+    @quality.setter
+    def quality(self, arg0: QualityOptions) -> None:
         ...
     @property
     def retract_step(self) -> float:
@@ -1053,53 +1200,169 @@ class GraspTestOptions:
     @threads.setter
     def threads(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
-class GraspResult:
+class GraspTrials:
     """
-    One tested candidate.
+    Grasp trials, one row per candidate (G rows, D hand DoFs).
     """
+    def __len__(self) -> int:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def contacts(self, g: typing.SupportsInt | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]]:
+        """
+        (C, 3) contact points and (C, 3) inward normals of trial g
+        """
     @property
-    def candidate(self) -> int:
+    def contact_normals(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+        """
+        (C, 3) unit inward object normals
+        """
+    @property
+    def contact_offsets(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int64], "[m, 1]"]:
+        """
+        (G + 1,) int64: contacts of grasp g are rows offsets[g]:offsets[g+1]
+        """
+    @property
+    def contact_points(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+        """
+        (C, 3) object-side contact points, metres
+        """
+    @property
+    def epsilon(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (G,) 0 unless force closure
+        """
+    @property
+    def force_closure(self) -> typing.Annotated[numpy.typing.NDArray[numpy.bool], "[m, 1]"]:
+        """
+        (G,) bool
+        """
+    @property
+    def joint_values(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (G, D) closed DoF values
+        """
+    @property
+    def poses(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (G, 4, 4) hand base in the object frame after the retract
+        """
+    @property
+    def retract(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (G,) metres backed out along -approach
+        """
+    @property
+    def status(self) -> typing.Any:
+        """
+        (G,) GraspStatus names
+        """
+    @property
+    def status_codes(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int8], "[m, 1]"]:
+        """
+        (G,) int8 GraspStatus values
+        """
+    @property
+    def volume(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (G,) GWS volume (NaN unless quality.method is hull)
+        """
+class PlannerOptions:
+    candidates: CandidateOptions
+    medial_axis: MedialAxisOptions
+    trial: GraspTrialOptions
+    def __init__(self) -> None:
         ...
     @property
-    def contacts(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+    def max_extent(self) -> float:
         """
-        (C, 3) object-side contact points
+        metres; larger objects are refused (0 = off)
         """
-    @property
-    def dofs(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        """
-        (D,) closed DoF values
-        """
-    @property
-    def epsilon(self) -> float:
+    @max_extent.setter
+    def max_extent(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def normals(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
+    def min_extent(self) -> float:
         """
-        (C, 3) unit inward normals
+        metres; smaller objects are refused (0 = off)
         """
-    @property
-    def pose(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
-        """
-        (4, 4) hand base in the object frame
-        """
-    @property
-    def retract(self) -> float:
-        """
-        metres backed out along -approach
-        """
-    @property
-    def status(self) -> GraspStatus:
+    @min_extent.setter
+    def min_extent(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def status_name(self) -> str:
+    def threads(self) -> int:
+        ...
+    @threads.setter
+    def threads(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class PlanTimings:
+    @property
+    def candidates(self) -> float:
+        """
+        seconds
+        """
+    @property
+    def medial_axis(self) -> float:
+        """
+        seconds
+        """
+    @property
+    def trials(self) -> float:
+        """
+        seconds
+        """
+class Plan:
+    """
+    Every stage's result of one planning run.
+    """
+    def __repr__(self) -> str:
         ...
     @property
-    def volume(self) -> float:
+    def candidates(self) -> Candidates:
         ...
-def _bundled_hands(hands_dir: str = '') -> list[str]:
+    @property
+    def medial_axis(self) -> MedialAxis:
+        ...
+    @property
+    def seconds(self) -> PlanTimings:
+        ...
+    @property
+    def symmetry(self) -> LocalSymmetry:
+        ...
+    @property
+    def trials(self) -> GraspTrials:
+        ...
+def _bundled_hands(hands_dir: str) -> list[str]:
     ...
 def _candidate_grasps(medial_axis: MedialAxis, symmetry: LocalSymmetry, options: CandidateOptions) -> Candidates:
+    ...
+def _candidates_from_arrays(targets: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 3]"], approaches: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 3]"], orientations: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 3]"]) -> Candidates:
+    """
+    Candidates from (M, 3) arrays of your own (class 'filtered', no seed sphere)
+    """
+@typing.overload
+def _check(options: SamplingOptions) -> None:
+    ...
+@typing.overload
+def _check(options: MedialAxisOptions) -> None:
+    ...
+@typing.overload
+def _check(options: SphereFilterOptions) -> None:
+    ...
+@typing.overload
+def _check(options: LocalSymmetryOptions) -> None:
+    ...
+@typing.overload
+def _check(options: CandidateOptions) -> None:
+    ...
+@typing.overload
+def _check(options: QualityOptions) -> None:
+    ...
+@typing.overload
+def _check(options: GraspTrialOptions) -> None:
+    ...
+@typing.overload
+def _check(options: PlannerOptions) -> None:
     ...
 def _closest_points(mesh: TriangleMesh, points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 3]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"], typing.Annotated[numpy.typing.NDArray[numpy.int32], "[m, 1]"]]:
     ...
@@ -1115,25 +1378,30 @@ def _grasp_quality(points: typing.Annotated[numpy.typing.ArrayLike, numpy.float6
     """
     QualityResult of (N, 3) contact points (metres) and inward normals
     """
-def _load_hand(name_or_path: str, hands_dir: str = '') -> HandModel:
+def _load_hand(name_or_path: str, hands_dir: str) -> HandModel:
     """
     a bundled hand by name (resolved in hands_dir) or a URDF file by path
     """
-def _load_mesh_file(path: str, options: MeshOptions) -> tuple[TriangleMesh, MeshReport]:
+def _load_mesh_file(path: str, options: MeshOptions) -> TriangleMesh:
     ...
 def _local_symmetry(medial_axis: MedialAxis, options: LocalSymmetryOptions) -> LocalSymmetry:
     ...
-def _make_mesh(vertices: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 3]"], faces: typing.Annotated[numpy.typing.ArrayLike, numpy.int64, "[m, 3]"], options: MeshOptions, what: str = 'mesh') -> tuple[TriangleMesh, MeshReport]:
+def _make_mesh(vertices: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 3]"], faces: typing.Annotated[numpy.typing.ArrayLike, numpy.int64, "[m, 3]"], options: MeshOptions, what: str = 'mesh arrays') -> TriangleMesh:
     ...
-def _medial_axis(mesh: TriangleMesh, options: MedialAxisOptions) -> MedialAxis:
+def _medial_axis(object: PreparedObject, options: MedialAxisOptions) -> MedialAxis:
+    ...
+def _plan_grasps(object: PreparedObject, hand: HandModel, options: PlannerOptions, medial_axis: MedialAxis | None = None) -> Plan:
     ...
 def _points_inside(mesh: TriangleMesh, points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 3]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.bool], "[m, 1]"]:
     ...
 def _sample_surface(mesh: TriangleMesh, count: typing.SupportsInt | typing.SupportsIndex, options: SamplingOptions) -> SurfaceSamples:
     ...
-def _test_grasps(mesh: TriangleMesh, hand: HandModel, targets: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 3]"], approaches: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 3]"], orientations: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 3]"], options: GraspTestOptions) -> list[GraspResult]:
+def _scale_problem(report: MeshReport, options: PlannerOptions) -> str:
     """
-    list of GraspResult, one per candidate (M, 3) rows
+    '' when the object's largest extent suits the planner's bounds, else why not
     """
+def _try_grasps(object: PreparedObject, hand: HandModel, candidates: Candidates, options: GraspTrialOptions) -> GraspTrials:
+    ...
 def _validate_mesh(mesh: TriangleMesh) -> MeshReport:
     ...
+MAX_SAMPLES: int = 20000000

@@ -1,5 +1,5 @@
 """Hand models through Python: bundled URDFs, forward kinematics against
-shared/reference/armar3-model-facts.md, mimic coupling, and clear load errors."""
+the ARMAR-IIIb numbers of docs/armar3-hand.md, mimic coupling, and clear load errors."""
 
 from pathlib import Path
 

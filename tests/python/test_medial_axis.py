@@ -3,7 +3,7 @@
 Tolerances: angles are resolved to about atan(h / r) with h the sample spacing, so angle
 checks use spheres with r >= 0.1 (h = 0.011 at 100k samples on these unit-sized solids);
 fractions rather than all-of are asserted where tessellation noise spawns a few medial
-branches (reference/medial-axis-facts.md).
+branches (docs/medial-axis.md).
 """
 
 import numpy as np

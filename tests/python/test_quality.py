@@ -1,4 +1,4 @@
-"""Grasp quality through Python: the known answers of reference/force-closure-facts.md, the
+"""Grasp quality through Python: the known answers of docs/grasp-quality.md, the
 invariances, and scipy.spatial.ConvexHull (qhull "Qt Qx") as an independent oracle."""
 
 import numpy as np

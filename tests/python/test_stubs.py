@@ -46,7 +46,7 @@ def _runtime_params(doc: str, name: str):
 
 
 def _members(cls):
-    return {n for n, v in vars(cls).items() if not n.startswith("_") or n in ("__len__", "__init__")}
+    return {n for n in vars(cls) if not n.startswith("_") or n == "__len__"}
 
 
 def test_every_class_and_function_is_declared():
@@ -80,7 +80,7 @@ def test_classes_have_the_runtime_members_and_no_static_impostors():
                     assert isinstance(vars(cls).get(item.name), staticmethod), f"{HINT}: {node.name}.{item.name}"
             elif isinstance(item, ast.AnnAssign) and isinstance(item.target, ast.Name):
                 stub_members.add(item.target.id)
-        runtime = {m for m in _members(cls) if not m.startswith("_") or m in ("__len__", "__init__")}
+        runtime = _members(cls)
         if hasattr(cls, "__members__"):  # enums: values are class attributes
             runtime |= set(cls.__members__)
             stub_members |= set(cls.__members__)

@@ -1,6 +1,6 @@
 // A small C++ face of qhull (libqhull_r): the numbers grasp quality needs from a convex hull.
 // qhull's headers define macros (True, False, boolT, ...) that break CGAL and other C++
-// headers, so they stay inside qhull_hull.cpp (reference/build-facts.md).
+// headers, so they stay inside qhull_hull.cpp (docs/building.md).
 #pragma once
 
 #include <string>

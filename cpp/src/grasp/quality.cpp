@@ -79,7 +79,7 @@ QualityResult not_force_closure(const Wrenches& w, double volume) {
 QualityResult by_hull(const Wrenches& w) {
   const int K = static_cast<int>(w.rows());
   // "Q0" (no premerging) is the fastest; very symmetric input can make it fail with a
-  // precision error, "Qt" (merge, then triangulate) copes (reference/force-closure-facts.md).
+  // precision error, "Qt" (merge, then triangulate) copes (docs/grasp-quality.md).
   // Nearly symmetric input (symmetric up to ~1e-13) can still end in a wide-merge error;
   // searching all points for the initial simplex ("Qs") got past every such case we met, and
   // joggling ("QJ", answers off by ~1e-10) is the last resort. "QJ" is not tried earlier: on

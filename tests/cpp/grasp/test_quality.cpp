@@ -1,4 +1,4 @@
-// Known answers and invariances of the epsilon measure (reference/force-closure-facts.md),
+// Known answers and invariances of the epsilon measure (docs/grasp-quality.md),
 // for both epsilon routines.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// HandModel: URDF loading, forward kinematics against armar3-model-facts.md, mimic coupling,
+// HandModel: URDF loading, forward kinematics against the numbers of docs/armar3-hand.md, mimic coupling,
 // the FCL shapes, and every load error.
 #include <gtest/gtest.h>
 

@@ -22,7 +22,7 @@ struct MedialAxisOptions {
   // The exact protrusion check (an AABB closest-point query, slow at the centres of round
   // shapes) runs on poles where a touching sample's normal deviates from the radial direction
   // by more than this angle (radians): slivers, balls past sharp edges or through thin walls.
-  double tangency_tolerance = 0.26;  // 15 deg
+  double tangency_tolerance = 0.2617993877991494;  // 15 deg
   // ... and on balls with radius below this many sample spacings sqrt(area / samples).
   double thin_radius = 4.0;
   // Run the exact check on every pole (slow on round shapes; for validation).

@@ -4,7 +4,7 @@
 // touch no mutable state); per-thread scratch belongs to the caller (the grasp test's
 // workspace). Conventions the model relies on, which a hand URDF must follow:
 //   - the root link is the hand base frame: +z toward the fingertips, -x the palm side,
-//     +y from index toward pinky (DESIGN.md);
+//     +y from index toward pinky (docs/conventions.md);
 //   - q = 0 (or the nearest value inside the limits) is the open hand and +q closes;
 //   - collision geometry is made of boxes, cylinders and spheres only (no meshes);
 //   - a link (frame) named "gcp" marks the grasp centre point; "tcp" is optional.
