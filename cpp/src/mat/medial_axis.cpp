@@ -122,53 +122,41 @@ MedialAxis medial_axis(const TriangleMesh& mesh, const MedialAxisOptions& o) {
   return medial_axis(PreparedObject(mesh), o);
 }
 
-MedialAxis medial_axis(const PreparedObject& object, const MedialAxisOptions& o) {
-  check(o);
-  const TriangleMesh& mesh = object.mesh();
-  const MeshQueries& queries = object.queries();
-  MedialAxis ma;
-  MedialAxisStats& st = ma.stats;
+namespace {
 
-  auto t = Clock::now();
-  ma.samples = sample_surface(mesh, o.samples, o.sampling);
-  const SurfaceSamples& s = ma.samples;
-  st.samples = o.samples;
-  st.seconds_sampling = seconds_since(t);
+enum class Verdict : std::uint8_t { kept, outside, protruding };
 
-  t = Clock::now();
-  std::vector<std::pair<K::Point_3, std::int32_t>> input;
-  input.reserve(o.samples);
-  for (int i = 0; i < o.samples; ++i) input.emplace_back(K::Point_3(s.points(i, 0), s.points(i, 1), s.points(i, 2)), i);
-  const Delaunay dt(input.begin(), input.end());
-  st.seconds_delaunay = seconds_since(t);
+// What the filter decided about one pole.
+struct Judged {
+  Verdict verdict = Verdict::outside;
+  bool checked = false;  // got the exact protrusion check
+  int count = 0;
+  std::int32_t touching[8];
+  double angle = 0;
+};
 
-  t = Clock::now();
-  const auto candidates = pole_candidates(dt, s);
-  st.seconds_poles = seconds_since(t);
+// Judges poles against the exact mesh: everything it needs, shared read-only by the threads.
+struct PoleJudge {
+  const MedialAxisOptions& o;
+  const SurfaceSamples& s;
+  const MeshQueries& queries;
+  Vec3 lo, hi;
+  double diagonal, protrusion, max_radius, check_cos, spacing;
+  SphereGrid sample_grid;  // nearest samples, for the antipodal touching points
 
-  t = Clock::now();
-  const Vec3 lo = mesh.vertices.colwise().minCoeff().transpose();
-  const Vec3 hi = mesh.vertices.colwise().maxCoeff().transpose();
-  ma.diagonal = (hi - lo).norm();
-  const double protrusion = o.protrusion_tolerance * ma.diagonal;
-  // No inscribed ball is wider than the box's smallest extent (up to the protrusion we
-  // tolerate): a cheap first sliver guard.
-  const double max_radius = 0.5 * (hi - lo).minCoeff() + protrusion;
-  const double check_cos = std::cos(o.tangency_tolerance);
+  PoleJudge(const MedialAxisOptions& options, const SurfaceSamples& samples, const PreparedObject& object)
+      : o(options), s(samples), queries(object.queries()),
+        lo(object.mesh().vertices.colwise().minCoeff().transpose()),
+        hi(object.mesh().vertices.colwise().maxCoeff().transpose()),
+        diagonal((hi - lo).norm()),
+        protrusion(options.protrusion_tolerance * diagonal),
+        // No inscribed ball is wider than the box's smallest extent (up to the protrusion we
+        // tolerate): a cheap first sliver guard.
+        max_radius(0.5 * (hi - lo).minCoeff() + protrusion),
+        check_cos(std::cos(options.tangency_tolerance)),
+        spacing(std::sqrt(face_areas(object.mesh()).sum() / options.samples)),  // h, mean sample spacing
+        sample_grid(samples.points, 2 * spacing) {}
 
-  // Nearest-sample grid for the antipodal touching points; h = mean sample spacing.
-  const double area = face_areas(mesh).sum();
-  const double spacing = std::sqrt(area / o.samples);
-  const SphereGrid sample_grid(s.points, 2 * spacing);
-
-  enum class Verdict : std::uint8_t { kept, outside, protruding };
-  struct Judged {
-    Verdict verdict = Verdict::outside;
-    bool checked = false;
-    int count = 0;
-    std::int32_t touching[8];
-    double angle = 0;
-  };
   // Where a ball touches the surface it is tangent to it, so the direction from the centre to
   // the true foot point is the surface normal there. A touching sample sits up to a sample
   // spacing off the foot, which biases the angle between centre-to-sample vectors upward by
@@ -176,7 +164,7 @@ MedialAxis medial_axis(const PreparedObject& object, const MedialAxisOptions& o)
   // tangent within the tolerance. Samples the ball meets without being tangent (sharp edges,
   // slivers) are no foot points; only if fewer than two are tangent do the centre-to-sample
   // directions of all touching samples stand in, for balls wide enough to trust them.
-  auto foot_directions = [&](const Vec3& center, double radius, const Judged& j) {
+  std::vector<Vec3> foot_directions(const Vec3& center, double radius, const Judged& j) const {
     std::vector<Vec3> tangent, radial;
     for (int k = 0; k < j.count; ++k) {
       const Vec3 u = (s.points.row(j.touching[k]).transpose() - center).normalized();
@@ -188,9 +176,10 @@ MedialAxis medial_axis(const PreparedObject& object, const MedialAxisOptions& o)
     // A small ball tangent at one sample only sits in a sharp corner: its angle is not
     // resolved at this sample spacing, so it gets none (and never passes an angle filter).
     return radius >= o.thin_radius * spacing ? radial : std::vector<Vec3>{};
-  };
+  }
+
   // Inside test, protrusion guard, touching samples and object angle of one pole.
-  auto judge = [&](const Pole& p, Judged& j, std::vector<Vec3>& pts) {
+  void judge(const Pole& p, Judged& j, std::vector<Vec3>& pts) const {
     if (p.radius > max_radius || (p.center.array() < lo.array()).any() || (p.center.array() > hi.array()).any())
       return;
     pts.clear();
@@ -226,14 +215,53 @@ MedialAxis medial_axis(const PreparedObject& object, const MedialAxisOptions& o)
     }
     j.angle = largest_angle(foot_directions(p.center, p.radius, j));
     j.verdict = Verdict::kept;
-  };
+  }
 
-  // Rounds: every sample offers its farthest candidate; samples whose pole was rejected offer
-  // their next one, up to pole_candidates rounds. Poles are numbered by (round, first sample),
-  // and each is judged once, in parallel, so the result is deterministic.
+  // The largest ball tangent to the exact mesh at sample i: balls tangent at one point along
+  // one normal are nested, so the radius is found by bisection on "still inside".
+  void exact_ball(std::int32_t i, Pole& ball, Judged& j) const {
+    const Vec3 p = s.points.row(i).transpose(), n = s.normals.row(i).transpose();
+    const std::int32_t face = s.face_ids[i];
+    auto inside = [&](double r) {
+      return queries.closest(p - r * n, p, face).distance >= r * (1 - 1e-9) - 1e-12 * diagonal;
+    };
+    // Grow from one spacing until the ball pokes out (these balls are small: thin walls,
+    // sharp edges), then bisect: fewer closest-point queries than bisecting from max_radius.
+    double a = 0, b = std::min(spacing, max_radius);
+    while (b < max_radius && inside(b)) {
+      a = b;
+      b = std::min(2 * b, max_radius);
+    }
+    if (b == max_radius && inside(b)) a = b;
+    while (b - a > 0.02 * spacing) {
+      const double mid = 0.5 * (a + b);
+      (inside(mid) ? a : b) = mid;
+    }
+    ball.center = p - a * n;
+    ball.radius = a;
+    // Touching: the sample, and the samples nearest where the ball meets the mesh again.
+    const Vec3 other = queries.closest(p - b * n, p, face).point;
+    const std::int32_t q = sample_grid.nearest(other, 2 * spacing);
+    ball.samples[0] = ball.samples[1] = i;
+    ball.samples[2] = ball.samples[3] = q >= 0 ? q : i;
+    if (a < 0.02 * spacing) return;  // no room: a sample on a sharp edge
+    j.touching[j.count++] = i;
+    if (q >= 0 && q != i && (s.points.row(q).transpose() - ball.center).norm() <= a * (1 + o.touch_tolerance))
+      j.touching[j.count++] = q;
+    j.angle = largest_angle(foot_directions(ball.center, ball.radius, j));
+    j.verdict = Verdict::kept;
+  }
+};
+
+// Rounds: every sample offers its farthest candidate; samples whose pole was rejected offer
+// their next one, up to pole_candidates rounds. Poles are numbered by (round, first sample),
+// and each is judged once, in parallel, so the result is deterministic. Returns the samples
+// left without a pole.
+std::vector<std::int32_t> judge_in_rounds(const PoleJudge& judge,
+                                          const std::vector<PoleCandidates<kMaxCandidates>>& candidates,
+                                          std::vector<Pole>& poles, std::vector<Judged>& judged) {
+  const MedialAxisOptions& o = judge.o;
   const int rounds = std::clamp(o.pole_candidates, 1, kMaxCandidates);
-  std::vector<Pole> poles;
-  std::vector<Judged> judged;
   std::unordered_map<const void*, std::int32_t> pole_of_cell;
   pole_of_cell.reserve(static_cast<size_t>(o.samples) * 2);
   std::vector<std::int32_t> waiting(static_cast<size_t>(o.samples));
@@ -252,61 +280,19 @@ MedialAxis medial_axis(const PreparedObject& object, const MedialAxisOptions& o)
     judged.resize(poles.size());
     detail::parallel_chunks(poles.size() - first_new, o.threads, [&](size_t begin, size_t end) {
       std::vector<Vec3> pts;
-      for (size_t i = first_new + begin; i < first_new + end; ++i) judge(poles[i], judged[i], pts);
+      for (size_t i = first_new + begin; i < first_new + end; ++i) judge.judge(poles[i], judged[i], pts);
     });
     size_t still = 0;
     for (size_t w = 0; w < waiting.size(); ++w)
       if (offered[w] >= 0 && judged[offered[w]].verdict != Verdict::kept) waiting[still++] = waiting[w];
     waiting.resize(still);
   }
-  st.poles = static_cast<int>(poles.size());
+  return waiting;
+}
 
-  // Samples left without a pole (sharp edges, thin walls) get the largest ball tangent to the
-  // mesh at the sample: balls tangent at one point along one normal are nested, so the
-  // radius is found by bisection on "still inside" against the exact triangles.
-  std::vector<Pole> exact(o.exact_fallback ? waiting.size() : 0);
-  std::vector<Judged> exact_judged(exact.size());
-  detail::parallel_chunks(exact.size(), o.threads, [&](size_t begin, size_t end) {
-    for (size_t w = begin; w < end; ++w) {
-      const std::int32_t i = waiting[w];
-      const Vec3 p = s.points.row(i).transpose(), n = s.normals.row(i).transpose();
-      const std::int32_t face = s.face_ids[i];
-      auto inside = [&](double r) {
-        return queries.closest(p - r * n, p, face).distance >= r * (1 - 1e-9) - 1e-12 * ma.diagonal;
-      };
-      // Grow from one spacing until the ball pokes out (these balls are small: thin walls,
-      // sharp edges), then bisect: fewer closest-point queries than bisecting from max_radius.
-      double a = 0, b = std::min(spacing, max_radius);
-      while (b < max_radius && inside(b)) {
-        a = b;
-        b = std::min(2 * b, max_radius);
-      }
-      if (b == max_radius && inside(b)) a = b;
-      while (b - a > 0.02 * spacing) {
-        const double mid = 0.5 * (a + b);
-        (inside(mid) ? a : b) = mid;
-      }
-      Pole& ball = exact[w];
-      ball.center = p - a * n;
-      ball.radius = a;
-      // Touching: the sample, and the samples nearest where the ball meets the mesh again.
-      const Vec3 other = queries.closest(p - b * n, p, face).point;
-      const std::int32_t q = sample_grid.nearest(other, 2 * spacing);
-      ball.samples[0] = ball.samples[1] = i;
-      ball.samples[2] = ball.samples[3] = q >= 0 ? q : i;
-      Judged& j = exact_judged[w];
-      if (a < 0.02 * spacing) continue;  // no room: a sample on a sharp edge
-      j.touching[j.count++] = i;
-      if (q >= 0 && q != i && (s.points.row(q).transpose() - ball.center).norm() <= a * (1 + o.touch_tolerance))
-        j.touching[j.count++] = q;
-      j.angle = largest_angle(foot_directions(ball.center, ball.radius, j));
-      j.verdict = Verdict::kept;
-    }
-  });
-  st.exact_fallbacks = static_cast<int>(exact.size());
-  poles.insert(poles.end(), exact.begin(), exact.end());
-  judged.insert(judged.end(), exact_judged.begin(), exact_judged.end());
-
+// The kept poles as the MedialAxis arrays, with the rejection counts.
+void assemble(const std::vector<Pole>& poles, const std::vector<Judged>& judged, MedialAxis& ma) {
+  MedialAxisStats& st = ma.stats;
   std::vector<Vec3> centers;
   std::vector<double> radii, angles;
   std::vector<std::int32_t> offsets{0}, touching;
@@ -329,6 +315,52 @@ MedialAxis medial_axis(const PreparedObject& object, const MedialAxisOptions& o)
   ma.object_angles = Eigen::Map<const Vector>(angles.data(), m);
   ma.touching_offsets = Eigen::Map<const IndexVector>(offsets.data(), m + 1);
   ma.touching_indices = Eigen::Map<const IndexVector>(touching.data(), static_cast<Eigen::Index>(touching.size()));
+}
+
+}  // namespace
+
+MedialAxis medial_axis(const PreparedObject& object, const MedialAxisOptions& o) {
+  check(o);
+  MedialAxis ma;
+  MedialAxisStats& st = ma.stats;
+
+  auto t = Clock::now();
+  ma.samples = sample_surface(object.mesh(), o.samples, o.sampling);
+  const SurfaceSamples& s = ma.samples;
+  st.samples = o.samples;
+  st.seconds_sampling = seconds_since(t);
+
+  t = Clock::now();
+  std::vector<std::pair<K::Point_3, std::int32_t>> input;
+  input.reserve(o.samples);
+  for (int i = 0; i < o.samples; ++i) input.emplace_back(K::Point_3(s.points(i, 0), s.points(i, 1), s.points(i, 2)), i);
+  const Delaunay dt(input.begin(), input.end());
+  st.seconds_delaunay = seconds_since(t);
+
+  t = Clock::now();
+  const auto candidates = pole_candidates(dt, s);
+  st.seconds_poles = seconds_since(t);
+
+  t = Clock::now();
+  const PoleJudge judge(o, s, object);
+  ma.diagonal = judge.diagonal;
+  std::vector<Pole> poles;
+  std::vector<Judged> judged;
+  const std::vector<std::int32_t> waiting = judge_in_rounds(judge, candidates, poles, judged);
+  st.poles = static_cast<int>(poles.size());
+
+  // Samples left without a pole (sharp edges, thin walls) get the largest ball tangent to the
+  // mesh at the sample.
+  std::vector<Pole> exact(o.exact_fallback ? waiting.size() : 0);
+  std::vector<Judged> exact_judged(exact.size());
+  detail::parallel_chunks(exact.size(), o.threads, [&](size_t begin, size_t end) {
+    for (size_t w = begin; w < end; ++w) judge.exact_ball(waiting[w], exact[w], exact_judged[w]);
+  });
+  st.exact_fallbacks = static_cast<int>(exact.size());
+  poles.insert(poles.end(), exact.begin(), exact.end());
+  judged.insert(judged.end(), exact_judged.begin(), exact_judged.end());
+
+  assemble(poles, judged, ma);
   st.seconds_filter = seconds_since(t);
   return ma;
 }
