@@ -80,7 +80,7 @@ def _equal_axes(ax, pts):
         pane.set_alpha(0.08)
 
 
-def draw_object(ax, mesh, alpha=0.18, max_faces=6000):
+def draw_object(ax, mesh, alpha=0.18, max_faces=20000):
     """The object as a translucent grey surface (faces subsampled above max_faces)."""
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
     V, F = np.asarray(mesh.vertices), np.asarray(mesh.faces)
