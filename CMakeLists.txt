@@ -11,6 +11,15 @@ endif()
 option(MATGRASP_BUILD_PYTHON "Build the matgrasp._core pybind11 extension" ON)
 option(MATGRASP_BUILD_TESTS "Build the GoogleTest suite and register it with CTest" OFF)
 option(MATGRASP_BUILD_BENCHMARKS "Build the C++ benchmark programs" OFF)
+option(MATGRASP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize)" OFF)
+option(MATGRASP_BUILD_FUZZERS "Build the libFuzzer targets (clang; scripts/fuzz)" OFF)
+
+if(MATGRASP_SANITIZE OR MATGRASP_BUILD_FUZZERS)
+  # Every target, so the engine, its tests and the fuzzers share one instrumented build.
+  set(MATGRASP_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_compile_options(${MATGRASP_SANITIZER_FLAGS} -g)
+  add_link_options(${MATGRASP_SANITIZER_FLAGS})
+endif()
 
 # Eigen first: CGAL ships its own FindEigen3 module, and if it wins no Eigen3::Eigen target
 # exists and FCL's imported target fails to resolve (docs/building.md).
@@ -26,6 +35,7 @@ find_package(Threads REQUIRED)
 find_library(TINYXML_LIBRARY NAMES tinyxml REQUIRED)
 
 # One static library holds the whole engine; the extension, tests and benchmarks link it.
+# (A fuzzing build, MATGRASP_BUILD_FUZZERS, builds only the loaders below.)
 file(GLOB_RECURSE MATGRASP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src/*.cpp)
 add_library(matgrasp STATIC ${MATGRASP_SOURCES})
 target_include_directories(matgrasp
@@ -67,6 +77,30 @@ if(MATGRASP_BUILD_TESTS)
   target_compile_definitions(matgrasp_tests PRIVATE
     MATGRASP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   gtest_discover_tests(matgrasp_tests DISCOVERY_TIMEOUT 60)
+endif()
+
+if(MATGRASP_BUILD_FUZZERS)
+  # The loaders alone (mesh readers and repair, URDF), instrumented for coverage: no CGAL, so
+  # the fuzz build stays small. One libFuzzer executable per format: tests/fuzz/fuzz_<target>.cpp.
+  set(MATGRASP_LOADER_SOURCES
+    cpp/src/geometry/mesh_io.cpp cpp/src/geometry/mesh_repair.cpp cpp/src/geometry/mesh_topology.cpp
+    cpp/src/geometry/mesh_pinch.cpp cpp/src/robot/hand_urdf.cpp cpp/src/robot/hand.cpp
+    cpp/src/robot/hand_collision.cpp cpp/src/robot/hand_library.cpp)
+  add_library(matgrasp_loaders STATIC ${MATGRASP_LOADER_SOURCES})
+  target_include_directories(matgrasp_loaders
+    PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp/include
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cpp/src ${urdfdom_INCLUDE_DIRS})
+  target_link_libraries(matgrasp_loaders PUBLIC Eigen3::Eigen Threads::Threads assimp::assimp fcl
+                        ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY})
+  target_compile_options(matgrasp_loaders PRIVATE -fsanitize=fuzzer-no-link)
+  file(GLOB MATGRASP_FUZZERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/fuzz_*.cpp)
+  foreach(fuzzer ${MATGRASP_FUZZERS})
+    get_filename_component(name ${fuzzer} NAME_WE)
+    add_executable(${name} ${fuzzer})
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(${name} PRIVATE matgrasp_loaders)
+  endforeach()
 endif()
 
 if(MATGRASP_BUILD_BENCHMARKS)

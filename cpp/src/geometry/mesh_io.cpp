@@ -1,4 +1,5 @@
-// Mesh import through assimp: every mesh of the scene, node transforms applied, triangles only.
+// Mesh import: own readers for OBJ, OFF and STL; assimp for the rest (every mesh of the scene,
+// node transforms applied, triangles only), PLY headers checked first.
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -8,6 +9,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -132,6 +134,11 @@ RawMesh read_off(std::istream& in, const std::string& path) {
   for (long long f = 0; f < nf; ++f) {
     long long k = 0;
     if (!(body >> k) || k < 3) throw MeshError("'" + path + "': face " + std::to_string(f) + " is malformed");
+    // A polygon has at most as many corners as the file has vertices; a larger count is a
+    // corrupt file, and trusting it would allocate without bound (found by fuzzing).
+    if (k > nv)
+      throw MeshError("'" + path + "': face " + std::to_string(f) + " claims " + std::to_string(k) +
+                      " corners but the file has " + std::to_string(nv) + " vertices");
     poly.assign(static_cast<size_t>(k), 0);
     for (auto& idx : poly)
       if (!(body >> idx)) throw MeshError("'" + path + "': face " + std::to_string(f) + " is malformed");
@@ -139,6 +146,117 @@ RawMesh read_off(std::istream& in, const std::string& path) {
     add_polygon(raw, poly);
   }
   return raw;
+}
+
+// STL is read here too: the format is simple, and assimp 5.2 leaks on every STL import
+// (found by fuzzing under LeakSanitizer). Binary when the size matches 84 + 50 n bytes for the
+// count in the header, ASCII otherwise. Every triangle comes with its own three vertices; the
+// repair welds them.
+RawMesh read_stl(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  const std::string bytes = buffer.str();
+  RawMesh raw;
+  auto triangle = [&raw](const Vec3& a, const Vec3& b, const Vec3& c) {
+    const auto base = static_cast<std::int64_t>(raw.vertices.size());
+    raw.vertices.insert(raw.vertices.end(), {a, b, c});
+    raw.faces.push_back({base, base + 1, base + 2});
+  };
+  if (bytes.size() >= 84) {
+    std::uint32_t n = 0;
+    std::memcpy(&n, bytes.data() + 80, 4);
+    if (bytes.size() == 84 + 50 * static_cast<std::uint64_t>(n)) {
+      raw.vertices.reserve(3 * static_cast<size_t>(n));
+      for (std::uint32_t t = 0; t < n; ++t) {
+        float v[12];
+        std::memcpy(v, bytes.data() + 84 + 50 * static_cast<size_t>(t), sizeof v);
+        Vec3 p[3];
+        for (int k = 0; k < 3; ++k) p[k] = Vec3(v[3 + 3 * k], v[4 + 3 * k], v[5 + 3 * k]);
+        triangle(p[0], p[1], p[2]);
+      }
+      return raw;
+    }
+  }
+  std::istringstream text(bytes);
+  std::string word;
+  if (!(text >> word) || word != "solid")
+    throw MeshError("'" + path + "': not an STL file (neither binary of the size its header states, nor ASCII 'solid')");
+  std::vector<Vec3> corners;
+  size_t facet = 0;
+  while (text >> word) {
+    if (word == "vertex") {
+      Vec3 p;
+      const std::string bad = read_point(text, p);
+      if (!bad.empty()) throw MeshError("'" + path + "': facet " + std::to_string(facet + 1) + ": vertex " + bad);
+      corners.push_back(p);
+    } else if (word == "endloop") {
+      if (corners.size() >= 3)
+        for (size_t k = 1; k + 1 < corners.size(); ++k) triangle(corners[0], corners[k], corners[k + 1]);
+      corners.clear();
+      ++facet;
+    }
+  }
+  return raw;
+}
+
+// assimp trusts a PLY header's element counts and spins or allocates on a corrupt one (found
+// by fuzzing): the header must be well formed and its counts must fit in the file before
+// assimp sees it.
+void check_ply_header(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  auto bad = [&](const std::string& why) { throw MeshError("'" + path + "': not a valid PLY file: " + why); };
+  if (!std::getline(in, line) || line.rfind("ply", 0) != 0) bad("it does not start with 'ply'");
+  in.seekg(0, std::ios::end);
+  const auto size = static_cast<std::uint64_t>(in.tellg());
+  in.seekg(0);
+  std::getline(in, line);
+  bool binary = false, format = false;
+  std::uint64_t minimum = 0;  // bytes the declared elements need at the least
+  std::uint64_t element_count = 0, element_bytes = 0;
+  auto close_element = [&] { minimum += element_count * std::max<std::uint64_t>(element_bytes, binary ? 1 : 2); };
+  int lines = 0;
+  while (std::getline(in, line)) {
+    if (++lines > 10000) bad("no end_header in the first 10,000 lines");
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream ls(line);
+    std::string key;
+    ls >> key;
+    if (key == "end_header") {
+      close_element();
+      if (!format) bad("no format line");
+      if (minimum > size) bad("its header declares more elements than the file's " + std::to_string(size) + " bytes hold");
+      return;
+    }
+    if (key == "format") {
+      std::string kind;
+      ls >> kind;
+      if (kind != "ascii" && kind != "binary_little_endian" && kind != "binary_big_endian") bad("unknown format '" + kind + "'");
+      binary = kind != "ascii";
+      format = true;
+    } else if (key == "element") {
+      close_element();
+      std::string name;
+      long long count = -1;
+      if (!(ls >> name >> count) || count < 0) bad("malformed element line '" + line + "'");
+      element_count = static_cast<std::uint64_t>(count);
+      element_bytes = 0;
+    } else if (key == "property") {
+      std::string type;
+      ls >> type;
+      if (type == "list") element_bytes += 1;  // at least the count
+      else if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") element_bytes += 1;
+      else if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") element_bytes += 2;
+      else if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" || type == "float32") element_bytes += 4;
+      else if (type == "double" || type == "float64") element_bytes += 8;
+      else bad("unknown property type '" + type + "'");
+      if (!binary) element_bytes = std::max<std::uint64_t>(element_bytes, 2);  // "0 " per element at least
+    } else if (key != "comment" && key != "obj_info" && !key.empty()) {
+      bad("unexpected header line '" + line.substr(0, 60) + "'");
+    }
+  }
+  bad("the header has no end_header");
 }
 
 TriangleMesh from_raw(const RawMesh& raw, const MeshOptions& options, const std::string& path) {
@@ -167,6 +285,8 @@ TriangleMesh load_mesh(const std::string& path, const MeshOptions& options) {
     std::ifstream in(path);
     return from_raw(ext == "obj" ? read_obj(in, path) : read_off(in, path), options, path);
   }
+  if (ext == "stl") return from_raw(read_stl(path), options, path);
+  if (ext == "ply") check_ply_header(path);
   Assimp::Importer importer;
   // Points and lines are dropped: only triangles describe a solid.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);

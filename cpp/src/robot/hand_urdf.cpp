@@ -74,6 +74,35 @@ struct XmlScan {
   std::vector<std::string> joint_order;
 };
 
+// The joints must form a tree: urdfdom links parents to children with shared pointers, so a
+// joint whose child is its own parent, or a loop of joints, leaks the whole model (found by
+// fuzzing); two parents for one link would be silently resolved. Refused here, before urdfdom.
+void check_joint_graph(const TiXmlElement& robot, const std::string& source) {
+  std::unordered_map<std::string, std::string> parent_of;  // child link -> parent link
+  for (const TiXmlElement* j = robot.FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const TiXmlElement* p = j->FirstChildElement("parent");
+    const TiXmlElement* c = j->FirstChildElement("child");
+    const char* parent = p ? p->Attribute("link") : nullptr;
+    const char* child = c ? c->Attribute("link") : nullptr;
+    const char* name = j->Attribute("name");
+    const std::string joint = name ? "joint '" + std::string(name) + "'" : "a joint";
+    if (!parent || !child) fail(source, "not a valid URDF: " + joint + " needs <parent link=...> and <child link=...>");
+    if (std::string(parent) == child) fail(source, "not a valid URDF: " + joint + " connects link '" + parent + "' to itself");
+    if (!parent_of.emplace(child, parent).second)
+      fail(source, "not a valid URDF: link '" + std::string(child) + "' is the child of two joints (a URDF is a tree)");
+  }
+  for (const auto& start : parent_of) {
+    // Walking up from any link must end at a root within as many steps as there are joints.
+    std::string at = start.first;
+    size_t steps = 0;
+    for (auto it = parent_of.find(at); it != parent_of.end(); it = parent_of.find(at)) {
+      at = it->second;
+      if (++steps > parent_of.size())
+        fail(source, "not a valid URDF: the joints form a loop through link '" + start.first + "' (a URDF is a tree)");
+    }
+  }
+}
+
 XmlScan scan_xml(const std::string& xml, const std::string& source) {
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
@@ -98,6 +127,7 @@ XmlScan scan_xml(const std::string& xml, const std::string& source) {
       fail_mesh(source, link ? link : "?", file ? "'" + std::string(file) + "'" : "no filename given");
     }
   }
+  check_joint_graph(*robot, source);
   return scan;
 }
 

@@ -3,6 +3,9 @@
 
 #include "matgrasp/geometry/mesh.hpp"
 #include "matgrasp/geometry/sampling.hpp"
+
+#include <filesystem>
+#include <fstream>
 #include "../test_shapes.hpp"
 
 using namespace matgrasp;
@@ -96,4 +99,65 @@ TEST(MeshRepair, SplitsVerticesPinchedByAWeld) {
   EXPECT_EQ(m.report->split_vertices, 2);  // the shared edge's two end points
   EXPECT_EQ(m.vertices.rows(), 16);
   EXPECT_NEAR(m.report->volume, 2.0, 1e-12);
+}
+
+namespace {
+
+std::string write_file(const std::string& name, const std::string& bytes) {
+  const std::string path = std::filesystem::temp_directory_path() / ("matgrasp-test-" + name);
+  std::ofstream(path, std::ios::binary) << bytes;
+  return path;
+}
+
+}  // namespace
+
+// Regressions of what fuzzing found (scripts/fuzz): each input must fail with a MeshError at
+// once instead of allocating without bound, hanging in assimp or leaking.
+TEST(MeshFuzzRegressions, OffFaceWithAbsurdCornerCount) {
+  const std::string path = write_file("corners.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n6666666666 0 1 2\n");
+  EXPECT_THROW(load_mesh(path), MeshError);
+}
+
+TEST(MeshFuzzRegressions, PlyHeaderPromisingMoreThanTheFileHolds) {
+  const std::string path = write_file(
+      "huge.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
+                  "property float y\nproperty float z\nend_header\n");
+  EXPECT_THROW(load_mesh(path), MeshError);
+  const std::string garbled = write_file(
+      "garbled.ply", "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty floatply\nfor zmat\ne asc\n");
+  EXPECT_THROW(load_mesh(garbled), MeshError);
+}
+
+TEST(MeshFuzzRegressions, StlReadWithoutAssimpBinaryAndAscii) {
+  // A tetrahedron, binary: every triangle with its own vertices, welded on load.
+  const float v[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const int tri[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  std::string bin(80, '\0');
+  const std::uint32_t n = 4;
+  bin.append(reinterpret_cast<const char*>(&n), 4);
+  for (const auto& t : tri) {
+    float rec[12] = {0, 0, 0};
+    for (int k = 0; k < 3; ++k)
+      for (int c = 0; c < 3; ++c) rec[3 + 3 * k + c] = v[t[k]][c];
+    bin.append(reinterpret_cast<const char*>(rec), sizeof rec);
+    bin.append(2, '\0');
+  }
+  const TriangleMesh b = load_mesh(write_file("tetra.stl", bin));
+  ASSERT_TRUE(b.report);
+  EXPECT_TRUE(b.report->closed);
+  EXPECT_EQ(b.vertices.rows(), 4);
+  EXPECT_NEAR(b.report->volume, 1.0 / 6.0, 1e-7);
+  std::string ascii = "solid t\n";
+  for (const auto& t : tri) {
+    ascii += "facet normal 0 0 0\nouter loop\n";
+    for (int k = 0; k < 3; ++k)
+      ascii += "vertex " + std::to_string(v[t[k]][0]) + " " + std::to_string(v[t[k]][1]) + " " +
+               std::to_string(v[t[k]][2]) + "\n";
+    ascii += "endloop\nendfacet\n";
+  }
+  const TriangleMesh a = load_mesh(write_file("tetra_ascii.stl", ascii + "endsolid t\n"));
+  EXPECT_TRUE(a.report->closed);
+  EXPECT_NEAR(a.report->volume, 1.0 / 6.0, 1e-7);
+  EXPECT_THROW(load_mesh(write_file("bad.stl", "not an stl at all")), MeshError);
+  EXPECT_THROW(load_mesh(write_file("nan.stl", "solid t\nfacet normal 0 0 0\nouter loop\nvertex nan 0 0\n")), MeshError);
 }

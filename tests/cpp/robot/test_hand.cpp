@@ -456,3 +456,16 @@ TEST(Hand, RotatedJointOriginsPrimitivesAndVisualMeshes) {
   fcl::distance(objects[0].get(), &probe, request, side);
   EXPECT_NEAR(side.min_distance, 0.02, 1e-5);
 }
+
+// Found by fuzzing under LeakSanitizer: urdfdom leaks a model whose joints do not form a tree.
+// Such URDFs are refused before urdfdom sees them (scripts/sanitize runs this test with leak
+// detection).
+TEST(HandErrors, JointsThatDoNotFormATree) {
+  const std::string self = load_error("self", robot(revolute("j0", "base", "l0") + revolute("j1", "l0", "l0")));
+  EXPECT_NE(self.find("to itself"), std::string::npos) << self;
+  const std::string loop = load_error("loop", robot(revolute("j0", "base", "l0") + revolute("j1", "l0", "l1") +
+                                                    revolute("j2", "l1", "l0")));
+  EXPECT_NE(loop.find("child of two joints"), std::string::npos) << loop;
+  const std::string cycle = load_error("cycle", robot(revolute("j1", "l0", "l1") + revolute("j2", "l1", "l0")));
+  EXPECT_NE(cycle.find("loop"), std::string::npos) << cycle;
+}
