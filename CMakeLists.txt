@@ -62,6 +62,9 @@ if(MATGRASP_BUILD_PYTHON)
           FILES_MATCHING PATTERN "*.urdf")
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/data/robots/ DESTINATION matgrasp/data/robots
           OPTIONAL FILES_MATCHING PATTERN "*.urdf")
+  # The bundled objects' convex decompositions for the simulator (keyed by mesh_hash).
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/data/decompositions/ DESTINATION matgrasp/data/decompositions
+          OPTIONAL FILES_MATCHING PATTERN "*.npz")
 endif()
 
 if(MATGRASP_BUILD_TESTS)

@@ -18,6 +18,7 @@ from matgrasp.planning import (load_mesh, validate_mesh, prepare, sample_surface
                                bundled_hands, grasp_quality, epsilon_from_wrenches, try_grasps, STATUS_NAMES,
                                GraspSet, plan_grasps, run_planner)
 from matgrasp.fingerprint import mesh_hash
+from matgrasp.robot import load_robot  # imports Pinocchio only when called
 
 __all__ = [
     "MeshError", "TriangleMesh", "MeshReport", "SurfaceSamples", "PreparedObject", "MedialAxis", "SphereGrid",
@@ -25,5 +26,5 @@ __all__ = [
     "load_mesh", "validate_mesh", "prepare", "sample_surface", "points_inside", "closest_points",
     "medial_axis", "local_symmetry", "candidate_grasps", "CLASS_NAMES", "load_hand", "bundled_hands",
     "grasp_quality", "epsilon_from_wrenches", "try_grasps", "STATUS_NAMES", "GraspSet", "plan_grasps",
-    "run_planner", "mesh_hash",
+    "run_planner", "mesh_hash", "load_robot",
 ]

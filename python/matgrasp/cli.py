@@ -6,6 +6,7 @@ Exit codes: 0 success, 1 the work failed, 2 bad usage, 3 bad input (a mesh, a fi
 from __future__ import annotations
 
 import argparse
+import inspect
 import os
 import pathlib
 import sys
@@ -256,7 +257,11 @@ def build_parser() -> argparse.ArgumentParser:
     sp.set_defaults(run=cmd_demo)
 
     for add in _optional_commands():
-        add(sub, [common], _Formatter)
+        # Subcommands that take the shared options (--verbose) and formatter get them.
+        if len(inspect.signature(add).parameters) >= 3:
+            add(sub, [common], _Formatter)
+        else:
+            add(sub)
     return p
 
 

@@ -4,6 +4,10 @@ import sys
 
 import pytest
 
+# Headless rendering for every test, whichever imports mujoco first (the simulator sets it
+# too, but only if it is imported before mujoco is).
+os.environ.setdefault("MUJOCO_GL", "egl")
+
 sys.path.insert(0, os.path.dirname(__file__))  # the analytic shapes module
 # The object generator is a development tool in data/generator, not installed code.
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "data"))

@@ -74,3 +74,18 @@ def test_bad_paths(tmp_path):
     (tmp_path / "x.json").write_text(json.dumps({"format": "other"}))
     with pytest.raises(ValueError, match="not a"):
         GraspSet.load(tmp_path / "x.json")
+
+
+def test_subset_keeps_rows_and_their_contacts():
+    import matgrasp
+    from matgrasp.resources import bundled_objects
+    gs = matgrasp.plan_grasps(bundled_objects()["box"], samples=3000, max_seeds=3)
+    rows = gs.best(3)[::-1]
+    sub = gs.subset(rows)
+    assert len(sub) == len(rows)
+    for k, g in enumerate(rows):
+        assert np.array_equal(sub.poses[k], gs.poses[g]) and sub.epsilon[k] == gs.epsilon[g]
+        for a, b in zip(sub.contacts(k), gs.contacts(g)):
+            assert np.array_equal(a, b)
+    assert len(gs.subset(gs.force_closure)) == int(gs.force_closure.sum())
+    assert sub.info["object"] == gs.info["object"]

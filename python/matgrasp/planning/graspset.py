@@ -60,6 +60,20 @@ class GraspSet:
         idx = np.flatnonzero(self.force_closure)
         return idx[np.argsort(-self.epsilon[idx], kind="stable")][:n]
 
+    def subset(self, rows) -> "GraspSet":
+        """The grasps at ``rows`` (indices or a boolean mask), in that order, with their
+        contacts; parameters and provenance are kept."""
+        idx = np.arange(len(self))[np.asarray(rows)] if np.asarray(rows).dtype == bool else np.asarray(rows, dtype=np.int64)
+        counts = np.diff(self.contact_offsets)[idx]
+        pieces = [np.arange(self.contact_offsets[g], self.contact_offsets[g + 1]) for g in idx]
+        take = np.concatenate(pieces) if pieces else np.zeros(0, dtype=np.int64)
+        arrays = {k: getattr(self, k)[idx] for k in _ARRAYS if k not in ("contact_offsets", "contact_points",
+                                                                         "contact_normals")}
+        return GraspSet(status=self.status[idx], contact_offsets=np.concatenate([[0], np.cumsum(counts)]).astype(np.int64),
+                        contact_points=self.contact_points[take].reshape(-1, 3),
+                        contact_normals=self.contact_normals[take].reshape(-1, 3),
+                        dof_names=list(self.dof_names), info=dict(self.info), **arrays)
+
     def __repr__(self) -> str:
         fc = int(np.sum(self.force_closure))
         best = f", best epsilon {self.epsilon[self.best(1)[0]]:.4f}" if fc else ""

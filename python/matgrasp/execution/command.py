@@ -1,0 +1,86 @@
+"""``matgrasp execute MESH [--trials N] [--seed S] [--output DIR]``: plan grasps of a mesh,
+place it on the simulated ARMAR-IIIb's table N times (seeded), execute with visual servoing
+and the calibration error, print one line per attempt and end with ``success K/N``.
+MESH ``bundled`` runs every bundled object and prints a table per object before that line.
+
+cli.py wires it with ``add_execute_command(subparsers)``; ``run_execute(args)`` is what runs.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+
+def add_execute_command(subparsers) -> argparse.ArgumentParser:
+    p = subparsers.add_parser("execute", help="execute planned grasps on the simulated ARMAR-IIIb",
+                              description=__doc__.split("\n\n")[0])
+    p.add_argument("mesh", help="mesh file (any format load_mesh reads), a bundled object's name, or "
+                                "'bundled' for all of them")
+    p.add_argument("--units", default="m", help="units of the mesh file (default m)")
+    p.add_argument("--trials", type=int, default=5, help="seeded placements on the table (default 5)")
+    p.add_argument("--seed", type=int, default=0, help="seed of planning, placements and calibration error")
+    p.add_argument("--condition", default="servo_error",
+                   choices=["open_loop", "open_loop_error", "servo_error"],
+                   help="open_loop: exact arm; open_loop_error: calibration error; servo_error: error + "
+                        "visual servoing (default)")
+    p.add_argument("--top", type=int, default=None,
+                   help="consider only the N force-closure grasps of largest epsilon (faster selection)")
+    p.add_argument("--output", default=None, help="folder for the attempt records (JSON) and frames (PNG)")
+    p.set_defaults(func=run_execute)
+    return p
+
+
+def run_execute(args, out=print) -> int:
+    """Run the trials of ``args`` (see add_execute_command); returns the exit code (0 when the
+    command ran, whatever the success rate)."""
+    import matgrasp
+    from matgrasp.execution.trials import best_grasps, run_trials, trial_line
+    from matgrasp.resources import bundled_objects
+    if args.trials < 1:
+        raise ValueError(f"--trials: expected >= 1, got {args.trials}")
+    top = getattr(args, "top", None)
+    if top is not None and top < 1:
+        raise ValueError(f"--top: expected >= 1, got {top}")
+    bundled = bundled_objects()
+    if args.mesh == "bundled":
+        paths = list(bundled.values())
+    else:
+        path = bundled[args.mesh] if args.mesh in bundled else Path(args.mesh)
+        if not Path(path).is_file():
+            raise ValueError(f"mesh: {args.mesh!r} is neither a file nor a bundled object ({', '.join(bundled)})")
+        paths = [path]
+    output = Path(args.output) if args.output else None
+    rows, ok_all, n_all = [], 0, 0
+    for path in paths:
+        name = Path(path).stem
+        mesh = matgrasp.load_mesh(str(path), units=args.units)
+        gs = matgrasp.plan_grasps(mesh, hand="armar3_right", seed=args.seed)
+        if top is not None:
+            gs = best_grasps(gs, top)
+        out(f"{name}: {len(gs)} grasps planned, {int(gs.force_closure.sum())} force closure; "
+            f"{args.trials} placements, condition {args.condition}")
+        trials = run_trials(mesh, gs, name=name, trials=args.trials, seed=args.seed, conditions=(args.condition,),
+                            pictures=output, progress=lambda t: out(trial_line(t)))
+        if output is not None:
+            output.mkdir(parents=True, exist_ok=True)
+            records = [dict(placement=t.placement, condition=t.condition, success=t.success, reason=t.reason,
+                            rise=t.rise, slip=t.slip, contacts=list(t.contacts), shake_held=t.shake_held,
+                            hand_error=t.hand_error, grasp_error=t.grasp_error, object_pose=t.object_pose.tolist(),
+                            record=t.record.as_dict())
+                       for t in trials]
+            (output / f"execution_{name}.json").write_text(json.dumps(records, indent=1, default=float))
+        ok = sum(t.success for t in trials)
+        rows.append((name, ok, len(trials), sum(bool(t.shake_held) for t in trials)))
+        ok_all, n_all = ok_all + ok, n_all + len(trials)
+    if len(rows) > 1:
+        out("| object | success | shake ok |")
+        out("|---|---|---|")
+        for name, ok, n, shake in rows:
+            out(f"| {name} | {ok}/{n} | {shake}/{n} |")
+    out(f"success {ok_all}/{n_all}")
+    return 0
+
+
+__all__ = ["add_execute_command", "run_execute"]

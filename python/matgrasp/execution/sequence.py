@@ -1,0 +1,309 @@
+"""execute_grasp: the paper's execution sequence (Sec. II-E, III) against any ArmarDriver.
+
+object pose -> select_grasps (reachable, IK, collision-free, ranked) -> for the best grasp
+whose joint-space path to its pre-grasp is collision-free (sampled straight segments, direct
+or through the pre-grasp pose raised over the table; arm against table and object, open hand
+against the object): open the hand, move to the pre-grasp
+pose -> visual servoing on the wrist marker until the hand's position error is
+below the threshold -> approach along the approach direction (waypoints on the straight
+line, the servo's calibration offset applied) -> close the hand force-limited to the planned
+DoFs plus a squeeze -> lift 0.10 m -> hold. A grasp that fails IK or whose path collides is
+passed over for the next ranked one (before the hand touches anything).
+
+Success is not decided here: the record says what the driver saw (fingers that stopped short
+of their targets). Ground truth belongs to the simulator's tests and benchmarks.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from typing import Callable, Optional
+
+import numpy as np
+
+from matgrasp.execution.gaze import gaze_angles
+from matgrasp.execution.records import AttemptRecord
+from matgrasp.execution.servo import HAND_FRAME, chain_q, move_chain, servo_to
+from matgrasp.robot.driver import ArmarDriver
+
+CHAIN = "torso_right_arm"
+
+
+@dataclasses.dataclass(frozen=True)
+class ExecutionOptions:
+    """Parameters of the sequence (metres, radians, seconds, N m)."""
+
+    pregrasp_distance: float = 0.10
+    visual_servoing: bool = True
+    servo_threshold: float = 0.005
+    servo_max_iterations: int = 6
+    servo_at_grasp: bool = False
+    joint_speed: float = 0.6
+    min_move_time: float = 0.6
+    approach_waypoints: int = 4
+    approach_time: float = 1.5
+    squeeze: float = 0.15
+    hand_effort: float = 2.0
+    close_time: float = 1.2
+    lift: float = 0.10
+    lift_time: float = 1.5
+    hold_time: float = 2.0
+    max_grasps: int = 10
+    path_samples: int = 20
+    via_heights: tuple = (0.1, 0.2, 0.3)
+    via_backoffs: tuple = (0.0, 0.1)
+    blocked_margin: float = 0.03
+
+    def __post_init__(self):
+        for name in ("servo_threshold", "joint_speed", "min_move_time", "approach_time", "hand_effort",
+                     "close_time", "lift_time"):
+            if not (getattr(self, name) > 0):
+                raise ValueError(f"ExecutionOptions.{name}: expected > 0, got {getattr(self, name)!r}")
+        for name in ("pregrasp_distance", "squeeze", "lift", "hold_time"):
+            if not (getattr(self, name) >= 0):
+                raise ValueError(f"ExecutionOptions.{name}: expected >= 0, got {getattr(self, name)!r}")
+        if self.max_grasps < 1 or self.path_samples < 2 or self.approach_waypoints < 1:
+            raise ValueError("ExecutionOptions: max_grasps >= 1, path_samples >= 2, approach_waypoints >= 1")
+
+
+class _Clock:
+    """Per-stage robot time and wall time."""
+
+    def __init__(self, driver, record):
+        self.driver, self.record = driver, record
+        self.t_sim, self.t_wall = driver.time(), time.perf_counter()
+
+    def stage(self, name: str):
+        now_sim, now_wall = self.driver.time(), time.perf_counter()
+        self.record.sim_seconds[name] = self.record.sim_seconds.get(name, 0.0) + now_sim - self.t_sim
+        self.record.wall_seconds[name] = self.record.wall_seconds.get(name, 0.0) + now_wall - self.t_wall
+        self.t_sim, self.t_wall = now_sim, now_wall
+        self.record.stage = name
+
+
+class _HandSweep:
+    """Does the open hand pass through the object? The robot's collision checker leaves the
+    hand out of the arm-object test (a grasp touches the object by design), but on the way to
+    the pre-grasp the hand must not push the object over. Points on the hand's collision boxes
+    (corners grown by ``margin``, centres), tested for being inside the object mesh."""
+
+    def __init__(self, chain, hand_q, object_mesh, object_pose, margin: float = 0.005):
+        import matgrasp
+        self.chain, self.mesh = chain, object_mesh
+        self.inv_obj = np.linalg.inv(object_pose)
+        hand = matgrasp.load_hand("armar3_right")
+        poses = hand.shape_poses(np.asarray(hand_q, dtype=float))
+        signs = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)] + [[0, 0, 0]], float)
+        pts = []
+        for shape, pose in zip(hand.collision_shapes, poses):
+            half = np.asarray(shape.size, dtype=float)[:3] / 2 + margin
+            local = signs * half
+            pts.append(local @ pose[:3, :3].T + pose[:3, 3])
+        self.points = np.vstack(pts)                     # in the hand base frame
+
+    def collides(self, q) -> bool:
+        import matgrasp
+        T = self.inv_obj @ self.chain.fk(q, HAND_FRAME)
+        return bool(np.any(matgrasp.points_inside(self.mesh, self.points @ T[:3, :3].T + T[:3, 3])))
+
+
+def _path_collides(checker, q_from, q_to, samples: int, sweep=None) -> bool:
+    for s in np.linspace(0.0, 1.0, samples):
+        q = q_from + (q_to - q_from) * s
+        if checker.in_collision(q) or (sweep is not None and sweep.collides(q)):
+            return True
+    return False
+
+
+def _collision_free_path(chain, checker, q_from, q_to, pregrasp_pose, grasp_pose, o, sweep=None):
+    """Joint-space waypoints from q_from to q_to whose straight segments are collision-free:
+    directly, or through via poses: the pre-grasp pose raised by one of ``o.via_heights`` and
+    backed off further along the approach by one of ``o.via_backoffs``, first alone, then after
+    lifting the hand from where it is by ``o.via_heights[0]`` (over the table, clear of the
+    object); None when none is."""
+    if not _path_collides(checker, q_from, q_to, o.path_samples, sweep):
+        return [q_to]
+    back = np.asarray(pregrasp_pose)[:3, 3] - np.asarray(grasp_pose)[:3, 3]
+    back = back / max(np.linalg.norm(back), 1e-9)
+    lift = chain.fk(q_from, HAND_FRAME)
+    lift[2, 3] += o.via_heights[0]
+    candidates = []
+    for first in (None, lift):
+        for extra in o.via_backoffs:
+            for height in o.via_heights:
+                via = np.asarray(pregrasp_pose, dtype=float).copy()
+                via[:3, 3] += extra * back
+                via[2, 3] += height
+                candidates.append([via] if first is None else [first, via])
+    for poses in candidates:
+        qs, seed, ok = [], q_from, True
+        for pose in poses:
+            r = _ik_local(chain, pose, seed if pose is lift else q_to)
+            if r.position_error > 0.005 or r.orientation_error > 0.05 or checker.in_collision(r.q):
+                ok = False
+                break
+            qs.append(r.q)
+            seed = r.q
+        if not ok:
+            continue
+        chain_qs = [q_from] + qs + [q_to]
+        if any(_path_collides(checker, a, b, o.path_samples, sweep) for a, b in zip(chain_qs[:-1], chain_qs[1:])):
+            continue
+        return qs + [q_to]
+    return None
+
+
+def _ik_local(chain, target, q0):
+    return chain.ik(target, frame=HAND_FRAME, q0=q0, restarts=False, position_tolerance=1e-4,
+                    orientation_tolerance=1e-3, timeout=0.02)
+
+
+def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=None, object_mesh=None,
+                  selection=None, options: ExecutionOptions = ExecutionOptions(),
+                  on_stage: Optional[Callable[[str], None]] = None) -> AttemptRecord:
+    """Execute the best executable grasp of ``grasp_set`` (object frame) on the object at
+    ``object_pose`` (4, 4, robot frame: ground truth or perception's estimate).
+
+    robot: matgrasp.robot.load_robot(); scene: the Scene (table) for collision checks;
+    object_mesh: the object's mesh for the arm-object checks; selection: a SelectedGrasps from
+    an earlier select_grasps (else computed here); on_stage(name) is called after "pregrasp",
+    "servo", "approach", "close" and "hold" (a simulator's benchmark records ground truth and
+    pictures there). Returns an AttemptRecord.
+    """
+    from matgrasp.robot.scene import standard_scene
+    from matgrasp.robot.selection import select_grasps
+    T_obj = np.asarray(object_pose, dtype=float)
+    if T_obj.shape != (4, 4) or not np.all(np.isfinite(T_obj)):
+        raise ValueError(f"object_pose: expected a finite (4, 4) pose, got shape {T_obj.shape}")
+    if not isinstance(driver, ArmarDriver):
+        raise ValueError(f"driver: expected an ArmarDriver, got {type(driver).__name__}")
+    o = options
+    scene = scene or standard_scene()
+    chain = robot.chain(CHAIN)
+    record = AttemptRecord()
+    clock = _Clock(driver, record)
+    notify = on_stage or (lambda stage: None)
+
+    if selection is None:
+        selection = select_grasps(grasp_set, T_obj, robot, scene=scene, object_mesh=object_mesh,
+                                  pregrasp_distance=o.pregrasp_distance)
+    if selection.joint_names != list(chain.joint_names):
+        raise ValueError(f"selection: made for joints {selection.joint_names}, expected {list(chain.joint_names)}")
+    clock.stage("select")
+    if len(selection) == 0:
+        record.reason = "no_grasp_selected"
+        return record
+
+    checker = scene.collision_checker(chain, object_mesh=object_mesh, object_pose=T_obj) if object_mesh is not None \
+        else scene.collision_checker(chain)
+    q_now = chain_q(driver, chain)
+    k, path = None, None
+    for i in range(min(len(selection), o.max_grasps)):
+        sweep = None
+        if object_mesh is not None:
+            open_hand = np.zeros(len(selection.hand_q[i]))
+            names = list(getattr(grasp_set, "dof_names", []) or [])
+            if "palm_flexion" in names:
+                open_hand[names.index("palm_flexion")] = selection.hand_q[i][names.index("palm_flexion")]
+            sweep = _HandSweep(chain, open_hand, object_mesh, T_obj)
+        path = _collision_free_path(chain, checker, q_now, selection.pregrasp_q[i], selection.pregrasp_poses[i],
+                                    selection.poses[i], o, sweep)
+        if path is None:
+            record.tried.append((int(selection.index[i]), "path_collision"))
+            continue
+        k = i
+        break
+    if k is None:
+        record.reason = "all_paths_collide"
+        return record
+    record.grasp = int(selection.index[k])
+    dofs = list(driver.hand_dof_names())
+    planned = np.asarray(selection.hand_q[k], dtype=float)
+    names = list(getattr(grasp_set, "dof_names", []) or dofs)
+    if sorted(names) != sorted(dofs):
+        raise ValueError(f"grasp_set: planned for hand DoFs {names}, the driver's hand has {dofs}")
+    hand_q = np.array([planned[names.index(d)] for d in dofs])   # in the driver's order
+    open_q = {d: (hand_q[j] if d == "palm_flexion" else 0.0) for j, d in enumerate(dofs)}
+    driver.command_hand(open_q, o.hand_effort)
+    # the head follows the torso's yaw to keep the grasp point (where the marker will be) in view
+    look = (selection.pregrasp_poses[k][:3, 3] + selection.poses[k][:3, 3]) / 2
+    after = driver.joint_state().as_dict()
+    after.update(zip(chain.joint_names, selection.pregrasp_q[k]))
+    driver.move_joints(gaze_angles(robot, after, look), 1.0)
+    for q in path:
+        move_chain(driver, chain, q, o.joint_speed, o.min_move_time)
+    clock.stage("pregrasp")
+    notify("pregrasp")
+
+    offset = np.zeros(3)
+    if o.visual_servoing:
+        servo = servo_to(driver, chain, selection.pregrasp_poses[k], threshold=o.servo_threshold,
+                         max_iterations=o.servo_max_iterations, joint_speed=o.joint_speed, min_time=0.4)
+        record.servo_errors = servo.errors
+        record.marker_seen = servo.seen
+        offset = servo.offset
+    clock.stage("servo")
+    notify("servo")
+
+    # approach on the straight line from the pre-grasp to the grasp pose, corrected by the
+    # calibration error the servo measured
+    T_pre, T_grasp = selection.pregrasp_poses[k], selection.poses[k]
+    q = chain_q(driver, chain)
+    waypoints = []
+    for s in np.linspace(0, 1, o.approach_waypoints + 1)[1:]:
+        target = T_grasp.copy()
+        target[:3, 3] = T_pre[:3, 3] + (T_grasp[:3, 3] - T_pre[:3, 3]) * s - offset
+        r = _ik_local(chain, target, q)
+        if r.position_error > 0.005 or r.orientation_error > 0.05:
+            record.reason = "approach_ik_failed"
+            return record
+        q = r.q
+        waypoints.append(q)
+    for q in waypoints:
+        move_chain(driver, chain, q, o.joint_speed, o.approach_time / len(waypoints), settle=0.0)
+    driver.wait(0.3)
+    if o.visual_servoing and o.servo_at_grasp:
+        # the calibration error changes along the approach: measure once more at the grasp
+        final = servo_to(driver, chain, T_grasp, threshold=o.servo_threshold, max_iterations=2,
+                         joint_speed=o.joint_speed, min_time=0.3, offset=offset)
+        record.servo_errors += final.errors
+    clock.stage("approach")
+    notify("approach")
+
+    # closed DoFs plus the squeeze, within the joint limits (a DoF resting on its limit is
+    # not blocked by the object)
+    target = {}
+    for j, d in enumerate(dofs):
+        i = robot.joint_names.index(d)
+        goal = hand_q[j] if d == "palm_flexion" else hand_q[j] + o.squeeze
+        target[d] = float(np.clip(goal, robot.lower_limits[i], robot.upper_limits[i]))
+    driver.command_hand(target, o.hand_effort)
+    driver.wait(o.close_time)
+    hs = driver.hand_state()
+    record.fingers_blocked = tuple(d for j, d in enumerate(dofs)
+                                   if d != "palm_flexion" and hs.angles[j] < target[d] - o.blocked_margin)
+    clock.stage("close")
+    notify("close")
+
+    q = chain_q(driver, chain)
+    T_now = chain.fk(q, HAND_FRAME)
+    T_lift = T_now.copy()
+    T_lift[2, 3] += o.lift
+    r = _ik_local(chain, T_lift, q)
+    if r.position_error > 0.005 or r.orientation_error > 0.05:
+        record.reason = "lift_ik_failed"
+        return record
+    move_chain(driver, chain, r.q, o.joint_speed, o.lift_time, settle=0.0)
+    clock.stage("lift")
+    driver.wait(o.hold_time)
+    hs = driver.hand_state()
+    still = [d for j, d in enumerate(dofs) if d != "palm_flexion" and hs.angles[j] < target[d] - o.blocked_margin]
+    record.holding = len(still) >= 2
+    clock.stage("hold")
+    notify("hold")
+    record.stage = "done"
+    return record
+
+
+__all__ = ["ExecutionOptions", "execute_grasp", "CHAIN"]

@@ -1,0 +1,89 @@
+"""Hybrid position-based visual servoing on the wrist marker (after Vahrenkamp, Wieland, Azad
+et al., Humanoids 2008): the stereo head measures where the marker really is, the kinematic
+model where it thinks it is; their difference is the arm's calibration error at this
+configuration. The arm is commanded to the target shifted by that error, the marker measured
+again, until the marker is within the threshold of where the grasp wants it. Orientation comes
+from the kinematic model (the marker is one point).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import List, Optional
+
+import numpy as np
+
+from matgrasp.execution.marker import MarkerThresholds, locate_marker
+from matgrasp.robot.driver import ArmarDriver
+
+MARKER_FRAME = "wrist_marker"
+HAND_FRAME = "hand_base"
+
+
+@dataclasses.dataclass
+class ServoResult:
+    """errors: marker to target (m) per measurement; offset (3,): the last measured
+    calibration error (true minus model marker position, robot frame), zero if never seen;
+    converged: the last error is below the threshold; seen: the marker was found."""
+
+    errors: List[float]
+    offset: np.ndarray
+    converged: bool
+    seen: bool
+
+
+def chain_q(driver: ArmarDriver, chain) -> np.ndarray:
+    state = driver.joint_state()
+    return np.array([state.position(n) for n in chain.joint_names])
+
+
+def move_chain(driver: ArmarDriver, chain, q, joint_speed: float, min_time: float, settle: float = 0.2) -> float:
+    """Joint-space move of the chain to q at ``joint_speed`` rad/s for the largest joint,
+    at least ``min_time`` s; waits until it should have arrived plus ``settle``. Returns the
+    duration."""
+    q0 = chain_q(driver, chain)
+    duration = max(min_time, float(np.max(np.abs(np.asarray(q) - q0))) / joint_speed)
+    driver.move_joints(dict(zip(chain.joint_names, np.asarray(q, dtype=float))), duration)
+    driver.wait(duration + settle)
+    return duration
+
+
+def marker_in_hand(chain) -> np.ndarray:
+    """(4, 4) the marker frame in the hand base frame (both on the wrist's last link)."""
+    q = (chain.lower_limits + chain.upper_limits) / 2
+    return np.linalg.solve(chain.fk(q, HAND_FRAME), chain.fk(q, MARKER_FRAME))
+
+
+def servo_to(driver: ArmarDriver, chain, hand_target, *, threshold: float = 0.005, max_iterations: int = 8,
+             joint_speed: float = 0.6, min_time: float = 0.4, thresholds: MarkerThresholds = MarkerThresholds(),
+             offset: Optional[np.ndarray] = None) -> ServoResult:
+    """Servo the hand base to ``hand_target`` (4, 4, robot frame). ``offset``: a calibration
+    error measured before (start from it). Each iteration: stereo images -> marker -> error;
+    stop below ``threshold`` m; else IK (from the current joints, no restarts) of the target
+    moved by minus the offset, and a short joint move."""
+    T = np.asarray(hand_target, dtype=float)
+    marker_target = (T @ marker_in_hand(chain))[:3, 3]
+    offset = np.zeros(3) if offset is None else np.asarray(offset, dtype=float).copy()
+    errors: List[float] = []
+    seen = False
+    for it in range(max_iterations + 1):
+        measured = locate_marker(driver.stereo_images(), thresholds)
+        if measured is None:
+            break
+        seen = True
+        q = chain_q(driver, chain)
+        offset = measured - chain.fk(q, MARKER_FRAME)[:3, 3]
+        errors.append(float(np.linalg.norm(measured - marker_target)))
+        if errors[-1] < threshold or it == max_iterations:
+            break
+        command = T.copy()
+        command[:3, 3] -= offset
+        r = chain.ik(command, frame=HAND_FRAME, q0=q, restarts=False, position_tolerance=1e-4,
+                     orientation_tolerance=1e-3, timeout=0.02)
+        if r.position_error > 0.01 or r.orientation_error > 0.05:
+            break
+        move_chain(driver, chain, r.q, joint_speed, min_time)
+    return ServoResult(errors, offset, bool(errors) and errors[-1] < threshold, seen)
+
+
+__all__ = ["ServoResult", "servo_to", "move_chain", "chain_q", "marker_in_hand", "MARKER_FRAME", "HAND_FRAME"]

@@ -1,0 +1,180 @@
+"""Seeded grasp trials in the simulator: placements of an object on the table, one attempt per
+placement and condition, judged by ground truth. Shared by ``matgrasp execute`` and
+benchmarks/bench_execution.py. This module is the one place where execution meets the
+simulator: execute_grasp itself only sees the driver.
+
+Conditions: "open_loop" (exact kinematics, no servoing), "open_loop_error" (calibration
+error, no servoing), "servo_error" (calibration error, visual servoing).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import time
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+
+from matgrasp.execution.records import AttemptRecord
+from matgrasp.execution.sequence import ExecutionOptions, execute_grasp
+
+CONDITIONS = {
+    "open_loop": dict(error=False, servo=False),
+    "open_loop_error": dict(error=True, servo=False),
+    "servo_error": dict(error=True, servo=True),
+}
+#: the paper's objects are single-coloured; yellow stays clear of the red wrist marker
+OBJECT_RGBA = (0.95, 0.8, 0.1, 1.0)
+
+
+@dataclasses.dataclass
+class Trial:
+    """One attempt: placement, condition, the execution record and the ground truth."""
+
+    placement: int
+    condition: str
+    object_pose: np.ndarray
+    record: AttemptRecord
+    success: bool
+    reason: str
+    rise: float = float("nan")
+    slip: float = float("nan")
+    contacts: tuple = ()
+    shake_held: Optional[bool] = None
+    hand_error: float = float("nan")     # calibration error at the grasp (m), true vs model
+    grasp_error: float = float("nan")    # true hand to where the grasp wants it on the true object (m)
+    wall_seconds: float = 0.0             # the attempt without grasp selection
+    select_seconds: float = 0.0
+
+
+def best_grasps(grasp_set, n: int):
+    """The GraspSet restricted to its n force-closure grasps of largest epsilon (selection
+    runs IK per grasp: fewer grasps, a faster selection)."""
+    rows = grasp_set.best(n)
+    pts = [grasp_set.contacts(g) for g in rows]
+    offsets = np.concatenate([[0], np.cumsum([len(p) for p, _ in pts])]).astype(grasp_set.contact_offsets.dtype)
+    arrays = {f: getattr(grasp_set, f)[rows] for f in ("poses", "joint_values", "epsilon", "volume", "force_closure",
+                                                         "status", "candidate", "targets", "approaches", "orientations")}
+    empty = np.zeros((0, 3))
+    return dataclasses.replace(grasp_set, **arrays, contact_offsets=offsets,
+                               contact_points=np.concatenate([p for p, _ in pts]) if pts else empty,
+                               contact_normals=np.concatenate([q for _, q in pts]) if pts else empty)
+
+
+def placements(scene, n: int, seed: int, jitter: float = 0.05):
+    """n object poses on the scene's table: the scene's spot +- ``jitter`` m in x and y,
+    a uniform random yaw; seeded. (run_trials lets each come to rest before using it.)"""
+    rng = np.random.default_rng(seed)
+    x0, y0 = scene.object_xy
+    out = []
+    for _ in range(n):
+        dx, dy = rng.uniform(-jitter, jitter, 2)
+        out.append(scene.object_pose(xy=(x0 + dx, y0 + dy), yaw=float(rng.uniform(-math.pi, math.pi))))
+    return out
+
+
+def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed: int = 0,
+               conditions=("servo_error",), robot=None, scene=None, joint_offset_std: Optional[float] = None,
+               options: ExecutionOptions = ExecutionOptions(), shake: bool = True,
+               pictures: Optional[Path] = None, picture_conditions=None, progress=None):
+    """Run ``trials`` seeded placements x ``conditions``; returns a list of Trial. Pictures
+    (external camera at pre-grasp, grasp and lift) of the first placement of each condition
+    go to ``pictures`` (a folder) when given, for ``picture_conditions`` (default all).
+    ``progress(trial)`` is called after each."""
+    from matgrasp.robot import load_robot, select_grasps, standard_scene
+    from matgrasp.sim import sim_object
+    from matgrasp.sim.armar import DEFAULT_JOINT_OFFSET_STD, SimulatedArmar
+    from matgrasp.sim.monitor import HoldMonitor
+    for c in conditions:
+        if c not in CONDITIONS:
+            raise ValueError(f"conditions: unknown {c!r}; known: {list(CONDITIONS)}")
+    if trials < 1:
+        raise ValueError(f"trials: expected >= 1, got {trials}")
+    robot = robot or load_robot()
+    scene = scene or standard_scene()
+    std = DEFAULT_JOINT_OFFSET_STD if joint_offset_std is None else joint_offset_std
+    obj = sim_object(mesh, name, rgba=OBJECT_RGBA)
+    chain = robot.chain("torso_right_arm")
+    out = []
+    for p, pose in enumerate(placements(scene, trials, seed)):
+        # the object as it comes to rest where it was put (some bundled objects fall over)
+        probe = SimulatedArmar(obj, pose, scene=scene, settle=0.0)
+        rest = probe.settle_object()
+        probe.close()
+        selection, settled = None, None
+        for c in conditions:
+            cfg = CONDITIONS[c]
+            sim = SimulatedArmar(obj, rest, scene=scene, joint_offset_std=std if cfg["error"] else 0.0,
+                                 seed=seed * 1000 + p)
+            if selection is None:
+                settled = sim.object_pose()
+                t = time.perf_counter()
+                selection = select_grasps(grasp_set, settled, robot, scene=scene, object_mesh=mesh,
+                                          pregrasp_distance=options.pregrasp_distance)
+                select_s = time.perf_counter() - t
+            monitor = HoldMonitor(sim)
+            frames = {}
+            want_pictures = pictures is not None and p == 0 and (picture_conditions is None or c in picture_conditions)
+            hand_error = [float("nan")]
+            at_grasp = {}
+
+            def on_stage(stage, sim=sim, monitor=monitor, frames=frames, want=want_pictures, he=hand_error,
+                         at=at_grasp):
+                if stage == "approach":
+                    at["hand"], at["object"] = sim.hand_pose(), sim.object_pose()
+                if stage == "close":
+                    monitor.grasped()
+                    q = np.array([sim.joint_state().position(n) for n in chain.joint_names])
+                    he[0] = float(np.linalg.norm(sim.hand_pose()[:3, 3] - chain.fk(q, "hand_base")[:3, 3]))
+                if want and stage in ("pregrasp", "close", "hold"):
+                    frames[stage] = sim.picture()
+
+            t = time.perf_counter()
+            rec = execute_grasp(sim, grasp_set, settled, robot, scene=scene, object_mesh=mesh, selection=selection,
+                                options=dataclasses.replace(options, visual_servoing=cfg["servo"]), on_stage=on_stage)
+            trial = Trial(p, c, settled, rec, False, rec.reason or "incomplete", hand_error=hand_error[0],
+                          select_seconds=select_s)
+            if at_grasp and rec.grasp >= 0:
+                wanted = at_grasp["object"] @ grasp_set.poses[rec.grasp]
+                trial.grasp_error = float(np.linalg.norm(at_grasp["hand"][:3, 3] - wanted[:3, 3]))
+            if rec.completed:
+                gt = monitor.judge()
+                trial.success, trial.reason = gt.success, gt.reason
+                trial.rise, trial.slip, trial.contacts = gt.rise, gt.slip, gt.contacts
+                if shake and gt.success:
+                    trial.shake_held = monitor.shake(gt).shake_held
+            trial.wall_seconds = time.perf_counter() - t
+            if frames:
+                _save_frames(Path(pictures) / f"execution_{name}_{c}.png", frames)
+            sim.close()
+            out.append(trial)
+            if progress:
+                progress(trial)
+    return out
+
+
+def _save_frames(path: Path, frames: dict) -> None:
+    from PIL import Image
+    panels = [frames[k] for k in ("pregrasp", "close", "hold") if k in frames]
+    if not panels:
+        return
+    path.parent.mkdir(parents=True, exist_ok=True)
+    img = Image.fromarray(np.hstack(panels))
+    img = img.resize((img.width // 2, img.height // 2), Image.LANCZOS)
+    img.save(path)
+
+
+def trial_line(t: Trial) -> str:
+    r = t.record
+    servo = (f" servo {1000 * r.servo_errors[0]:.1f}->{1000 * r.servo_errors[-1]:.1f} mm" if r.servo_errors else
+             " servo: marker not seen" if t.condition == "servo_error" else "")
+    return (f"placement {t.placement} {t.condition}: {'success' if t.success else 'FAIL'} ({t.reason}) grasp {r.grasp} "
+            f"stage {r.stage} rise {t.rise:.3f} m slip {1000 * t.slip:.1f} mm contacts {','.join(t.contacts) or '-'}"
+            f" shake {t.shake_held} calibration error {1000 * t.hand_error:.1f} mm, hand off the grasp "
+            f"{1000 * t.grasp_error:.1f} mm{servo} sim {r.total_sim_seconds:.1f} s "
+            f"wall {t.wall_seconds:.1f} s (+ select {t.select_seconds:.1f} s)")
+
+
+__all__ = ["CONDITIONS", "Trial", "best_grasps", "placements", "run_trials", "trial_line"]

@@ -1,0 +1,164 @@
+"""Grasp selection (paper, Sec. II-E): of the object-frame grasps of a GraspSet, the ones the
+robot's arm can execute where the object stands, with their joint angles and pre-grasp poses.
+
+Steps, each dropping grasps with a reason: not force closure (unless asked to keep them) ->
+the reachability map says the grasp pose's cell was never reached ("unreachable_map") -> IK
+of the grasp pose with collision checks against the table, the object and the robot itself
+("ik_failed", "collision") -> IK of the pre-grasp pose, started at the grasp solution so the
+approach is a short motion ("pregrasp_unreachable"). The rest are ranked by epsilon, ties by
+the distance to the joint limits, then by manipulability.
+
+Frames: a GraspSet pose is the hand base in the object frame; object_pose is the object in the
+robot frame, so the hand base in the robot frame is object_pose @ grasp_pose. The pre-grasp
+pose is that pose moved back by ``pregrasp_distance`` along the approach direction
+(GraspSet.approaches, the GCP's z axis).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from typing import Dict
+
+import numpy as np
+
+from matgrasp.robot.ik import check_pose, solve_ik
+
+
+@dataclasses.dataclass
+class SelectedGrasps:
+    """The executable grasps, best first, and why the others were dropped.
+
+    index (K,): rows of the GraspSet; poses / pregrasp_poses (K, 4, 4): hand base in the robot
+    frame; q / pregrasp_q (K, dofs): the chain's joint vectors (chain.joint_names);
+    hand_q (K, D): the grasp's closed hand DoFs (GraspSet.joint_values); epsilon (K,);
+    joint_limit_margin (K,): the smallest distance of q to a limit as a fraction of that
+    joint's range (0..0.5); manipulability (K,) at the GCP. reasons (G,): per GraspSet row,
+    "selected" or why it was dropped; dropped(): {reason: count}. chain, joint_names, info."""
+
+    index: np.ndarray
+    poses: np.ndarray
+    pregrasp_poses: np.ndarray
+    q: np.ndarray
+    pregrasp_q: np.ndarray
+    hand_q: np.ndarray
+    epsilon: np.ndarray
+    joint_limit_margin: np.ndarray
+    manipulability: np.ndarray
+    reasons: np.ndarray
+    chain: str
+    joint_names: list
+    info: Dict = dataclasses.field(default_factory=dict)
+
+    def __len__(self) -> int:
+        return len(self.index)
+
+    def dropped(self) -> Dict[str, int]:
+        names, counts = np.unique(self.reasons[self.reasons != "selected"], return_counts=True)
+        return {str(n): int(c) for n, c in zip(names, counts)}
+
+    def __repr__(self) -> str:
+        return f"<SelectedGrasps {len(self)} of {len(self.reasons)} selected; dropped {self.dropped()}>"
+
+
+def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = True, *,
+                  chain: str = "torso_right_arm", scene=None, object_mesh=None, collision: bool = True,
+                  pregrasp_distance: float = 0.1, force_closure_only: bool = True,
+                  ik_restarts: int = 20, ik_timeout: float = 0.1, ik_clock=time.thread_time,
+                  seed: int = 0) -> SelectedGrasps:
+    """Select and rank the grasps of ``grasp_set`` (object frame) for the object at
+    ``object_pose`` (4, 4, robot frame).
+
+    reachability: a ReachabilityMap or FoldedReachabilityMap of this chain (frame gcp or
+    hand_base), or None to skip the map. ik=False: stop after the map (q left NaN; nothing
+    confirmed). scene: a Scene (default matgrasp.robot.scene.standard_scene()) for the
+    table; object_mesh: the object's mesh for the arm-object collision check (None: the arm
+    is checked against the table and itself only). pregrasp_distance (m): how far the
+    pre-grasp backs off along the approach.
+    ik_restarts: random restarts per IK (the budget that keeps the result deterministic);
+    ik_timeout (s): a cap per IK besides, measured by ik_clock (default this thread's CPU
+    time, so a busy machine does not turn reachable grasps into "ik_failed"); 20 restarts
+    take ~20 ms.
+    """
+    from matgrasp.robot.scene import standard_scene
+    T_obj = check_pose(object_pose, "object_pose")
+    if T_obj.shape != (4, 4):
+        raise ValueError(f"object_pose: expected one (4, 4) pose, got shape {T_obj.shape}")
+    if not (np.isfinite(pregrasp_distance) and pregrasp_distance >= 0):
+        raise ValueError(f"pregrasp_distance: expected a non-negative length, got {pregrasp_distance!r}")
+    if int(ik_restarts) != ik_restarts or ik_restarts < 0:
+        raise ValueError(f"ik_restarts: expected a non-negative integer, got {ik_restarts!r}")
+    if len(grasp_set.poses) != len(grasp_set):
+        raise ValueError(f"grasp_set: {len(grasp_set.poses)} poses for {len(grasp_set)} grasps")
+    kc = robot.chain(chain)
+    scene = standard_scene() if scene is None else scene
+    start = time.perf_counter()
+    n = len(grasp_set)
+    reasons = np.full(n, "selected", dtype=object)
+
+    # Fixed offset of the GCP in the hand base frame (both on the wrist's body).
+    q_ref = (kc.lower_limits + kc.upper_limits) / 2
+    hand_to_gcp = np.linalg.inv(kc.fk(q_ref, "hand_base")) @ kc.fk(q_ref, "gcp")
+    hand = T_obj @ np.asarray(grasp_set.poses, dtype=float)
+    approach = np.asarray(grasp_set.approaches, dtype=float) @ T_obj[:3, :3].T
+    approach /= np.maximum(np.linalg.norm(approach, axis=1, keepdims=True), 1e-12)
+    pre = hand.copy()
+    pre[:, :3, 3] -= pregrasp_distance * approach
+
+    open_ = np.ones(n, bool)
+    if force_closure_only:
+        fc = np.asarray(grasp_set.force_closure, dtype=bool)
+        reasons[~fc] = "not_force_closure"
+        open_ &= fc
+    if reachability is not None and open_.any():
+        if reachability.chain != chain or reachability.frame not in ("gcp", "hand_base"):
+            raise ValueError(f"reachability: a map of chain {chain!r} for frame gcp or hand_base is needed, "
+                             f"got chain {reachability.chain!r}, frame {reachability.frame!r}")
+        query = hand @ hand_to_gcp if reachability.frame == "gcp" else hand
+        ok = reachability.is_reachable(query[open_])
+        rows = np.flatnonzero(open_)
+        reasons[rows[~ok]] = "unreachable_map"
+        open_[rows[~ok]] = False
+
+    dofs = kc.num_dofs
+    q = np.full((n, dofs), np.nan)
+    q_pre = np.full((n, dofs), np.nan)
+    margin = np.full(n, np.nan)
+    manip = np.full(n, np.nan)
+    ik_seconds = 0.0
+    if ik and open_.any():
+        checker = scene.collision_checker(kc, object_mesh=object_mesh, object_pose=T_obj) if collision else None
+        t_ik = time.perf_counter()
+        for g in np.flatnonzero(open_):
+            r = solve_ik(kc, hand[g], frame="hand_base", collision=checker, timeout=ik_timeout,
+                         max_restarts=ik_restarts, seed=seed + int(g), clock=ik_clock)
+            if not r.success:
+                reasons[g] = "collision" if r.reason == "collision" else "ik_failed"
+                open_[g] = False
+                continue
+            rp = solve_ik(kc, pre[g], frame="hand_base", q0=r.q, collision=checker, timeout=ik_timeout,
+                          max_restarts=ik_restarts, seed=seed + int(g), clock=ik_clock)
+            if not rp.success:
+                reasons[g] = "pregrasp_unreachable"
+                open_[g] = False
+                continue
+            q[g], q_pre[g] = r.q, rp.q
+            span = kc.upper_limits - kc.lower_limits
+            margin[g] = float(np.min(np.minimum(r.q - kc.lower_limits, kc.upper_limits - r.q) / span))
+            manip[g] = kc.manipulability(r.q, "gcp")
+        ik_seconds = time.perf_counter() - t_ik
+
+    rows = np.flatnonzero(open_)
+    eps = np.asarray(grasp_set.epsilon, dtype=float)
+    # Best first: epsilon, then joint-limit margin, then manipulability (np.lexsort: last key
+    # is the primary one; NaN margins (ik=False) sort as equal).
+    order = np.lexsort((-np.nan_to_num(manip[rows]), -np.nan_to_num(margin[rows]), -eps[rows]))
+    rows = rows[order]
+    return SelectedGrasps(
+        index=rows, poses=hand[rows], pregrasp_poses=pre[rows], q=q[rows], pregrasp_q=q_pre[rows],
+        hand_q=np.asarray(grasp_set.joint_values, dtype=float)[rows], epsilon=eps[rows],
+        joint_limit_margin=margin[rows], manipulability=manip[rows], reasons=reasons.astype(str),
+        chain=chain, joint_names=list(kc.joint_names),
+        info={"seconds": time.perf_counter() - start, "ik_seconds": ik_seconds,
+              "pregrasp_distance": pregrasp_distance, "confirmed_by_ik": bool(ik),
+              "map": None if reachability is None else repr(reachability)})

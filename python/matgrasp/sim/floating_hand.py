@@ -1,0 +1,218 @@
+"""The floating-hand rig: the planned hand alone, placed at a grasp pose, closed, lifted and
+shaken, to test planned grasps physically without an arm.
+
+The hand base is a free body welded (equality) to a mocap body that moves kinematically. It is
+not a child of the mocap body: MuJoCo gives bodies fixed to a mocap body zero velocity in the
+contact model, so friction would hold the object still in the world while the fingers slid
+past it (measured: 0 of 176 bottle grasps "held" that way).
+
+Sequence of one trial (after DexGraspBench's pre-grasp -> grasp -> squeeze, and its external
+force test): gravity off, the fingers go from open to the planned joint values plus a squeeze
+in ``close_time``, settle; gravity on; lift ``lift`` m along world +z in ``lift_time``; hold;
+then, recorded separately, a force of m g along +-x, +-y, +-z for ``shake_time`` each.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Optional
+
+import numpy as np
+
+from matgrasp.resources import data_dir
+from matgrasp.sim._mujoco import mujoco
+from matgrasp.sim.hand_mjcf import finger_of, hand_actuators, to_xml
+from matgrasp.sim.objects import SimObject
+from matgrasp.sim.physics import ROBOT_CONAFFINITY, ROBOT_CONTYPE, VISUAL_XML, PhysicsSettings
+from matgrasp.sim.urdf_mjcf import GeomStyle, build_body_tree, matrix_quat, mimic_equalities, read_urdf
+
+
+@dataclasses.dataclass
+class HoldResult:
+    """What happened to one grasp on the rig. Distances in metres."""
+
+    held: bool                 # rose >= min_rise with the hand and moved < max_slip relative to it
+    rise: float                # object's rise during lift + hold
+    slip: float                # object's displacement relative to the hand during lift + hold
+    closing_shift: float       # object's displacement in the world while the fingers closed
+    fingers_in_contact: tuple  # hand parts touching the object at the end of the hold
+    shake_held: Optional[bool] # stayed within max_slip of the hand under m g along 6 directions
+    shake_slip: float          # largest displacement relative to the hand during the shake
+    reason: str                # "held", "no_contact", "dropped", "slipped", "knocked_away"
+
+
+def _pose_qpos(pose):
+    return np.concatenate([pose[:3, 3], matrix_quat(pose[:3, :3])])
+
+
+class FloatingHandRig:
+    """One object (free, no table) and the free-floating hand, compiled once; ``trial`` resets
+    and runs one grasp. ``hand`` names a URDF in data/hands or is a path."""
+
+    def __init__(self, obj: SimObject, hand: str = "armar3_right", settings: PhysicsSettings = PhysicsSettings()):
+        path = hand if str(hand).endswith(".urdf") else data_dir() / "hands" / f"{hand}.urdf"
+        self.urdf = read_urdf(path)
+        self.settings = settings
+        self.obj = obj
+        self.dofs = [j.name for j in self.urdf.actuated_joints()]
+        assets = _Assets()
+        hand_body = build_body_tree(self.urdf, assets.el, GeomStyle(ROBOT_CONTYPE, ROBOT_CONAFFINITY))
+        hand_body.insert(0, _el("freejoint", name="hand_free"))
+        hand_body.insert(1, _el("inertial", pos="0 0 0.03", mass="0.3", diaginertia="4e-4 4e-4 4e-4"))
+        obj_assets, obj_body, self.assets = obj.mjcf("object")
+        xml = f"""<mujoco model="floating_hand">
+<compiler angle="radian" autolimits="true"/>
+{settings.option_xml()}
+{VISUAL_XML}
+{settings.defaults_xml()}
+<asset>{to_xml(list(assets.el))}{obj_assets}</asset>
+<worldbody>
+<light pos="0.3 -0.3 1.0" dir="-0.3 0.3 -1" diffuse="0.7 0.7 0.7"/>
+<body name="hand_mocap" mocap="true"/>
+{to_xml([hand_body])}
+{obj_body}
+</worldbody>
+<equality><weld name="hand_weld" body1="hand_mocap" body2="{self.urdf.root}" solref="0.01 1"/>{to_xml(mimic_equalities(self.urdf))}</equality>
+<actuator>{to_xml(hand_actuators(self.urdf, self.dofs, settings))}</actuator>
+</mujoco>"""
+        self.xml = xml
+        self.model = mujoco.MjModel.from_xml_string(xml, self.assets)
+        self.data = mujoco.MjData(self.model)
+        m = self.model
+        self._obj_body = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "object")
+        self._hand_body = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, self.urdf.root)
+        self._obj_qadr = m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "object_free")]
+        self._hand_qadr = m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "hand_free")]
+        self._dof_qadr = np.array([m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, d)] for d in self.dofs])
+        self._body_finger = {b: finger_of(mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, b) or "")
+                             for b in range(m.nbody)}
+        self.mass = float(m.body_subtreemass[self._obj_body])
+
+    # -- state queries --------------------------------------------------------------------
+
+    def object_pose(self) -> np.ndarray:
+        d = self.data
+        t = np.eye(4)
+        t[:3, :3] = d.xmat[self._obj_body].reshape(3, 3)
+        t[:3, 3] = d.xpos[self._obj_body]
+        return t
+
+    def hand_pose(self) -> np.ndarray:
+        d = self.data
+        t = np.eye(4)
+        t[:3, :3] = d.xmat[self._hand_body].reshape(3, 3)
+        t[:3, 3] = d.xpos[self._hand_body]
+        return t
+
+    def fingers_in_contact(self) -> tuple:
+        """Hand parts (thumb, index, ..., palm) touching the object now."""
+        m, d = self.model, self.data
+        parts = set()
+        for c in d.contact[: d.ncon]:
+            b1, b2 = m.geom_bodyid[c.geom1], m.geom_bodyid[c.geom2]
+            if self._obj_body in (b1, b2):
+                other = b2 if b1 == self._obj_body else b1
+                if other != 0:
+                    parts.add(self._body_finger[other])
+        return tuple(sorted(parts))
+
+    def _object_in_hand(self) -> np.ndarray:
+        return np.linalg.solve(self.hand_pose(), self.object_pose())[:3, 3]
+
+    def _run(self, seconds: float, mocap_from=None, mocap_to=None, ctrl_from=None, ctrl_to=None):
+        n = max(1, int(round(seconds / self.model.opt.timestep)))
+        for i in range(n):
+            s = (i + 1) / n
+            if mocap_to is not None:
+                self.data.mocap_pos[0] = mocap_from + (mocap_to - mocap_from) * (3 * s * s - 2 * s ** 3)
+            if ctrl_to is not None:
+                self.data.ctrl[:] = ctrl_from + (ctrl_to - ctrl_from) * s
+            mujoco.mj_step(self.model, self.data)
+
+    # -- one trial ------------------------------------------------------------------------
+
+    def trial(self, grasp_pose, joint_values, squeeze: float = 0.15, close_time: float = 0.5,
+              settle_time: float = 0.5, lift: float = 0.10, lift_time: float = 1.0, hold_time: float = 1.0,
+              shake_time: float = 0.5, min_rise: float = 0.08, max_slip: float = 0.02, shake: bool = True,
+              on_stage=None) -> HoldResult:
+        """Run one grasp: ``grasp_pose`` (4, 4) hand base in the object frame (the object
+        starts at the world origin), ``joint_values`` (D,) the planned closed DoFs, ``squeeze``
+        rad added to every finger DoF (clipped to its limit). DoFs in ``self.dofs`` order (the
+        URDF's, which is HandModel.dof_names' and GraspSet.dof_names'). ``on_stage(name)`` is called at
+        "grasp", "closed" and "lifted" (for pictures)."""
+        pose = np.asarray(grasp_pose, dtype=float)
+        q = np.asarray(joint_values, dtype=float)
+        if pose.shape != (4, 4) or not np.all(np.isfinite(pose)):
+            raise ValueError(f"trial: grasp_pose must be a finite (4, 4) matrix, got shape {pose.shape}")
+        if q.shape != (len(self.dofs),):
+            raise ValueError(f"trial: joint_values must have shape ({len(self.dofs)},), got {q.shape}")
+        m, d = self.model, self.data
+        mujoco.mj_resetData(m, d)
+        m.opt.gravity[:] = 0.0
+        d.qpos[self._obj_qadr:self._obj_qadr + 7] = [0, 0, 0, 1, 0, 0, 0]
+        d.qpos[self._hand_qadr:self._hand_qadr + 7] = _pose_qpos(pose)
+        d.mocap_pos[0] = pose[:3, 3]
+        d.mocap_quat[0] = matrix_quat(pose[:3, :3])
+        lo, hi = m.actuator_ctrlrange[:, 0], m.actuator_ctrlrange[:, 1]
+        target = q.copy()
+        fingers = np.array([finger_of(n) != "palm" for n in self.dofs])
+        target[fingers] += squeeze
+        target = np.clip(target, lo, hi)
+        mujoco.mj_forward(m, d)
+        if on_stage:
+            on_stage("grasp")
+        start = self.object_pose()[:3, 3].copy()
+        self._run(close_time, ctrl_from=np.zeros(m.nu), ctrl_to=target)
+        self._run(settle_time)
+        closing_shift = float(np.linalg.norm(self.object_pose()[:3, 3] - start))
+        if on_stage:
+            on_stage("closed")
+        touching = self.fingers_in_contact()
+        in_hand0 = self._object_in_hand()
+        z0 = self.object_pose()[2, 3]
+        m.opt.gravity[:] = (0, 0, -9.81)
+        p0 = d.mocap_pos[0].copy()
+        self._run(lift_time, mocap_from=p0, mocap_to=p0 + [0, 0, lift])
+        self._run(hold_time)
+        if on_stage:
+            on_stage("lifted")
+        rise = float(self.object_pose()[2, 3] - z0)
+        slip = float(np.linalg.norm(self._object_in_hand() - in_hand0))
+        end_touch = self.fingers_in_contact()
+        held = rise >= min_rise and slip < max_slip and len(end_touch) >= 2
+        if held:
+            reason = "held"
+        elif len(touching) == 0:
+            reason = "no_contact"
+        elif closing_shift > max_slip and len(touching) < 2:
+            reason = "knocked_away"
+        elif rise < min_rise:
+            reason = "dropped"
+        else:
+            reason = "slipped"
+        shake_held, shake_slip = None, float("nan")
+        if shake and held:
+            shake_slip = 0.0
+            for axis in range(6):
+                f = np.zeros(6)
+                f[axis % 3] = (1 if axis < 3 else -1) * self.mass * 9.81
+                d.xfrc_applied[self._obj_body] = f
+                self._run(shake_time)
+                shake_slip = max(shake_slip, float(np.linalg.norm(self._object_in_hand() - in_hand0)))
+            d.xfrc_applied[self._obj_body] = 0.0
+            shake_held = shake_slip < max_slip
+        return HoldResult(bool(held), rise, slip, closing_shift, end_touch, shake_held, shake_slip, reason)
+
+
+class _Assets:
+    def __init__(self):
+        import xml.etree.ElementTree as ET
+        self.el = ET.Element("asset")
+
+
+def _el(tag, **attrs):
+    import xml.etree.ElementTree as ET
+    return ET.Element(tag, **attrs)
+
+
+__all__ = ["FloatingHandRig", "HoldResult"]

@@ -1,0 +1,50 @@
+"""``matgrasp execute``: the parser the lead wires into cli.py, and one seeded attempt on the
+bundled bottle that ends with the ``success K/N`` line, writes its record and frames."""
+
+import argparse
+import json
+import re
+
+import pytest
+
+pytest.importorskip("matgrasp.sim")  # sets MUJOCO_GL (headless) before mujoco loads
+pytest.importorskip("pinocchio")
+pytest.importorskip("cv2")
+
+from matgrasp.execution.command import add_execute_command, run_execute
+
+
+def parser():
+    p = argparse.ArgumentParser(prog="matgrasp")
+    add_execute_command(p.add_subparsers(dest="command"))
+    return p
+
+
+def test_parser_defaults_and_options():
+    args = parser().parse_args(["execute", "mug.obj", "--trials", "3", "--seed", "7", "--output", "out"])
+    assert args.func is run_execute
+    assert (args.mesh, args.trials, args.seed, args.output, args.condition) == ("mug.obj", 3, 7, "out", "servo_error")
+    with pytest.raises(SystemExit):
+        parser().parse_args(["execute", "mug.obj", "--condition", "telepathy"])
+
+
+def test_one_attempt_on_the_bottle(tmp_path):
+    lines = []
+    args = parser().parse_args(["execute", "bottle", "--trials", "1", "--condition", "open_loop", "--top", "40",
+                                "--output", str(tmp_path)])
+    assert run_execute(args, out=lines.append) == 0
+    assert re.fullmatch(r"success 1/1", lines[-1]), lines
+    assert lines[1].startswith("placement 0 open_loop: success (held)")
+    records = json.loads((tmp_path / "execution_bottle.json").read_text())
+    assert len(records) == 1 and records[0]["success"] and records[0]["rise"] > 0.08
+    assert records[0]["record"]["stage"] == "done"
+    assert (tmp_path / "execution_bottle_open_loop.png").stat().st_size > 10_000
+
+
+def test_bad_arguments_raise(tmp_path):
+    with pytest.raises(ValueError, match="mesh"):
+        run_execute(parser().parse_args(["execute", str(tmp_path / "missing.obj")]), out=lambda s: None)
+    with pytest.raises(ValueError, match="trials"):
+        run_execute(parser().parse_args(["execute", "bottle", "--trials", "0"]), out=lambda s: None)
+    with pytest.raises(ValueError, match="top"):
+        run_execute(parser().parse_args(["execute", "bottle", "--top", "0"]), out=lambda s: None)

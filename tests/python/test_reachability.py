@@ -1,0 +1,163 @@
+"""The reachability map: sampled poses are reachable, far poses are not, a map of fewer
+samples is a subset of one with more, save/load round-trips."""
+
+import os
+
+import numpy as np
+import pytest
+
+pytest.importorskip("pinocchio")
+
+from matgrasp.robot import ReachabilityMap, load_robot
+from matgrasp.robot import reachability as reach
+
+
+@pytest.fixture(scope="module")
+def robot():
+    return load_robot()
+
+
+@pytest.fixture(scope="module")
+def maps(robot):
+    return (ReachabilityMap.build(robot, samples=30_000, seed=4),
+            ReachabilityMap.build(robot, samples=70_000, seed=4))
+
+
+def test_fewer_samples_give_a_subset(maps):
+    small, big = maps
+    assert np.array_equal(small.origin, big.origin) and np.array_equal(small.shape, big.shape)
+    assert np.all(np.isin(small.keys, big.keys))
+    counts_in_big = big.counts[np.searchsorted(big.keys, small.keys)]
+    assert np.all(small.counts <= counts_in_big)
+    assert len(big.keys) > len(small.keys)
+    assert small.counts.sum() == 30_000  # the default grid holds every sample
+
+
+def test_the_sampled_poses_are_reachable_and_far_ones_are_not(robot, maps):
+    small, _ = maps
+    chain = robot.chain("torso_right_arm")
+    # The build's own sample stream (seeded, drawn in blocks).
+    rng = np.random.default_rng(4)
+    q = rng.uniform(chain.lower_limits, chain.upper_limits, (reach._STREAM_CHUNK, chain.num_dofs))[:30_000]
+    assert small.is_reachable(chain.batch_fk(q[::50], "gcp")).all()
+    far = np.tile(np.eye(4), (3, 1, 1))
+    far[:, :3, 3] = [[0, 3.0, 1.0], [0, 0.2, 0.1], [2.0, 0, 1.5]]
+    assert not small.is_reachable(far).any()
+    assert np.all(small.score(far) == 0)
+    s = small.score(chain.batch_fk(q[:200], "gcp"))
+    assert np.all((s > 0) & (s <= 1))
+
+
+def test_cell_of_a_pose_contains_the_pose(maps):
+    m, _ = maps
+    rng = np.random.default_rng(0)
+    T = np.tile(np.eye(4), (50, 1, 1))
+    T[:, :3, 3] = m.origin + rng.uniform(0, 1, (50, 3)) * m.shape[:3] * m.position_resolution
+    ids = m.cell_ids(T)
+    cell = np.stack(np.unravel_index(ids, tuple(m.shape)), axis=1)
+    lo = m.origin + cell[:, :3] * m.position_resolution
+    assert np.all((T[:, :3, 3] >= lo - 1e-12) & (T[:, :3, 3] < lo + m.position_resolution + 1e-12))
+
+
+def test_euler_xyz_inverts_the_extrinsic_product():
+    rng = np.random.default_rng(1)
+    e = rng.uniform([-np.pi, -np.pi / 2 + 1e-3, -np.pi], [np.pi, np.pi / 2 - 1e-3, np.pi], (100, 3))
+    c, s = np.cos(e), np.sin(e)
+    R = []
+    for (cr, cp, cy), (sr, sp, sy) in zip(c, s):
+        Rx = np.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]])
+        Ry = np.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
+        Rz = np.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
+        R.append(Rz @ Ry @ Rx)
+    np.testing.assert_allclose(reach.euler_xyz(np.array(R)), e, atol=1e-9)
+
+
+def test_slice_fraction_is_a_fraction_and_peaks_near_the_arm(robot, maps):
+    _, m = maps
+    z = 1.05
+    frac, xs, ys = m.slice_fraction(z)
+    assert frac.shape == (len(xs), len(ys)) and np.all((frac >= 0) & (frac <= 1))
+    assert frac.sum() > 0
+    # Every hit cell lies within reach: the shoulder turns with the hip on a 0.235 m circle
+    # around the hip axis (0, 0.158); shoulder to GCP is at most 0.31 + 0.24 + 0.10 m plus
+    # the 20 and 7.5 mm offsets; a cell centre may be half a diagonal (35 mm) off.
+    ii, jj = np.nonzero(frac)
+    assert np.all(np.hypot(xs[ii], ys[jj] - 0.158) < 0.235 + 0.6775 + 0.0354)
+    with pytest.raises(ValueError, match="z"):
+        m.slice_fraction(10.0)
+
+
+def test_save_load_round_trip_and_bad_input(tmp_path, robot, maps):
+    m, _ = maps
+    path = m.save(tmp_path / "map.npz")
+    assert os.listdir(tmp_path) == ["map.npz"]  # no temporary file left behind
+    back = ReachabilityMap.load(path)
+    for field in ("keys", "counts", "origin", "shape"):
+        assert np.array_equal(getattr(back, field), getattr(m, field))
+    assert (back.frame, back.chain, back.samples, back.seed) == (m.frame, m.chain, m.samples, m.seed)
+    with pytest.raises(ValueError, match="path"):
+        m.save(tmp_path / "map.json")
+    np.savez(tmp_path / "other.npz", a=1)
+    with pytest.raises(ValueError, match="path"):
+        ReachabilityMap.load(tmp_path / "other.npz")
+    with pytest.raises(ValueError, match="samples"):
+        ReachabilityMap.build(robot, samples=0)
+    with pytest.raises(ValueError, match="resolution"):
+        ReachabilityMap.build(robot, samples=10, resolution=(0.05, 0))
+    with pytest.raises(ValueError, match="poses"):
+        m.is_reachable(np.eye(3))
+
+
+# --- the map folded over the hip yaw ---------------------------------------------------------
+
+from matgrasp.robot import FoldedReachabilityMap
+
+
+@pytest.fixture(scope="module")
+def folded(robot):
+    return (FoldedReachabilityMap.build(robot, samples=30_000, seed=4),
+            FoldedReachabilityMap.build(robot, samples=70_000, seed=4))
+
+
+def test_folded_map_holds_its_samples_at_every_yaw(robot, folded):
+    small, _ = folded
+    chain = robot.chain("torso_right_arm")
+    rng = np.random.default_rng(4)
+    q = rng.uniform(chain.lower_limits, chain.upper_limits, (reach._STREAM_CHUNK, chain.num_dofs))[:30_000:30]
+    assert small.is_reachable(chain.batch_fk(q, "gcp")).all()
+    # The hip yaw turns the whole arm about a vertical axis: the same arm joints at any
+    # other yaw within the limits are reachable too (the fold is exact, not a guess).
+    for yaw in (chain.lower_limits[0], 0.0, chain.upper_limits[0]):
+        q2 = q.copy()
+        q2[:, 0] = yaw
+        assert small.is_reachable(chain.batch_fk(q2, "gcp")).all(), yaw
+    far = np.tile(np.eye(4), (2, 1, 1))
+    far[:, :3, 3] = [[0, 3.0, 1.0], [0, 0.2, 0.1]]
+    assert not small.is_reachable(far).any()
+
+
+def test_folded_map_of_fewer_samples_is_a_subset(folded):
+    small, big = folded
+    assert np.all(np.isin(small.keys, big.keys))
+    rows = np.searchsorted(big.keys, small.keys)
+    assert np.all(small.sectors & ~big.sectors[rows] == 0)
+    assert np.all(small.counts <= big.counts[rows])
+    # ... and it answers yes on a superset of poses.
+    rng = np.random.default_rng(9)
+    T = np.tile(np.eye(4), (5000, 1, 1))
+    T[:, :3, 3] = rng.uniform([-0.5, -0.5, 0.8], [0.9, 1.0, 1.6], (5000, 3))
+    a, b = small.is_reachable(T), big.is_reachable(T)
+    assert np.all(b[a]) and b.sum() >= a.sum()
+
+
+def test_folded_map_save_load_and_bad_chain(tmp_path, robot, folded):
+    m, _ = folded
+    back = FoldedReachabilityMap.load(m.save(tmp_path / "folded.npz"))
+    for field in ("keys", "sectors", "counts", "origin", "shape", "axis_xy", "yaw_limits"):
+        assert np.array_equal(getattr(back, field), getattr(m, field))
+    with pytest.raises(ValueError, match="path"):
+        ReachabilityMap.load(tmp_path / "folded.npz")
+    with pytest.raises(ValueError, match="chain"):
+        FoldedReachabilityMap.build(robot, chain="head", frame="left_camera_optical", samples=100)
+    frac, xs, ys = m.slice_fraction(1.05)
+    assert frac.shape == (len(xs), len(ys)) and 0 < frac.max() <= 1

@@ -1,0 +1,90 @@
+"""The floating-hand rig: a planned force-closure grasp lifts the box and survives the shake; the
+same grasp at thin air holds nothing; the hand MJCF follows the URDF (mimic joints, frames)."""
+
+import numpy as np
+import pytest
+
+pytest.importorskip("matgrasp.sim")  # sets MUJOCO_GL (headless) before mujoco loads
+
+import matgrasp
+from matgrasp.resources import bundled_objects, data_dir
+from matgrasp.sim import FloatingHandRig, sim_object
+from matgrasp.sim._mujoco import mujoco
+from matgrasp.sim.urdf_mjcf import read_urdf
+
+
+@pytest.fixture(scope="module")
+def box_rig():
+    mesh = matgrasp.load_mesh(bundled_objects()["box"])
+    gs = matgrasp.plan_grasps(mesh, hand="armar3_right", seed=0)
+    return FloatingHandRig(sim_object(mesh, "box")), gs
+
+
+def test_best_box_grasp_lifts_and_survives_shake(box_rig):
+    rig, gs = box_rig
+    g = gs.best(1)[0]
+    r = rig.trial(gs.poses[g], gs.joint_values[g])
+    assert r.held and r.reason == "held"
+    assert 0.08 <= r.rise <= 0.105           # lifted 0.10 m with the hand (soft contacts sag < 5 mm)
+    assert r.slip < 0.01
+    assert "thumb" in r.fingers_in_contact and len(r.fingers_in_contact) >= 2
+    assert r.shake_held and r.shake_slip < 0.02
+
+
+def test_grasp_at_thin_air_fails(box_rig):
+    rig, gs = box_rig
+    g = gs.best(1)[0]
+    pose = gs.poses[g].copy()
+    pose[:3, 3] += [0.3, 0.0, 0.0]           # the same grasp 0.3 m beside the box
+    r = rig.trial(pose, gs.joint_values[g])
+    assert not r.held and r.reason == "no_contact"
+    assert r.rise < -0.5                     # the box fell freely once gravity came on
+    assert r.fingers_in_contact == () and r.shake_held is None
+
+
+def test_trial_rejects_bad_input(box_rig):
+    rig, gs = box_rig
+    with pytest.raises(ValueError, match="grasp_pose"):
+        rig.trial(np.eye(3), gs.joint_values[0])
+    with pytest.raises(ValueError, match="joint_values"):
+        rig.trial(np.eye(4), np.zeros(3))
+
+
+def test_mimic_joints_follow_their_master(box_rig):
+    rig, _ = box_rig
+    m, d = rig.model, rig.data
+    mujoco.mj_resetData(m, d)
+    m.opt.gravity[:] = 0
+    d.qpos[rig._obj_qadr:rig._obj_qadr + 3] = [1.0, 0, 0]            # object out of the way
+    d.ctrl[rig.dofs.index("ring_j0")] = 0.5
+    for _ in range(1000):
+        mujoco.mj_step(m, d)
+    q = lambda n: d.qpos[m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, n)]]
+    assert abs(q("ring_j0") - 0.5) < 0.02                              # kp 10 N m/rad, no load
+    assert abs(q("ring_j1") - 2 * q("ring_j0")) < 0.01                 # URDF: multiplier 2
+    assert abs(q("pinky_j0") - q("ring_j0")) < 0.01                    # multiplier 1
+    assert abs(q("pinky_j1") - 2 * q("ring_j0")) < 0.01
+
+
+def test_mjcf_frames_match_the_hand_model(box_rig):
+    rig, _ = box_rig
+    hand = matgrasp.load_hand("armar3_right")
+    assert rig.dofs == list(hand.dof_names)        # trial() takes GraspSet.joint_values as they are
+    m, d = rig.model, rig.data
+    mujoco.mj_resetData(m, d)
+    dofs = np.array([0.3, 0.4, 0.5, 0.6, 0.7, 0.2, 0.9, 0.3])
+    for name, v in zip(hand.dof_names, dofs):
+        d.qpos[m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, name)]] = v
+    urdf = read_urdf(data_dir() / "hands" / "armar3_right.urdf")
+    for j in urdf.joints:                                              # mimic joints by their rule
+        if j.mimic:
+            master = d.qpos[m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j.mimic)]]
+            d.qpos[m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j.name)]] = j.offset + j.multiplier * master
+    mujoco.mj_kinematics(m, d)
+    base = rig.hand_pose()
+    for frame in ("index_tip", "thumb_tip", "pinky_tip", "gcp"):
+        b = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, frame)
+        T = np.eye(4)
+        T[:3, :3] = d.xmat[b].reshape(3, 3)
+        T[:3, 3] = d.xpos[b]
+        np.testing.assert_allclose(np.linalg.solve(base, T), hand.frame_pose(frame, dofs), atol=1e-6)
