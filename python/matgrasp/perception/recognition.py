@@ -1,0 +1,172 @@
+"""Online recognition: stereo pair -> [Detection(name, pose, score, symmetry)].
+
+Per region pair (segmentation.pair_regions): triangulate the region centroids for a first
+position; turn the camera virtually so its optical axis passes through that point (the views
+were learned on the axis), warp the region's outline into that virtual camera and normalise
+it; the universal eigenspace ranks the objects, each candidate's own eigenspace gives its
+nearest views (rotations); the stored centroid offset of a view corrects the position (Azad
+et al., IROS 2009); the contour ICP on both images refines each hypothesis, and the best fit
+is kept. A region whose best fit covers the silhouette poorly is reported as unknown rather
+than forced onto the nearest model.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+
+import numpy as np
+
+from matgrasp.perception.refine import observe, refine_pose, silhouette_iou
+from matgrasp.perception.segmentation import pair_regions, segment
+from matgrasp.perception.symmetry import ObjectSymmetry
+from matgrasp.perception.views import mask_contours, normalise
+
+
+@dataclasses.dataclass
+class Detection:
+    """A recognised region pair. name is "unknown" when no model fits; pose (4,4) is the
+    object frame in the robot frame (the best fit, also for unknown), score the silhouette IoU
+    of the fit (0..1), symmetry the object's rotational symmetry (None when unknown)."""
+
+    name: str
+    pose: np.ndarray
+    score: float
+    symmetry: ObjectSymmetry | None
+    colour: str = ""
+    best_guess: str = ""
+    view_index: int = -1
+    left_region: object = None
+    right_region: object = None
+    seconds: float = 0.0  # wall-clock time spent on this region pair
+    cpu_seconds: float = 0.0  # the process's CPU time for it (steadier on a shared machine)
+
+
+def _virtual_rotation(ray: np.ndarray) -> np.ndarray:
+    """R_cv: the smallest rotation taking the optical axis (0, 0, 1) onto `ray`."""
+    z = np.array([0.0, 0.0, 1.0])
+    r = ray / np.linalg.norm(ray)
+    axis = np.cross(z, r)
+    s, c = np.linalg.norm(axis), float(z @ r)
+    if s < 1e-12:
+        return np.eye(3)
+    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]]) / s
+    return np.eye(3) + s * k + (1 - c) * k @ k
+
+
+def _query(region, camera, point, size):
+    """The normalised view of `region` in the virtual camera through `point`, with R_cv and
+    the homography from real to virtual pixels."""
+    t_cr = np.linalg.inv(camera.pose)
+    ray = t_cr[:3, :3] @ point + t_cr[:3, 3]
+    r_cv = _virtual_rotation(ray)
+    K = camera.K
+    H = K @ r_cv.T @ np.linalg.inv(K)
+    contours = []
+    for c in mask_contours(region.mask):
+        p = np.concatenate([c, np.ones((len(c), 1))], axis=1) @ H.T
+        contours.append(p[:, :2] / p[:, 2:3])
+    return normalise(contours, size), r_cv, H
+
+
+def recognize(db, left, right, stereo, min_score: float = 0.9, max_candidates: int = 3,
+              views_per_candidate: int = 2, segmentation: dict | None = None,
+              iterations: int = 8, coarse_iterations: int = 4, finalists: int = 2) -> list:
+    """Detections, one per region pair, in the order of the pairs (largest regions first)."""
+    for name, img in (("left", left), ("right", right)):
+        a = np.asarray(img)
+        if a.ndim != 3 or a.shape[2] != 3 or a.dtype != np.uint8:
+            raise ValueError(f"{name}: expected an (H, W, 3) uint8 RGB image, got {a.shape} {a.dtype}")
+        if a.shape[:2] != (stereo.left.height, stereo.left.width):
+            raise ValueError(f"{name}: image {a.shape[:2]} does not match the camera "
+                             f"({stereo.left.height}, {stereo.left.width})")
+    if not 0 <= min_score <= 1:
+        raise ValueError(f"min_score: expected 0..1, got {min_score}")
+    seg = segmentation or {}
+    regions_l, regions_r = segment(left, **seg), segment(right, **seg)
+    pairs = pair_regions(regions_l, regions_r, stereo)
+    union_l = _union(regions_l, left.shape[:2])
+    union_r = _union(regions_r, right.shape[:2])
+    size = db.options.image_size
+    out = []
+    for a, b in pairs:
+        t0, c0 = time.perf_counter(), time.process_time()
+        occ_l = _border(union_l & (a.mask == 0))
+        occ_r = _border(union_r & (b.mask == 0))
+        obs = [observe(stereo.left, a.mask, occ_l), observe(stereo.right, b.mask, occ_r)]
+        p0 = stereo.triangulate(a.centroid, b.centroid)[0]
+        q_l, rcv_l, _ = _query(a, stereo.left, p0, size)
+        q_r, rcv_r, _ = _query(b, stereo.right, p0, size)
+        # identity: the nearest stored views of every object in the universal eigenspace
+        coords = db.universal.project(q_l)[0]
+        idx, dist = db.universal.nearest(coords, k=min(400, len(db.labels)))
+        best = {}
+        for i, d in zip(db.labels[idx, 0], dist):
+            best.setdefault(int(i), float(d))
+        ranked = sorted(best.items(), key=lambda kv: kv[1])
+        cands = [i for i, d in ranked if d <= 1.5 * ranked[0][1] + 1e-6][:max_candidates]
+        hyps = []
+        for i in cands:
+            obj = db.objects[i]
+            for cam, q, r_cv in ((stereo.left, q_l, rcv_l), (stereo.right, q_r, rcv_r)):
+                k = views_per_candidate if cam is stereo.left else 1
+                views, _ = obj.eigenspace.nearest(obj.eigenspace.project(q)[0], k=k)
+                region = a if cam is stereo.left else b
+                hyps.extend((i, int(v), _initial_pose(obj, int(v), cam, r_cv, region, p0)) for v in views)
+        # every hypothesis a few steps on the simplified mesh; the best `finalists` by contour
+        # residual converge on the full mesh and compete on silhouette overlap (two by default:
+        # with one, 1600 benchmark frames ran ~25 % faster but the p95 rotation error rose from
+        # 2 to 69 deg, mostly mugs with the handle hidden turned the wrong way)
+        fits = []
+        for i, v, pose in hyps:
+            res = refine_pose(db.objects[i].silhouette.coarse(), pose, obs, iterations=coarse_iterations)
+            fits.append((res.rms_px if np.isfinite(res.rms_px) else 1e9, i, v, res.pose))
+        fits.sort(key=lambda f: f[0])
+        scored = []
+        for _, i, v, pose in [f for f in fits if f[0] <= 1.5 * fits[0][0]][:finalists]:
+            sil = db.objects[i].silhouette
+            pose = refine_pose(sil, pose, obs, iterations=iterations).pose
+            scored.append((silhouette_iou(sil.coarse(), pose, obs), i, v, pose))
+        score, i, v, pose = max(scored, key=lambda s: s[0])
+        obj = db.objects[i]
+        known = score >= min_score
+        out.append(Detection(obj.name if known else "unknown", pose, float(score),
+                             obj.symmetry if known else None, a.colour, obj.name, v, a, b,
+                             time.perf_counter() - t0, time.process_time() - c0))
+    return out
+
+
+def _initial_pose(obj, view, cam, r_cv, region, p0):
+    """The pose of a view hypothesis: its rotation, and the volume centroid on the ray of the
+    region centroid corrected by the view's stored offset, at the triangulated depth."""
+    r_ro = cam.pose[:3, :3] @ r_cv @ obj.rotations[view]
+    t_cr = np.linalg.inv(cam.pose)
+    ray_c = t_cr[:3, :3] @ p0 + t_cr[:3, 3]
+    depth = float(np.linalg.norm(ray_c))
+    # region centroid in the virtual camera (its axis passes through p0), minus the offset
+    K = cam.K
+    Hv = K @ r_cv.T @ np.linalg.inv(K)
+    c = Hv @ np.array([region.centroid[0], region.centroid[1], 1.0])
+    c = c[:2] / c[2] - obj.offsets[view] * cam.fx / depth
+    dir_v = np.array([(c[0] - K[0, 2]) / K[0, 0], (c[1] - K[1, 2]) / K[1, 1], 1.0])
+    dir_c = r_cv @ dir_v
+    centre_c = dir_c / np.linalg.norm(dir_c) * depth
+    centre_r = cam.pose[:3, :3] @ centre_c + cam.pose[:3, 3]
+    pose = np.eye(4)
+    pose[:3, :3] = r_ro
+    pose[:3, 3] = centre_r - r_ro @ obj.silhouette.centroid
+    return pose
+
+
+def _union(regions, shape) -> np.ndarray:
+    m = np.zeros(shape, bool)
+    for r in regions:
+        m |= r.mask > 0
+    return m
+
+
+def _border(occ: np.ndarray, width: int = 2) -> np.ndarray:
+    """Occluders plus the image border (an object cut by the border is not outlined there)."""
+    o = occ.copy()
+    o[:width], o[-width:], o[:, :width], o[:, -width:] = True, True, True, True
+    return o

@@ -1,0 +1,206 @@
+"""Pose refinement by aligning the model's occluding contour with the observed silhouettes.
+
+Azad et al. (IROS 2009) correct the coupling of position and orientation by projecting the 3D
+model at the estimate and comparing it with the images. Here that comparison is a 2D ICP on
+both stereo images at once: every observed contour pixel is paired with the nearest projected
+silhouette-edge midpoint of the model, and a Gauss-Newton step on the 6D pose minimises the
+point-to-line distances (the observed contour's normal), as in contour-based trackers (Drummond
+and Cipolla, "Real-time visual tracking of complex structures", PAMI 2002). Contour pixels next
+to another object's region or the image border are occlusion edges, not the object's outline,
+and are left out.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from matgrasp.perception._opencv import cv2
+from matgrasp.perception.silhouette import SilhouetteModel
+
+
+@dataclasses.dataclass
+class Observation:
+    """One image's view of one region: the camera, the region mask (H, W) uint8, the pixels
+    that may hide the object (other regions and the image border, (H, W) bool) and the
+    region's outline pixels (M, 2) with unit normals (M, 2), occlusion edges removed."""
+
+    camera: object
+    mask: np.ndarray
+    occluders: np.ndarray
+    points: np.ndarray
+    normals: np.ndarray
+    bbox: tuple = (0, 0, 0, 0)
+
+
+def observe(camera, mask: np.ndarray, occluders: np.ndarray, max_points: int = 200) -> Observation:
+    """The Observation of a region: its outer and hole outlines, subsampled evenly."""
+    found, _ = cv2().findContours(mask, cv2().RETR_CCOMP, cv2().CHAIN_APPROX_NONE)
+    near = cv2().dilate(occluders.astype(np.uint8), np.ones((5, 5), np.uint8)) > 0
+    pts, nrm = [], []
+    for c in found:
+        p = c.reshape(-1, 2).astype(float)
+        if len(p) < 8:
+            continue
+        tangent = np.roll(p, -2, axis=0) - np.roll(p, 2, axis=0)
+        n = np.stack([tangent[:, 1], -tangent[:, 0]], axis=1)
+        n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-9)
+        # point the normals outward, then move the points half a pixel out: a boundary
+        # pixel's centre lies on average half a pixel inside the true outline, a bias of
+        # ~1 % in apparent size (and so in depth) if left in
+        h, w = mask.shape
+        probe = np.round(p + 1.5 * n).astype(int)
+        probe[:, 0] = np.clip(probe[:, 0], 0, w - 1)
+        probe[:, 1] = np.clip(probe[:, 1], 0, h - 1)
+        n[mask[probe[:, 1], probe[:, 0]] > 0] *= -1
+        ok = ~near[p[:, 1].astype(int), p[:, 0].astype(int)]
+        pts.append(p[ok] + 0.5 * n[ok])
+        nrm.append(n[ok])
+    points = np.concatenate(pts) if pts else np.zeros((0, 2))
+    normals = np.concatenate(nrm) if nrm else np.zeros((0, 2))
+    if len(points) > max_points:
+        keep = np.linspace(0, len(points) - 1, max_points).astype(int)
+        points, normals = points[keep], normals[keep]
+    return Observation(camera, mask, occluders, points, normals, cv2().boundingRect(mask))
+
+
+def _skew(v):
+    return np.array([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
+
+
+def _rodrigues(w):
+    a = np.linalg.norm(w)
+    if a < 1e-12:
+        return np.eye(3)
+    k = _skew(w / a)
+    return np.eye(3) + np.sin(a) * k + (1 - np.cos(a)) * k @ k
+
+
+@dataclasses.dataclass
+class RefineResult:
+    pose: np.ndarray
+    rms_px: float
+    inliers: int
+    iterations: int
+
+
+def refine_pose(model: SilhouetteModel, pose: np.ndarray, observations, iterations: int = 15,
+                max_model_points: int = 450, damping: float = 1e-3) -> RefineResult:
+    """Refines `pose` (4,4, object in the robot frame) so that the model's projected
+    occluding contour fits the outlines of all `observations`."""
+    t_ro = np.array(pose, dtype=float)
+    gate = 40.0  # px; shrinks to 3 x the median gap as the fit improves
+    rms, used, it = np.inf, 0, 0
+    for it in range(1, iterations + 1):
+        rows, res, gaps = [], [], []
+        c_r = t_ro[:3, :3] @ model.centroid + t_ro[:3, 3]
+        for ob in observations:
+            if len(ob.points) == 0:
+                continue
+            cam = ob.camera
+            t_cr = np.linalg.inv(cam.pose)
+            t_co = t_cr @ t_ro
+            gen = model.contour_generator(t_co)
+            if len(gen) == 0:
+                continue
+            if len(gen) > max_model_points:
+                gen = gen[np.linspace(0, len(gen) - 1, max_model_points).astype(int)]
+            xr = gen @ t_ro[:3, :3].T + t_ro[:3, 3]
+            xc = xr @ t_cr[:3, :3].T + t_cr[:3, 3]
+            z = xc[:, 2]
+            u = np.stack([cam.fx * xc[:, 0] / z + cam.cx, cam.fy * xc[:, 1] / z + cam.cy], axis=1)
+            d2 = (np.einsum("ij,ij->i", ob.points, ob.points)[:, None] - 2 * ob.points @ u.T
+                  + np.einsum("ij,ij->i", u, u)[None])
+            j = np.argmin(d2, axis=1)
+            dist = np.sqrt(np.maximum(d2[np.arange(len(j)), j], 0))
+            ok = dist <= gate
+            if not np.any(ok):
+                continue
+            jj, q, n = j[ok], ob.points[ok], ob.normals[ok]
+            r = np.einsum("ij,ij->i", n, u[jj] - q)
+            x, y, zz = xc[jj, 0], xc[jj, 1], z[jj]
+            # d(pixel)/d(camera point), then the point's motion under a small rotation w
+            # about the centroid and a translation v, both in the robot frame
+            du = np.zeros((len(jj), 2, 3))
+            du[:, 0, 0], du[:, 0, 2] = cam.fx / zz, -cam.fx * x / zz ** 2
+            du[:, 1, 1], du[:, 1, 2] = cam.fy / zz, -cam.fy * y / zz ** 2
+            dn = np.einsum("ik,ikl->il", n, du) @ t_cr[:3, :3]  # (K, 3) wrt robot-frame motion
+            arm = xr[jj] - c_r
+            rows.append(np.concatenate([np.cross(arm, dn), dn], axis=1))  # d r / d (w, v)
+            res.append(r)
+            gaps.append(dist[ok])
+        if not rows:
+            break
+        J, r = np.concatenate(rows), np.concatenate(res)
+        used = len(r)
+        rms = float(np.sqrt(np.mean(r ** 2)))
+        # the gate is on the point-to-point gap, which a wrong rotation makes long along
+        # the outline even where the point-to-line residual is small
+        gate = max(3.0 * float(np.median(np.concatenate(gaps))), 4.0)
+        h = J.T @ J
+        # Marquardt's scaling (damping x the diagonal): rotation and translation columns
+        # differ by the object's size squared, so a damping of the trace would stall rotations
+        step = -np.linalg.solve(h + damping * np.diag(np.diag(h)) + 1e-12 * np.eye(6), J.T @ r)
+        w, v = step[:3], step[3:]
+        rot = _rodrigues(w)
+        t_ro[:3, :3] = rot @ t_ro[:3, :3]
+        t_ro[:3, 3] = rot @ (t_ro[:3, 3] - c_r) + c_r + v
+        if np.linalg.norm(w) < 5e-4 and np.linalg.norm(v) < 1e-4:  # 0.03 deg, 0.1 mm
+            break
+    u, s, vt = np.linalg.svd(t_ro[:3, :3])  # keep the rotation orthonormal
+    t_ro[:3, :3] = u @ vt
+    return RefineResult(t_ro, rms, used, it)
+
+
+def silhouette_iou(model: SilhouetteModel, pose: np.ndarray, observations) -> float:
+    """Mean over the observations of the IoU between the model rendered at `pose` and the
+    region, counting no pixel that an occluder covers."""
+    ious = []
+    for ob in observations:
+        cam = ob.camera
+        bx, by, bw, bh = ob.bbox
+        h, w = ob.mask.shape
+        pad = 30
+        x0, y0 = max(bx - pad, 0), max(by - pad, 0)
+        x1, y1 = min(bx + bw + pad, w), min(by + bh + pad, h)
+        t_co = np.linalg.inv(cam.pose) @ pose
+        try:
+            rendered = _render_pixel_centres(model, t_co, cam.K, (y1 - y0, x1 - x0), (x0, y0))
+        except ValueError:
+            return 0.0
+        seen = ob.mask[y0:y1, x0:x1] > 0
+        free = ~ob.occluders[y0:y1, x0:x1]
+        inter = np.count_nonzero(rendered & seen & free)
+        union = np.count_nonzero((rendered | seen) & free)
+        # model pixels outside the window count against it too
+        outside = _outside_pixels(model, t_co, cam, (x0, y0, x1, y1))
+        ious.append(inter / max(union + outside, 1))
+    return float(np.mean(ious)) if ious else 0.0
+
+
+def _render_pixel_centres(model, t_co, K, shape, offset, factor: int = 4) -> np.ndarray:
+    """(H, W) bool: pixels more than half covered by the model, from a rendering `factor`
+    times finer. A renderer that samples pixel centres (MuJoCo's OpenGL) sets about these;
+    fillConvexPoly at full size also sets every pixel an edge grazes, half a pixel of outline
+    that costs a thin object several points of IoU."""
+    h, w = shape
+    k = K.copy()
+    k[:2] *= factor
+    k[0, 2] = (K[0, 2] - offset[0] + 0.5) * factor - 0.5
+    k[1, 2] = (K[1, 2] - offset[1] + 0.5) * factor - 0.5
+    fine = model.render(t_co, k, (h * factor, w * factor))
+    return cv2().resize(fine, (w, h), interpolation=cv2().INTER_AREA) > 127
+
+
+def _outside_pixels(model, t_co, cam, window) -> int:
+    """Rough count of model pixels outside the window (0 when the projection stays inside)."""
+    x0, y0, x1, y1 = window
+    pc = model.vertices @ t_co[:3, :3].T + t_co[:3, 3]
+    u = cam.fx * pc[:, 0] / pc[:, 2] + cam.cx
+    v = cam.fy * pc[:, 1] / pc[:, 2] + cam.cy
+    if u.min() >= x0 and v.min() >= y0 and u.max() < x1 and v.max() < y1:
+        return 0
+    bw = (u.max() - u.min()) * (v.max() - v.min())
+    inside = (np.clip(u.max(), x0, x1) - np.clip(u.min(), x0, x1)) * (np.clip(v.max(), y0, y1) - np.clip(v.min(), y0, y1))
+    return int(max(bw - inside, 0))

@@ -1,0 +1,135 @@
+"""Recognition on rendered stereo frames with known answers: objects at known poses are found
+within tolerance, several in one view each, and an unknown or mirrored object is not forced
+onto a model."""
+
+import numpy as np
+import pytest
+
+import perception_frames as pf  # sets MUJOCO_GL before mujoco is first imported
+
+pytest.importorskip("cv2")
+pytest.importorskip("mujoco")
+
+import matgrasp  # noqa: E402
+from matgrasp.perception import ObjectDatabase, pair_regions, segment  # noqa: E402
+from matgrasp.perception import metrics as M  # noqa: E402
+from matgrasp.perception import ppf_baseline as B  # noqa: E402
+from matgrasp.resources import bundled_objects  # noqa: E402
+
+TRAINED = ("mug", "box", "bottle", "clown", "tripod")
+
+
+@pytest.fixture(scope="module")
+def world():
+    objs = bundled_objects()
+    meshes = {}
+    for n in ("mug", "box", "bottle", "clown", "dog"):
+        m = matgrasp.load_mesh(objs[n])
+        meshes[n] = (np.asarray(m.vertices), np.asarray(m.faces))
+    meshes["tripod"] = pf.tripod_mesh()
+    meshes["tripod_mirrored"] = pf.mirrored(*meshes["tripod"])
+    # coarser views than the default (200 x 30 instead of 500 x 36) keep training short;
+    # the refinement still converges from them
+    db = ObjectDatabase.train({n: meshes[n] for n in TRAINED}, n_directions=200, n_rolls=30)
+    r = pf.FrameRenderer(meshes, copies=1)
+    yield db, r, meshes
+    r.close()
+
+
+def pose_errors(db, name, est, gt):
+    obj = db.object(name)
+    return (np.degrees(obj.symmetry.rotation_error(est[:3, :3], gt[:3, :3])),
+            1000 * M.centroid_error(est, gt, obj.silhouette.centroid))
+
+
+@pytest.mark.parametrize("name", TRAINED)
+def test_object_at_a_known_pose_is_found_within_tolerance(world, name):
+    db, r, _ = world
+    for x, y, yaw in ((-0.08, 0.62, 0.4), (0.10, 0.74, 2.5)):
+        gt = pf.table_pose(x, y, yaw)
+        dets = db.recognize(*r.render([(name, gt, pf.PALETTE["green"])]), r.stereo)
+        assert [d.name for d in dets] == [name]
+        rot, trans = pose_errors(db, name, dets[0].pose, gt)
+        # the issue's goals are 3 mm and 3 deg median; single frames get 2x that margin
+        assert rot < 3.0 and trans < 4.0, (rot, trans)
+        assert dets[0].score > 0.9
+        assert dets[0].symmetry is db.object(name).symmetry
+
+
+def test_several_objects_in_one_view_are_each_found(world):
+    db, r, _ = world
+    pl = [("mug", pf.table_pose(-0.12, 0.60, 1.0), pf.PALETTE["red"]),
+          ("bottle", pf.table_pose(0.02, 0.72, 0.0), pf.PALETTE["blue"]),
+          ("box", pf.table_pose(0.13, 0.58, -0.6), pf.PALETTE["yellow"])]
+    dets = db.recognize(*r.render(pl), r.stereo)
+    assert sorted(d.name for d in dets) == ["bottle", "box", "mug"]
+    for name, gt, _ in pl:
+        d = next(d for d in dets if d.name == name)
+        rot, trans = pose_errors(db, name, d.pose, gt)
+        assert rot < 3.0 and trans < 4.0, (name, rot, trans)
+
+
+def test_unknown_object_is_reported_unknown(world):
+    db, r, _ = world
+    for yaw in (0.3, 1.9):
+        dets = db.recognize(*r.render([("dog", pf.table_pose(0.0, 0.68, yaw), pf.PALETTE["cyan"])]), r.stereo)
+        assert len(dets) == 1 and dets[0].name == "unknown" and dets[0].symmetry is None
+        assert dets[0].score < 0.9
+
+
+def test_mirrored_object_is_not_taken_for_the_original(world):
+    db, r, _ = world
+    for x, yaw in ((-0.05, 0.5), (0.08, 2.2)):
+        seen = db.recognize(*r.render([("tripod", pf.table_pose(x, 0.66, yaw), pf.PALETTE["magenta"])]), r.stereo)
+        mirror = db.recognize(*r.render([("tripod_mirrored", pf.table_pose(x, 0.66, yaw), pf.PALETTE["magenta"])]), r.stereo)
+        assert [d.name for d in seen] == ["tripod"]
+        assert len(mirror) == 1 and mirror[0].name != "tripod"
+        # no pose of the tripod explains both images of its mirror image as well as its own
+        assert mirror[0].score < seen[0].score - 0.03
+
+
+def test_regions_pair_across_the_stereo_images(world):
+    _, r, meshes = world
+    rng = np.random.default_rng(5)
+    pl = pf.random_scene(rng, meshes, ["mug", "box", "clown"])
+    left, right = r.render(pl)
+    pairs = pair_regions(segment(left), segment(right), r.stereo)
+    assert sorted(a.colour for a, _ in pairs) == sorted(
+        next(k for k, v in pf.PALETTE.items() if v == c) for _, _, c in pl)
+    for a, b in pairs:
+        assert a.colour == b.colour
+        # parallel cameras: epipolar lines are image rows
+        assert abs(a.centroid[1] - b.centroid[1]) < 3.0 and a.centroid[0] > b.centroid[0]
+
+
+def test_stereo_cloud_of_the_baseline_lies_on_table_and_object(world):
+    db, r, meshes = world
+    gt = pf.table_pose(0.0, 0.66, 0.8)
+    left, right = r.render([("box", gt, pf.PALETTE["red"])])
+    cloud = B.stereo_point_cloud(left, right, r.stereo)
+    above, normal, offset = B.remove_plane(cloud, np.random.default_rng(0))
+    # the table plane: level within 1.5 deg, at the table's height under the object within 3 mm
+    x, y = gt[:2, 3]
+    assert np.degrees(np.arccos(normal[2])) < 1.5
+    assert (offset - normal[0] * x - normal[1] * y) / normal[2] == pytest.approx(pf.TABLE_TOP_Z, abs=0.003)
+    clusters = B.clusters_over_plane(above, normal)
+    centre = gt[:3, :3] @ db.object("box").silhouette.centroid + gt[:3, 3]
+    nearest = min(clusters, key=lambda c: np.linalg.norm(c.mean(0) - centre))
+    assert np.linalg.norm(nearest.mean(0) - centre) < 0.03
+    # half a pixel of disparity noise is ~7.5 mm of depth at 0.85 m (f 530 px, baseline 9 cm):
+    # SGBM on a single-coloured, untextured object does about that well
+    surf = M._apply(gt, pf.surface_samples_for_tests(*meshes["box"]))
+    from matgrasp.perception.symmetry import nearest_distances
+    assert np.median(nearest_distances(nearest, surf)) < 0.0075
+
+
+def test_bad_recognition_input_is_refused(world):
+    db, r, _ = world
+    img = np.zeros((480, 640, 3), np.uint8)
+    with pytest.raises(ValueError, match="left"):
+        db.recognize(img[:100], img, r.stereo)
+    with pytest.raises(ValueError, match="right"):
+        db.recognize(img, img.astype(float), r.stereo)
+    with pytest.raises(ValueError, match="min_score"):
+        db.recognize(img, img, r.stereo, min_score=2.0)
+    assert db.recognize(img, img, r.stereo) == []
