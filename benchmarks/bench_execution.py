@@ -1,6 +1,7 @@
 """Grasp execution on the simulated ARMAR-IIIb: success over seeded placements of every bundled
 object, in three conditions with the ground-truth object pose:
-(a) open loop without calibration error, (b) open loop with it, (c) visual servoing with it.
+(a) open loop without calibration error, (b) open loop with it, (c) visual servoing with it;
+and (d) = (c) with the object's pose estimated from the head cameras (matgrasp.perception).
 
 Per object: plan (seed 0), then --trials placements on the table (+-5 cm, random yaw, the
 object's resting pose), grasp selection once per placement, one attempt per condition, judged
@@ -34,6 +35,7 @@ def main(argv=None):
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--figures", default=None, help="folder for execution_<object>_<condition>.png frames")
     ap.add_argument("--verbose", action="store_true", help="one line per attempt")
+    ap.add_argument("--conditions", nargs="*", default=list(CONDITIONS), choices=list(CONDITIONS))
     args = ap.parse_args(argv)
     objects = bundled_objects()
     names = args.objects or list(objects)
@@ -41,14 +43,19 @@ def main(argv=None):
     robot = load_robot()
     rows = []
     t_all = time.perf_counter()
+    conditions = tuple(args.conditions)
+    database = None
+    if any(c.endswith("perception") for c in conditions):
+        from matgrasp.execution.command import _perception_database
+        database = _perception_database([objects[n] for n in names], None, print)
     for name in names:
         mesh = matgrasp.load_mesh(objects[name])
         gs = matgrasp.plan_grasps(mesh, hand="armar3_right", seed=args.seed)
-        trials = run_trials(mesh, gs, name=name, trials=args.trials, seed=args.seed, conditions=tuple(CONDITIONS),
-                            robot=robot, pictures=args.figures, picture_conditions=("servo_error",),
+        trials = run_trials(mesh, gs, name=name, trials=args.trials, seed=args.seed, conditions=conditions,
+                            robot=robot, database=database, pictures=args.figures, picture_conditions=("servo_error",),
                             progress=(lambda t: print("  " + trial_line(t), flush=True)) if args.verbose else None)
         rows.append((name, trials))
-        for c in CONDITIONS:
+        for c in conditions:
             ts = [t for t in trials if t.condition == c]
             ok = sum(t.success for t in ts)
             shake = sum(bool(t.shake_held) for t in ts)
@@ -68,7 +75,7 @@ def main(argv=None):
     print()
     print("| condition | success | success where a grasp was selected | shake ok | per object |")
     print("|---|---|---|---|---|")
-    for c in CONDITIONS:
+    for c in conditions:
         ts = [t for _, tt in rows for t in tt if t.condition == c]
         ok = sum(t.success for t in ts)
         picked = [t for t in ts if t.record.grasp >= 0 or t.reason == "all_paths_collide"]
@@ -76,6 +83,14 @@ def main(argv=None):
         per = ", ".join(f"{name} {sum(t.success for t in tt if t.condition == c)}" for name, tt in rows)
         print(f"| {c} | {ok}/{len(ts)} ({100 * ok / max(1, len(ts)):.0f} %) | {ok}/{len(picked)} "
               f"({100 * ok / max(1, len(picked)):.0f} %) | {shake}/{len(ts)} | {per} |")
+    perceived = [t for _, tt in rows for t in tt if np.isfinite(t.pose_error)]
+    if perceived:
+        e = np.array([t.pose_error for t in perceived]) * 1000
+        r = np.degrees([t.rotation_error for t in perceived])
+        missed = sum(t.reason == "not_recognized" for _, tt in rows for t in tt)
+        print(f"perceived poses: {len(perceived)} ({missed} not recognised); translation median {np.median(e):.2f} "
+              f"/ p95 {np.percentile(e, 95):.2f} mm, rotation median {np.nanmedian(r):.2f} / p95 "
+              f"{np.nanpercentile(r, 95):.2f} deg")
     print(f"total wall {time.perf_counter() - t_all:.0f} s")
 
 

@@ -282,11 +282,12 @@ def main(argv=None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     verbose = getattr(args, "verbose", False)
-    if not getattr(args, "run", None):
+    run = getattr(args, "run", None) or getattr(args, "func", None)  # subpackages' commands set func
+    if run is None:
         parser.print_help()
         return EXIT_USAGE
     try:
-        return args.run(args)
+        return run(args)
     except KeyboardInterrupt:
         print("matgrasp: interrupted", file=sys.stderr)
         return EXIT_FAILED

@@ -25,6 +25,9 @@ def add_execute_command(subparsers) -> argparse.ArgumentParser:
                    choices=["open_loop", "open_loop_error", "servo_error"],
                    help="open_loop: exact arm; open_loop_error: calibration error; servo_error: error + "
                         "visual servoing (default)")
+    p.add_argument("--perception", action="store_true",
+                   help="estimate the object's pose from the head cameras (matgrasp.perception) instead of "
+                        "knowing it: condition servo_error_perception")
     p.add_argument("--top", type=int, default=None,
                    help="consider only the N force-closure grasps of largest epsilon (faster selection)")
     p.add_argument("--output", default=None, help="folder for the attempt records (JSON) and frames (PNG)")
@@ -52,6 +55,8 @@ def run_execute(args, out=print) -> int:
             raise ValueError(f"mesh: {args.mesh!r} is neither a file nor a bundled object ({', '.join(bundled)})")
         paths = [path]
     output = Path(args.output) if args.output else None
+    condition = "servo_error_perception" if getattr(args, "perception", False) else args.condition
+    database = _perception_database(paths, args.units, out) if condition.endswith("perception") else None
     rows, ok_all, n_all = [], 0, 0
     for path in paths:
         name = Path(path).stem
@@ -60,14 +65,15 @@ def run_execute(args, out=print) -> int:
         if top is not None:
             gs = best_grasps(gs, top)
         out(f"{name}: {len(gs)} grasps planned, {int(gs.force_closure.sum())} force closure; "
-            f"{args.trials} placements, condition {args.condition}")
-        trials = run_trials(mesh, gs, name=name, trials=args.trials, seed=args.seed, conditions=(args.condition,),
-                            pictures=output, progress=lambda t: out(trial_line(t)))
+            f"{args.trials} placements, condition {condition}")
+        trials = run_trials(mesh, gs, name=name, trials=args.trials, seed=args.seed, conditions=(condition,),
+                            pictures=output, progress=lambda t: out(trial_line(t)), database=database)
         if output is not None:
             output.mkdir(parents=True, exist_ok=True)
             records = [dict(placement=t.placement, condition=t.condition, success=t.success, reason=t.reason,
                             rise=t.rise, slip=t.slip, contacts=list(t.contacts), shake_held=t.shake_held,
                             hand_error=t.hand_error, grasp_error=t.grasp_error, object_pose=t.object_pose.tolist(),
+                            pose_error=t.pose_error, rotation_error=t.rotation_error,
                             record=t.record.as_dict())
                        for t in trials]
             (output / f"execution_{name}.json").write_text(json.dumps(records, indent=1, default=float))
@@ -81,6 +87,32 @@ def run_execute(args, out=print) -> int:
             out(f"| {name} | {ok}/{n} | {shake}/{n} |")
     out(f"success {ok_all}/{n_all}")
     return 0
+
+
+def _perception_database(paths, units, out):
+    """The object database perception identifies the objects with: every bundled object plus
+    the meshes given, trained once and cached by their content hashes (training takes tens of
+    seconds; a cached database loads in a fraction of one)."""
+    import hashlib
+    import os
+
+    import matgrasp
+    from matgrasp.perception import ObjectDatabase
+    from matgrasp.resources import bundled_objects
+    meshes = {name: matgrasp.load_mesh(str(p)) for name, p in bundled_objects().items()}
+    for p in paths:
+        meshes.setdefault(Path(p).stem, matgrasp.load_mesh(str(p), units=units))
+    key = hashlib.sha256(";".join(f"{n}={matgrasp.mesh_hash(m)}" for n, m in sorted(meshes.items())).encode())
+    base = os.environ.get("MATGRASP_CACHE") or os.path.join(os.environ.get("XDG_CACHE_HOME") or
+                                                              os.path.expanduser("~/.cache"), "matgrasp")
+    cached = Path(base) / "perception" / f"objects-{key.hexdigest()[:16]}.npz"
+    if cached.is_file():
+        return ObjectDatabase.load(cached)
+    out(f"perception: training the view database of {len(meshes)} objects (once; cached in {cached})")
+    db = ObjectDatabase.train(meshes)
+    cached.parent.mkdir(parents=True, exist_ok=True)
+    db.save(cached)
+    return db
 
 
 __all__ = ["add_execute_command", "run_execute"]

@@ -24,6 +24,8 @@ CONDITIONS = {
     "open_loop": dict(error=False, servo=False),
     "open_loop_error": dict(error=True, servo=False),
     "servo_error": dict(error=True, servo=True),
+    # the same, with the object pose estimated from the head cameras instead of known
+    "servo_error_perception": dict(error=True, servo=True, perception=True),
 }
 #: the paper's objects are single-coloured; yellow stays clear of the red wrist marker
 OBJECT_RGBA = (0.95, 0.8, 0.1, 1.0)
@@ -47,6 +49,8 @@ class Trial:
     grasp_error: float = float("nan")    # true hand to where the grasp wants it on the true object (m)
     wall_seconds: float = 0.0             # the attempt without grasp selection
     select_seconds: float = 0.0
+    pose_error: float = float("nan")      # perception: estimated vs true object position (m)
+    rotation_error: float = float("nan")  # perception: the same for orientation (rad, modulo symmetry)
 
 
 def best_grasps(grasp_set, n: int):
@@ -78,11 +82,13 @@ def placements(scene, n: int, seed: int, jitter: float = 0.05):
 def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed: int = 0,
                conditions=("servo_error",), robot=None, scene=None, joint_offset_std: Optional[float] = None,
                options: ExecutionOptions = ExecutionOptions(), shake: bool = True,
-               pictures: Optional[Path] = None, picture_conditions=None, progress=None):
+               pictures: Optional[Path] = None, picture_conditions=None, progress=None, database=None):
     """Run ``trials`` seeded placements x ``conditions``; returns a list of Trial. Pictures
     (external camera at pre-grasp, grasp and lift) of the first placement of each condition
     go to ``pictures`` (a folder) when given, for ``picture_conditions`` (default all).
-    ``progress(trial)`` is called after each."""
+    ``progress(trial)`` is called after each. Perception conditions estimate the object's pose
+    from the head cameras with ``database`` (a matgrasp.perception.ObjectDatabase holding
+    ``name``), select and execute with that estimate; ground truth only judges the outcome."""
     from matgrasp.robot import load_robot, select_grasps, standard_scene
     from matgrasp.sim import sim_object
     from matgrasp.sim.armar import DEFAULT_JOINT_OFFSET_STD, SimulatedArmar
@@ -90,6 +96,8 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
     for c in conditions:
         if c not in CONDITIONS:
             raise ValueError(f"conditions: unknown {c!r}; known: {list(CONDITIONS)}")
+        if CONDITIONS[c].get("perception") and (database is None or name not in database.names):
+            raise ValueError(f"conditions: {c!r} needs a database (matgrasp.perception.ObjectDatabase) that knows {name!r}")
     if trials < 1:
         raise ValueError(f"trials: expected >= 1, got {trials}")
     robot = robot or load_robot()
@@ -131,11 +139,26 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
                 if want and stage in ("pregrasp", "close", "hold"):
                     frames[stage] = sim.picture()
 
+            believed, chosen, chosen_s = settled, selection, select_s
+            pose_error = rotation_error = float("nan")
+            if cfg.get("perception"):
+                believed, pose_error, rotation_error = _perceive(sim, database, name, settled, robot, scene)
+                if believed is None:
+                    trial = Trial(p, c, settled, AttemptRecord(), False, "not_recognized")
+                    out.append(trial)
+                    sim.close()
+                    if progress:
+                        progress(trial)
+                    continue
+                t = time.perf_counter()
+                chosen = select_grasps(grasp_set, believed, robot, scene=scene, object_mesh=mesh,
+                                       pregrasp_distance=options.pregrasp_distance)
+                chosen_s = time.perf_counter() - t
             t = time.perf_counter()
-            rec = execute_grasp(sim, grasp_set, settled, robot, scene=scene, object_mesh=mesh, selection=selection,
+            rec = execute_grasp(sim, grasp_set, believed, robot, scene=scene, object_mesh=mesh, selection=chosen,
                                 options=dataclasses.replace(options, visual_servoing=cfg["servo"]), on_stage=on_stage)
             trial = Trial(p, c, settled, rec, False, rec.reason or "incomplete", hand_error=hand_error[0],
-                          select_seconds=select_s)
+                          select_seconds=chosen_s, pose_error=pose_error, rotation_error=rotation_error)
             if at_grasp and rec.grasp >= 0:
                 wanted = at_grasp["object"] @ grasp_set.poses[rec.grasp]
                 trial.grasp_error = float(np.linalg.norm(at_grasp["hand"][:3, 3] - wanted[:3, 3]))
@@ -166,6 +189,23 @@ def _save_frames(path: Path, frames: dict) -> None:
     img.save(path)
 
 
+def _perceive(sim, database, name, truth, robot, scene):
+    """The object's pose as the head cameras see it (None when it is not recognised), and its
+    position and orientation errors against the simulator's truth. The robot first looks at
+    the table spot where objects are put (it knows the table, not the object's pose)."""
+    from matgrasp.execution.gaze import gaze_angles
+    spot = scene.object_pose()[:3, 3] + [0.0, 0.0, 0.05]
+    sim.move_joints(gaze_angles(robot, sim.joint_state().as_dict(), spot), 1.0)
+    sim.wait(1.2)
+    images = sim.stereo_images()
+    found = [d for d in database.recognize(images.left, images.right, images.camera) if d.name == name]
+    if not found:
+        return None, float("nan"), float("nan")
+    est, sym = found[0].pose, found[0].symmetry
+    rot = sym.rotation_error(est[:3, :3], truth[:3, :3]) if sym is not None else float("nan")
+    return est, float(np.linalg.norm(est[:3, 3] - truth[:3, 3])), float(rot)
+
+
 def trial_line(t: Trial) -> str:
     r = t.record
     servo = (f" servo {1000 * r.servo_errors[0]:.1f}->{1000 * r.servo_errors[-1]:.1f} mm" if r.servo_errors else
@@ -174,7 +214,9 @@ def trial_line(t: Trial) -> str:
             f"stage {r.stage} rise {t.rise:.3f} m slip {1000 * t.slip:.1f} mm contacts {','.join(t.contacts) or '-'}"
             f" shake {t.shake_held} calibration error {1000 * t.hand_error:.1f} mm, hand off the grasp "
             f"{1000 * t.grasp_error:.1f} mm{servo} sim {r.total_sim_seconds:.1f} s "
-            f"wall {t.wall_seconds:.1f} s (+ select {t.select_seconds:.1f} s)")
+            f"wall {t.wall_seconds:.1f} s (+ select {t.select_seconds:.1f} s)"
+            + (f" perceived pose off by {1000 * t.pose_error:.1f} mm, {np.degrees(t.rotation_error):.1f} deg"
+               if np.isfinite(t.pose_error) else ""))
 
 
 __all__ = ["CONDITIONS", "Trial", "best_grasps", "placements", "run_trials", "trial_line"]

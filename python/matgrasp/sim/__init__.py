@@ -10,6 +10,7 @@ from matgrasp.sim._mujoco import mujoco  # noqa: F401  (sets the GL backend firs
 from matgrasp.sim.physics import PhysicsSettings
 from matgrasp.sim.objects import SimObject, sim_object, convex_decomposition, Decomposition
 from matgrasp.sim.floating_hand import FloatingHandRig, HoldResult
+from matgrasp.sim.armar import SimulatedArmar
 
 __all__ = ["PhysicsSettings", "SimObject", "sim_object", "convex_decomposition", "Decomposition",
-           "FloatingHandRig", "HoldResult"]
+           "FloatingHandRig", "HoldResult", "SimulatedArmar"]
