@@ -6,10 +6,11 @@ from __future__ import annotations
 import dataclasses
 import json
 import os
-import tempfile
 from typing import Any, Dict, List
 
 import numpy as np
+
+from matgrasp.fileio import atomic_write
 
 _ARRAYS = ("poses", "joint_values", "epsilon", "volume", "force_closure", "candidate",
            "targets", "approaches", "orientations", "contact_offsets", "contact_points", "contact_normals")
@@ -123,9 +124,8 @@ class GraspSet:
         directory = os.path.dirname(os.path.abspath(path))
         if not os.path.isdir(directory):
             raise ValueError(f"GraspSet.save: the folder {directory} does not exist")
-        fd, tmp = tempfile.mkstemp(prefix=".graspset-", suffix=kind, dir=directory)
         try:
-            with os.fdopen(fd, "wb") as f:
+            with atomic_write(path) as f:
                 if kind == ".json":
                     f.write(json.dumps(self._to_json(), indent=1).encode())
                 else:
@@ -133,18 +133,8 @@ class GraspSet:
                              dof_names=np.array(self.dof_names, dtype=str),
                              info=np.array(json.dumps(self.info)),
                              **{k: getattr(self, k) for k in _ARRAYS})
-                f.flush()
-                os.fsync(f.fileno())
-            umask = os.umask(0)
-            os.umask(umask)
-            os.chmod(tmp, 0o666 & ~umask)
-            os.replace(tmp, path)
-        except BaseException as e:
-            if os.path.exists(tmp):
-                os.remove(tmp)
-            if isinstance(e, OSError):
-                raise OSError(f"GraspSet.save: cannot write {path}: {e.strerror or e}") from None
-            raise
+        except OSError as e:
+            raise OSError(f"GraspSet.save: cannot write {path}: {e.strerror or e}") from None
         return path
 
     @classmethod

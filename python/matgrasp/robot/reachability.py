@@ -18,11 +18,12 @@ from __future__ import annotations
 
 import dataclasses
 import os
-import tempfile
 import time
 from typing import Tuple
 
 import numpy as np
+
+from matgrasp.fileio import atomic_write
 
 from matgrasp.robot.ik import check_pose
 
@@ -207,20 +208,12 @@ class ReachabilityMap:
         path = os.fspath(path)
         if not path.endswith(".npz"):
             raise ValueError(f"path: use a .npz path, got {path!r}")
-        directory = os.path.dirname(os.path.abspath(path))
-        fd, tmp = tempfile.mkstemp(prefix=".reachability-", suffix=".npz", dir=directory)
-        try:
-            with os.fdopen(fd, "wb") as f:
-                np.savez_compressed(
-                    f, format=FORMAT, robot=self.robot, chain=self.chain, frame=self.frame, origin=self.origin,
-                    position_resolution=self.position_resolution, orientation_resolution=self.orientation_resolution,
-                    shape=self.shape, keys=self.keys, counts=self.counts, samples=self.samples, seed=self.seed,
-                    build_seconds=self.build_seconds)
-            os.replace(tmp, path)
-        except BaseException:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-            raise
+        with atomic_write(path) as f:
+            np.savez_compressed(
+                f, format=FORMAT, robot=self.robot, chain=self.chain, frame=self.frame, origin=self.origin,
+                position_resolution=self.position_resolution, orientation_resolution=self.orientation_resolution,
+                shape=self.shape, keys=self.keys, counts=self.counts, samples=self.samples, seed=self.seed,
+                build_seconds=self.build_seconds)
         return path
 
     @classmethod

@@ -22,11 +22,12 @@ from __future__ import annotations
 
 import dataclasses
 import os
-import tempfile
 import time
 from typing import Tuple
 
 import numpy as np
+
+from matgrasp.fileio import atomic_write
 
 from matgrasp.robot.ik import check_pose
 from matgrasp.robot.reachability import _CHUNK, _STREAM_CHUNK, euler_xyz
@@ -234,19 +235,12 @@ class FoldedReachabilityMap:
         path = os.fspath(path)
         if not path.endswith(".npz"):
             raise ValueError(f"path: use a .npz path, got {path!r}")
-        fd, tmp = tempfile.mkstemp(prefix=".reachability-", suffix=".npz", dir=os.path.dirname(os.path.abspath(path)))
-        try:
-            with os.fdopen(fd, "wb") as f:
-                np.savez_compressed(f, format=FORMAT, robot=self.robot, chain=self.chain, frame=self.frame,
-                                    position_resolution=self.position_resolution,
-                                    orientation_resolution=self.orientation_resolution, samples=self.samples,
-                                    seed=self.seed, build_seconds=self.build_seconds,
-                                    **{k: getattr(self, k) for k in self._FIELDS})
-            os.replace(tmp, path)
-        except BaseException:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-            raise
+        with atomic_write(path) as f:
+            np.savez_compressed(f, format=FORMAT, robot=self.robot, chain=self.chain, frame=self.frame,
+                                position_resolution=self.position_resolution,
+                                orientation_resolution=self.orientation_resolution, samples=self.samples,
+                                seed=self.seed, build_seconds=self.build_seconds,
+                                **{k: getattr(self, k) for k in self._FIELDS})
         return path
 
     @classmethod

@@ -10,9 +10,10 @@ are in centimetres.
 from __future__ import annotations
 
 import os
-import tempfile
 
 import numpy as np
+
+from matgrasp.fileio import atomic_write
 
 
 def new_figure(width: float, height: float):
@@ -29,19 +30,9 @@ def save_figure(fig, path) -> str:
     """Write a figure atomically: a temporary file beside the target, then a rename, so an
     interrupted run never leaves a half-written PNG."""
     path = os.fspath(path)
-    directory = os.path.dirname(os.path.abspath(path))
-    os.makedirs(directory, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(suffix=".png", dir=directory)
-    os.close(fd)
-    try:
-        fig.savefig(tmp, dpi=110, format="png")
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; a figure is for everyone
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    with atomic_write(path) as f:
+        fig.savefig(f, dpi=110, format="png")
     return path
 
 

@@ -4,9 +4,10 @@ turn around in a notebook or in a standalone HTML file (plotly.js embedded: work
 from __future__ import annotations
 
 import os
-import tempfile
 
 import numpy as np
+
+from matgrasp.fileio import atomic_write
 
 
 def _plotly():
@@ -84,17 +85,7 @@ def _hand_traces(go, hand, grasps, g):
 def export_html(fig, path) -> str:
     """Write a plotly figure as one self-contained HTML file (plotly.js inside), atomically."""
     path = os.fspath(path)
-    directory = os.path.dirname(os.path.abspath(path))
-    os.makedirs(directory, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(suffix=".html", dir=directory)
-    os.close(fd)
-    try:
-        fig.write_html(tmp, include_plotlyjs=True, full_html=True)
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    with atomic_write(path, "w") as f:
+        fig.write_html(f, include_plotlyjs=True, full_html=True)
     return path
