@@ -1,5 +1,5 @@
-// Mesh import: own readers for OBJ, OFF and STL; assimp for the rest (every mesh of the scene,
-// node transforms applied, triangles only), PLY headers checked first.
+// Mesh import: own readers for OBJ, OFF, STL and PLY; assimp for the rest (glTF/GLB, COLLADA,
+// ...: every mesh of the scene, node transforms applied, triangles only).
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -200,63 +200,174 @@ RawMesh read_stl(const std::string& path) {
   return raw;
 }
 
-// assimp trusts a PLY header's element counts and spins or allocates on a corrupt one (found
-// by fuzzing): the header must be well formed and its counts must fit in the file before
-// assimp sees it.
-void check_ply_header(const std::string& path) {
+// PLY is read here too: assimp 5.2 spins or allocates on corrupt headers and crashes in its
+// post-processing on corrupt binary bodies (both found by fuzzing). ASCII and binary (either
+// byte order); the vertex element's x, y, z and the face element's vertex index list are
+// used, every other element and property is read past. Counts are checked against the
+// file's size before anything is allocated.
+struct PlyProperty {
+  std::string name;
+  int bytes = 0;           // scalar size, or the list items' size
+  bool is_float = false;   // of the scalar or list item
+  bool is_signed = false;
+  bool list = false;
+  int count_bytes = 0;     // size of a list's count
+};
+struct PlyElement {
+  std::string name;
+  std::uint64_t count = 0;
+  std::vector<PlyProperty> properties;
+};
+
+bool ply_type(const std::string& t, int& bytes, bool& is_float, bool& is_signed) {
+  static const struct { const char* name; int bytes; bool f, s; } types[] = {
+      {"char", 1, false, true},    {"int8", 1, false, true},    {"uchar", 1, false, false}, {"uint8", 1, false, false},
+      {"short", 2, false, true},   {"int16", 2, false, true},   {"ushort", 2, false, false}, {"uint16", 2, false, false},
+      {"int", 4, false, true},     {"int32", 4, false, true},   {"uint", 4, false, false},  {"uint32", 4, false, false},
+      {"float", 4, true, true},    {"float32", 4, true, true},  {"double", 8, true, true},  {"float64", 8, true, true}};
+  for (const auto& x : types)
+    if (t == x.name) {
+      bytes = x.bytes, is_float = x.f, is_signed = x.s;
+      return true;
+    }
+  return false;
+}
+
+RawMesh read_ply(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  std::string line;
-  auto bad = [&](const std::string& why) { throw MeshError("'" + path + "': not a valid PLY file: " + why); };
-  if (!std::getline(in, line) || line.rfind("ply", 0) != 0) bad("it does not start with 'ply'");
-  in.seekg(0, std::ios::end);
-  const auto size = static_cast<std::uint64_t>(in.tellg());
-  in.seekg(0);
-  std::getline(in, line);
-  bool binary = false, format = false;
-  std::uint64_t minimum = 0;  // bytes the declared elements need at the least
-  std::uint64_t element_count = 0, element_bytes = 0;
-  auto close_element = [&] { minimum += element_count * std::max<std::uint64_t>(element_bytes, binary ? 1 : 2); };
-  int lines = 0;
-  while (std::getline(in, line)) {
-    if (++lines > 10000) bad("no end_header in the first 10,000 lines");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  const std::string bytes = buffer.str();
+  auto bad = [&](const std::string& why) -> void { throw MeshError("'" + path + "': not a valid PLY file: " + why); };
+  // Header.
+  size_t at = 0;
+  auto next_line = [&](std::string& line) {
+    const size_t end = bytes.find('\n', at);
+    if (end == std::string::npos) return false;
+    line = bytes.substr(at, end - at);
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    at = end + 1;
+    return true;
+  };
+  std::string line;
+  if (!next_line(line) || line != "ply") bad("it does not start with 'ply'");
+  int format = -1;  // 0 ascii, 1 little endian, 2 big endian
+  std::vector<PlyElement> elements;
+  bool ended = false;
+  for (int lines = 0; !ended; ++lines) {
+    if (lines > 10000 || !next_line(line)) bad("no end_header");
     std::istringstream ls(line);
     std::string key;
     ls >> key;
     if (key == "end_header") {
-      close_element();
-      if (!format) bad("no format line");
-      if (minimum > size) bad("its header declares more elements than the file's " + std::to_string(size) + " bytes hold");
-      return;
-    }
-    if (key == "format") {
+      ended = true;
+    } else if (key == "format") {
       std::string kind;
       ls >> kind;
-      if (kind != "ascii" && kind != "binary_little_endian" && kind != "binary_big_endian") bad("unknown format '" + kind + "'");
-      binary = kind != "ascii";
-      format = true;
+      format = kind == "ascii" ? 0 : kind == "binary_little_endian" ? 1 : kind == "binary_big_endian" ? 2 : -1;
+      if (format < 0) bad("unknown format '" + kind + "'");
     } else if (key == "element") {
-      close_element();
-      std::string name;
+      PlyElement e;
       long long count = -1;
-      if (!(ls >> name >> count) || count < 0) bad("malformed element line '" + line + "'");
-      element_count = static_cast<std::uint64_t>(count);
-      element_bytes = 0;
+      if (!(ls >> e.name >> count) || count < 0) bad("malformed element line '" + line.substr(0, 60) + "'");
+      e.count = static_cast<std::uint64_t>(count);
+      elements.push_back(e);
     } else if (key == "property") {
+      if (elements.empty()) bad("a property before any element");
+      PlyProperty p;
       std::string type;
       ls >> type;
-      if (type == "list") element_bytes += 1;  // at least the count
-      else if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") element_bytes += 1;
-      else if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") element_bytes += 2;
-      else if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" || type == "float32") element_bytes += 4;
-      else if (type == "double" || type == "float64") element_bytes += 8;
-      else bad("unknown property type '" + type + "'");
-      if (!binary) element_bytes = std::max<std::uint64_t>(element_bytes, 2);  // "0 " per element at least
+      if (type == "list") {
+        std::string count_type, item_type;
+        ls >> count_type >> item_type;
+        int cb = 0;
+        bool cf = false, cs = false;
+        if (!ply_type(count_type, cb, cf, cs) || cf) bad("bad list count type '" + count_type + "'");
+        if (!ply_type(item_type, p.bytes, p.is_float, p.is_signed)) bad("unknown property type '" + item_type + "'");
+        p.list = true;
+        p.count_bytes = cb;
+      } else if (!ply_type(type, p.bytes, p.is_float, p.is_signed)) {
+        bad("unknown property type '" + type + "'");
+      }
+      ls >> p.name;
+      elements.back().properties.push_back(p);
     } else if (key != "comment" && key != "obj_info" && !key.empty()) {
       bad("unexpected header line '" + line.substr(0, 60) + "'");
     }
   }
-  bad("the header has no end_header");
+  if (format < 0) bad("no format line");
+  // Every element needs at least a byte per property (binary) or two characters (ASCII).
+  const std::uint64_t left = bytes.size() - at;
+  std::uint64_t minimum = 0;
+  for (const auto& e : elements) {
+    std::uint64_t per = 0;
+    for (const auto& p : e.properties) per += format ? (p.list ? p.count_bytes : p.bytes) : 2;
+    if (e.count > 0 && per > 0 && e.count > left / per) bad("its header declares more elements than the file holds");
+    minimum += e.count * per;
+  }
+  if (minimum > left) bad("its header declares more elements than the file holds");
+
+  // Body: one value at a time, from text or bytes.
+  std::istringstream text(format == 0 ? bytes.substr(at) : std::string());
+  auto value = [&](int size, bool is_float, bool is_signed) -> double {
+    if (format == 0) {
+      std::string token;
+      if (!(text >> token)) bad("the file ends inside the data");
+      char* end = nullptr;
+      const double v = std::strtod(token.c_str(), &end);
+      if (end == token.c_str() || *end != '\0') bad("'" + token.substr(0, 20) + "' is not a number");
+      return v;
+    }
+    if (at + static_cast<size_t>(size) > bytes.size()) bad("the file ends inside the data");
+    unsigned char b[8];
+    std::memcpy(b, bytes.data() + at, static_cast<size_t>(size));
+    at += static_cast<size_t>(size);
+    if (format == 2) std::reverse(b, b + size);  // this machine is little endian (x86-64, arm64)
+    if (is_float) {
+      if (size == 4) { float f; std::memcpy(&f, b, 4); return f; }
+      double d; std::memcpy(&d, b, 8); return d;
+    }
+    std::uint64_t u = 0;
+    std::memcpy(&u, b, static_cast<size_t>(size));
+    if (is_signed && size < 8 && (u >> (8 * size - 1)) & 1u) u |= ~std::uint64_t{0} << (8 * size);
+    return is_signed ? static_cast<double>(static_cast<std::int64_t>(u)) : static_cast<double>(u);
+  };
+  RawMesh raw;
+  std::vector<std::int64_t> poly;
+  std::uint64_t vertices = 0;
+  for (const auto& e : elements) {
+    const bool is_vertex = e.name == "vertex", is_face = e.name == "face";
+    if (is_vertex) vertices = e.count;
+    for (std::uint64_t i = 0; i < e.count; ++i) {
+      Vec3 p = Vec3::Zero();
+      for (const auto& prop : e.properties) {
+        if (prop.list) {
+          const double n = value(prop.count_bytes, false, false);
+          if (!(n >= 0) || n > static_cast<double>(std::max<std::uint64_t>(vertices, 3)))
+            bad("a list of " + std::to_string(static_cast<long long>(n)) + " items in element '" + e.name + "'");
+          const auto k = static_cast<size_t>(n);
+          const bool indices = is_face && (prop.name == "vertex_indices" || prop.name == "vertex_index");
+          if (indices) poly.assign(k, 0);
+          for (size_t j = 0; j < k; ++j) {
+            const double v = value(prop.bytes, prop.is_float, prop.is_signed);
+            if (indices) poly[j] = static_cast<std::int64_t>(v);
+          }
+          if (indices) {
+            if (k < 3) bad("face " + std::to_string(i) + " has fewer than 3 corners");
+            add_polygon(raw, poly);
+          }
+        } else {
+          const double v = value(prop.bytes, prop.is_float, prop.is_signed);
+          if (is_vertex && (prop.name == "x" || prop.name == "y" || prop.name == "z")) {
+            if (!std::isfinite(v)) bad("vertex " + std::to_string(i) + " is not finite");
+            p[prop.name[0] - 'x'] = v;
+          }
+        }
+      }
+      if (is_vertex) raw.vertices.push_back(p);
+    }
+  }
+  return raw;
 }
 
 TriangleMesh from_raw(const RawMesh& raw, const MeshOptions& options, const std::string& path) {
@@ -286,7 +397,7 @@ TriangleMesh load_mesh(const std::string& path, const MeshOptions& options) {
     return from_raw(ext == "obj" ? read_obj(in, path) : read_off(in, path), options, path);
   }
   if (ext == "stl") return from_raw(read_stl(path), options, path);
-  if (ext == "ply") check_ply_header(path);
+  if (ext == "ply") return from_raw(read_ply(path), options, path);
   Assimp::Importer importer;
   // Points and lines are dropped: only triangles describe a solid.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);

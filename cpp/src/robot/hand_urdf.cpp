@@ -103,7 +103,24 @@ void check_joint_graph(const TiXmlElement& robot, const std::string& source) {
   }
 }
 
+// TinyXML 2.6 trusts UTF-8 lead bytes and reads past the end of text that ends in a broken
+// sequence (a heap overflow found by fuzzing under AddressSanitizer): only well-formed UTF-8
+// without NUL bytes reaches it, or urdfdom (which parses with TinyXML too).
+void check_utf8(const std::string& xml, const std::string& source) {
+  const auto* b = reinterpret_cast<const unsigned char*>(xml.data());
+  const size_t n = xml.size();
+  for (size_t i = 0; i < n;) {
+    const unsigned char c = b[i];
+    const int extra = c < 0x80 ? 0 : (c >> 5) == 0x6 ? 1 : (c >> 4) == 0xE ? 2 : (c >> 3) == 0x1E ? 3 : -1;
+    bool ok = c != 0 && extra >= 0 && i + extra < n;
+    for (int k = 1; ok && k <= extra; ++k) ok = (b[i + k] & 0xC0) == 0x80;
+    if (!ok) fail(source, "not valid UTF-8 text (byte " + std::to_string(i) + ")");
+    i += static_cast<size_t>(extra) + 1;
+  }
+}
+
 XmlScan scan_xml(const std::string& xml, const std::string& source) {
+  check_utf8(xml, source);
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error()) {

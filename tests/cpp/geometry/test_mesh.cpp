@@ -161,3 +161,35 @@ TEST(MeshFuzzRegressions, StlReadWithoutAssimpBinaryAndAscii) {
   EXPECT_THROW(load_mesh(write_file("bad.stl", "not an stl at all")), MeshError);
   EXPECT_THROW(load_mesh(write_file("nan.stl", "solid t\nfacet normal 0 0 0\nouter loop\nvertex nan 0 0\n")), MeshError);
 }
+
+TEST(MeshFuzzRegressions, PlyReadWithoutAssimp) {
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string body;
+  const float v[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (const auto& p : v) body.append(reinterpret_cast<const char*>(p), sizeof p);
+  const int tri[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  for (const auto& t : tri) {
+    body.push_back(3);
+    body.append(reinterpret_cast<const char*>(t), sizeof t);
+  }
+  const TriangleMesh b = load_mesh(write_file("tetra.ply", header + body));
+  EXPECT_TRUE(b.report->closed);
+  EXPECT_NEAR(b.report->volume, 1.0 / 6.0, 1e-9);
+  const TriangleMesh a = load_mesh(write_file(
+      "tetra_ascii.ply", "ply\nformat ascii 1.0\ncomment x\nelement vertex 4\nproperty double x\nproperty double y\n"
+                         "property double z\nproperty uchar red\nelement face 4\nproperty list uchar int vertex_index\n"
+                         "end_header\n0 0 0 9\n1 0 0 9\n0 1 0 9\n0 0 1 9\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"));
+  EXPECT_TRUE(a.report->closed);
+  EXPECT_NEAR(a.report->volume, 1.0 / 6.0, 1e-12);
+  // A corrupt binary body (indices out of range, a list count past the vertex count) crashed
+  // assimp's post-processing; now it is a MeshError.
+  std::string corrupt = body;
+  corrupt[4 * 12 + 1] = '\x7f';  // the first face's first index: 127
+  EXPECT_THROW(load_mesh(write_file("corrupt.ply", header + corrupt)), MeshError);
+  std::string huge_list = body;
+  huge_list[4 * 12] = '\xff';  // 255 corners
+  EXPECT_THROW(load_mesh(write_file("list.ply", header + huge_list)), MeshError);
+  EXPECT_THROW(load_mesh(write_file("short.ply", header + body.substr(0, 20))), MeshError);
+}

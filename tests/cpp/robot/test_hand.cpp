@@ -469,3 +469,12 @@ TEST(HandErrors, JointsThatDoNotFormATree) {
   const std::string cycle = load_error("cycle", robot(revolute("j1", "l0", "l1") + revolute("j2", "l1", "l0")));
   EXPECT_NE(cycle.find("loop"), std::string::npos) << cycle;
 }
+
+// Found by fuzzing under AddressSanitizer: TinyXML reads past text ending in a broken UTF-8
+// sequence. Such text is refused before any XML parser sees it.
+TEST(HandErrors, TextThatIsNotUtf8) {
+  const std::string e = load_error("utf8", robot(revolute("j0", "base", "l0")) + "\xf1\xf1\xf1");
+  EXPECT_NE(e.find("not valid UTF-8"), std::string::npos) << e;
+  const std::string nul = load_error("nul", robot(revolute("j0", "base", "l0")) + std::string(1, '\0') + "x");
+  EXPECT_NE(nul.find("not valid UTF-8"), std::string::npos) << nul;
+}
