@@ -348,8 +348,12 @@ RawMesh read_ply(const std::string& path) {
           const auto k = static_cast<size_t>(n);
           const bool indices = is_face && (prop.name == "vertex_indices" || prop.name == "vertex_index");
           if (indices) poly.assign(k, 0);
+          if (indices && prop.is_float) bad("vertex indices of element 'face' must be integers");
           for (size_t j = 0; j < k; ++j) {
             const double v = value(prop.bytes, prop.is_float, prop.is_signed);
+            // An ASCII token can hold any number: out of range, it is no index (and casting
+            // it would be undefined behaviour, found by fuzzing under UBSan).
+            if (indices && !(std::abs(v) < 2147483648.0)) bad("face " + std::to_string(i) + " has an index out of range");
             if (indices) poly[j] = static_cast<std::int64_t>(v);
           }
           if (indices) {

@@ -193,3 +193,11 @@ TEST(MeshFuzzRegressions, PlyReadWithoutAssimp) {
   EXPECT_THROW(load_mesh(write_file("list.ply", header + huge_list)), MeshError);
   EXPECT_THROW(load_mesh(write_file("short.ply", header + body.substr(0, 20))), MeshError);
 }
+
+TEST(MeshFuzzRegressions, PlyIndexBeyondAnyInteger) {
+  // Found by fuzzing under UBSan: an ASCII index of 2e68 was cast to an integer.
+  const std::string path = write_file(
+      "index.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                   "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2e68\n");
+  EXPECT_THROW(load_mesh(path), MeshError);
+}
