@@ -28,3 +28,16 @@ def shared_meshes():
     if not paths:
         pytest.skip("../shared/meshes is not present (developer and CI machines only)")
     return paths
+
+
+@pytest.fixture(autouse=True)
+def _ctrl_c_reaches_python():
+    """Tests that press Ctrl-C (SIGINT) need Python's KeyboardInterrupt handler. A runner
+    started in the background of a non-interactive shell inherits SIGINT ignored, and Python
+    then installs no handler (nor do the processes it starts, which keep the ignored signal
+    across exec). Installing the handler here makes those tests independent of how the suite
+    was launched: children get the default action back on exec."""
+    import signal
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)
