@@ -343,8 +343,11 @@ RawMesh read_ply(const std::string& path) {
       for (const auto& prop : e.properties) {
         if (prop.list) {
           const double n = value(prop.count_bytes, false, false);
-          if (!(n >= 0) || n > static_cast<double>(std::max<std::uint64_t>(vertices, 3)))
-            bad("a list of " + std::to_string(static_cast<long long>(n)) + " items in element '" + e.name + "'");
+          if (!(n >= 0) || n != std::floor(n) || n > static_cast<double>(std::max<std::uint64_t>(vertices, 3))) {
+            std::ostringstream what;  // n may be any double here (an ASCII token): no cast to an integer
+            what << "a list of " << n << " items in element '" << e.name << "'";
+            bad(what.str());
+          }
           const auto k = static_cast<size_t>(n);
           const bool indices = is_face && (prop.name == "vertex_indices" || prop.name == "vertex_index");
           if (indices) poly.assign(k, 0);

@@ -201,3 +201,11 @@ TEST(MeshFuzzRegressions, PlyIndexBeyondAnyInteger) {
                    "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2e68\n");
   EXPECT_THROW(load_mesh(path), MeshError);
 }
+
+TEST(MeshFuzzRegressions, PlyListCountBeyondAnyInteger) {
+  // Found by fuzzing under UBSan: the message for an ASCII list count of 1e86 cast it to an integer.
+  const std::string path = write_file(
+      "count.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                   "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n1e86 0 1 2\n");
+  EXPECT_THROW(load_mesh(path), MeshError);
+}
