@@ -301,6 +301,9 @@ RawMesh read_ply(const std::string& path) {
   std::uint64_t minimum = 0;
   for (const auto& e : elements) {
     std::uint64_t per = 0;
+    // An element without properties reads nothing per item: its count would loop unbounded
+    // (found by fuzzing: 5e17 empty vertices filled the memory).
+    if (e.count > 0 && e.properties.empty()) bad("element '" + e.name + "' has no properties");
     for (const auto& p : e.properties) per += format ? (p.list ? p.count_bytes : p.bytes) : 2;
     if (e.count > 0 && per > 0 && e.count > left / per) bad("its header declares more elements than the file holds");
     minimum += e.count * per;

@@ -209,3 +209,11 @@ TEST(MeshFuzzRegressions, PlyListCountBeyondAnyInteger) {
                    "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n1e86 0 1 2\n");
   EXPECT_THROW(load_mesh(path), MeshError);
 }
+
+TEST(MeshFuzzRegressions, PlyElementWithoutProperties) {
+  // Found by fuzzing: 5e17 vertices of an element with no properties read nothing each.
+  const std::string path = write_file(
+      "empty.ply", "ply\nformat ascii 1.0\nelement vertex 499999999999999999\nelement face 0\n"
+                   "property list uchar int vertex_indices\nend_header\n");
+  EXPECT_THROW(load_mesh(path), MeshError);
+}
