@@ -20,6 +20,7 @@ from matgrasp.batch import isolation
 from matgrasp.batch.isolation import run_isolated
 from matgrasp.batch.parameters import base_parameters
 from matgrasp.resources import bundled_objects
+from processes import children
 
 # The array fields of a GraspSet (everything but dof_names and info, which holds timings).
 _ARRAYS = [f.name for f in dataclasses.fields(matgrasp.GraspSet) if f.name not in ("dof_names", "info", "status")]
@@ -181,29 +182,9 @@ def test_isolated_call_turns_crash_hang_error_and_memory_into_outcomes():
     # 8 GiB of address space more than the process has: refused inside the child only.
     big = run_isolated(_allocate, (8 << 30,), memory_limit=2 << 30)
     assert big.kind == "error" and big.error_type == "MemoryError"
-    assert len(_children(os.getpid())) == 1  # killed and crashed children were reaped
+    assert len(children(os.getpid())) == 1  # killed and crashed children were reaped
     isolation.shutdown()
-    assert _children(os.getpid()) == []
-
-
-def _cmdline(proc):
-    try:
-        return (proc / "cmdline").read_bytes()
-    except OSError:
-        return b""
-
-
-def _children(pid):
-    out = []
-    for p in pathlib.Path("/proc").iterdir():
-        if p.name.isdigit():
-            try:
-                fields = (p / "stat").read_text().rsplit(")", 1)[1].split()
-            except OSError:
-                continue
-            if int(fields[1]) == pid and fields[0] != "Z" and b"resource_tracker" not in _cmdline(p):
-                out.append(int(p.name))  # Python's own resource tracker lives as long as we do
-    return out
+    assert children(os.getpid()) == []
 
 
 # --- batches on the local pool -------------------------------------------------------------

@@ -5,7 +5,6 @@ import dataclasses
 import gc
 import json
 import os
-import pathlib
 import shutil
 import signal
 import threading
@@ -16,6 +15,7 @@ import pytest
 
 import matgrasp
 from matgrasp.resources import bundled_objects
+from processes import children
 
 # The array fields of a GraspSet (everything but dof_names and info, which holds timings).
 _ARRAYS = [f.name for f in dataclasses.fields(matgrasp.GraspSet) if f.name not in ("dof_names", "info", "status")]
@@ -126,26 +126,6 @@ def test_keyboard_interrupt_during_a_long_medial_axis_returns_control():
     assert np.array_equal(again.centers, reference.centers) and np.array_equal(again.radii, reference.radii)
 
 
-def _cmdline(proc):
-    try:
-        return (proc / "cmdline").read_bytes()
-    except OSError:
-        return b""
-
-
-def _children(pid):
-    out = []
-    for p in pathlib.Path("/proc").iterdir():
-        if p.name.isdigit():
-            try:
-                fields = (p / "stat").read_text().rsplit(")", 1)[1].split()
-            except OSError:
-                continue
-            if int(fields[1]) == pid and fields[0] != "Z" and b"resource_tracker" not in _cmdline(p):
-                out.append(int(p.name))  # Python's own resource tracker lives as long as we do
-    return out
-
-
 def test_keyboard_interrupt_during_a_batch_returns_cleanly(tmp_path):
     pytest.importorskip("distributed", reason="the batch extra (dask[distributed]) is not installed")
     from matgrasp.batch import BatchInterrupted, plan_many
@@ -175,9 +155,9 @@ def test_keyboard_interrupt_during_a_batch_returns_cleanly(tmp_path):
     recorded = {r["output"] for r in json.loads((out / "manifest.json").read_text())["records"]}
     assert recorded <= names
     t = time.monotonic()
-    while _children(os.getpid()) and time.monotonic() - t < 10:
+    while children(os.getpid()) and time.monotonic() - t < 10:
         time.sleep(0.1)
-    assert _children(os.getpid()) == []  # workers and their plans are gone
+    assert children(os.getpid()) == []  # workers and their plans are gone
     # And this process goes on as before (the rerun after Ctrl-C is in test_batch.py).
     gs = matgrasp.plan_grasps(matgrasp.load_mesh(bundled_objects()["box"]), samples=2000, max_seeds=2)
     saved = matgrasp.GraspSet.load(out / f"box.{result.records[0]['params_hash']}.npz") if (
