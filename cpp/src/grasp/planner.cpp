@@ -27,9 +27,11 @@ std::string scale_problem(const MeshReport& report, const PlannerOptions& o) {
   std::ostringstream s;
   s.precision(4);
   s << "the object is " << extent << " m across (largest extent), " << (small ? "below " : "above ")
-    << (small ? o.min_extent : o.max_extent) << " m: far outside a hand's scale, so the file is probably in "
-    << (small ? "other units (metres read as km?)" : "millimetres or centimetres")
-    << ". Load it with units='mm' / 'cm' or target_size=0.15 (command line: --units mm or --target-size 0.15)";
+    << (small ? o.min_extent : o.max_extent) << " m: far outside a hand's scale, so the "
+    << (small ? "unit given is probably too small (a file in metres loaded as mm?). Load it with the right units= "
+                "or target_size=0.15 (command line: --units m or --target-size 0.15)"
+              : "file is probably in millimetres or centimetres. Load it with units='mm' / 'cm' or target_size=0.15 "
+                "(command line: --units mm or --target-size 0.15)");
   return s.str();
 }
 
