@@ -56,7 +56,7 @@ if(MATGRASP_BUILD_PYTHON)
   install(TARGETS _core DESTINATION matgrasp)
   # The project's own test objects ship inside the package so `matgrasp demo` needs no checkout.
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/data/objects/ DESTINATION matgrasp/data/objects
-          OPTIONAL FILES_MATCHING PATTERN "*.obj")
+          OPTIONAL FILES_MATCHING PATTERN "*.obj" PATTERN "placements.json")
   # Robot and hand models: one data home (data/), shipped in the wheel as matgrasp/data/.
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/data/hands/ DESTINATION matgrasp/data/hands
           FILES_MATCHING PATTERN "*.urdf")

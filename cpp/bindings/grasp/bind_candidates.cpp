@@ -9,6 +9,8 @@ void expose_candidates(py::module_& m) {
       .def_readwrite("symmetry", &CandidateOptions::symmetry)
       .def_readwrite("axis_directions", &CandidateOptions::axis_directions)
       .def_readwrite("flipped", &CandidateOptions::flipped)
+      .def_readwrite("plane_normal_approaches", &CandidateOptions::plane_normal_approaches,
+                     "rim spheres also approached along their plane's normals (top grasps of flat objects)")
       .def_readwrite("spread", &CandidateOptions::spread, "metres, 0 = off")
       .def_readwrite("max_seeds", &CandidateOptions::max_seeds, "0 = all seed spheres")
       .def_readwrite("seed", &CandidateOptions::seed);

@@ -20,7 +20,9 @@ void expose_trial(py::module_& m) {
       .value("not_force_closure", GraspStatus::not_force_closure, ">= 2 contacts, epsilon 0")
       .value("no_contact", GraspStatus::no_contact, "fewer than 2 contacts after closing")
       .value("collision_after_retract", GraspStatus::collision_after_retract,
-             "still colliding after max_retract: nothing else tried");
+             "still colliding after max_retract: nothing else tried")
+      .value("support_collision", GraspStatus::support_collision,
+             "the hand cannot be placed clear of the support plane (the table)");
 
   py::class_<GraspTrialOptions>(m, "GraspTrialOptions")
       .def(py::init<>())
@@ -32,6 +34,10 @@ void expose_trial(py::module_& m) {
       .def_readwrite("cluster_radius", &GraspTrialOptions::cluster_radius, "metres")
       .def_readwrite("patch_grid", &GraspTrialOptions::patch_grid, "0 = point contacts; n = n x n grid per touching box face")
       .def_readwrite("self_collision", &GraspTrialOptions::self_collision, "closing DoFs also stop at hand-hand contact")
+      .def_readwrite("support_normal", &GraspTrialOptions::support_normal,
+                     "(3,) the table's plane normal in the object frame, pointing into the object's side; zero = no table")
+      .def_readwrite("support_offset", &GraspTrialOptions::support_offset,
+                     "metres: the table is the plane support_normal . x = support_offset")
       .def_readwrite("threads", &GraspTrialOptions::threads);
   m.def("_check", py::overload_cast<const GraspTrialOptions&>(&check), py::arg("options"));
 

@@ -110,6 +110,11 @@ Candidates candidate_grasps(const MedialAxis& ma, const LocalSymmetry& sym, cons
       // gravity, in the plane (along +-e2), fingers spread along the rim (e1).
       const Vec3 inward = sym.centroids.row(i).transpose() - ma.centers.row(i).transpose();
       add(i, inward.dot(e2) >= 0 ? e2 : Vec3(-e2), e1);
+      if (o.plane_normal_approaches) {
+        const Vec3 normal = e1.cross(e2).normalized();
+        add(i, normal, e1);
+        add(i, -normal, e1);
+      }
     }
   }
   Candidates out;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "core/parallel.hpp"
@@ -32,8 +33,55 @@ bool TrialScene::place_near(int s, const LinkPoses& links, const Eigen::Isometry
   return obj.getAABB().overlap(box);
 }
 
+TrialScene make_trial_scene(const PreparedObject& object, const HandModel& hand, const GraspTrialOptions& options) {
+  TrialScene scene{object, hand, hand.collision(), options};
+  if (!options.support_normal.isZero(0)) {
+    scene.has_support = true;
+    scene.support_normal = options.support_normal.normalized();
+    scene.support_offset = options.support_offset / options.support_normal.norm();
+  }
+  return scene;
+}
+
+namespace {
+
+// The lowest point of a primitive along the unit normal n: its centre's height less its
+// support extent (a box's half sizes projected, a cylinder's half length and rim radius).
+double lowest_along(const CollisionShape& shape, const Eigen::Isometry3d& t, const Vec3& n) {
+  const Vec3 local_n = t.linear().transpose() * n;
+  const double centre = n.dot(t.translation());
+  switch (shape.type) {
+    case ShapeType::Box:
+      return centre - 0.5 * (std::abs(local_n.x()) * shape.size.x() + std::abs(local_n.y()) * shape.size.y() +
+                             std::abs(local_n.z()) * shape.size.z());
+    case ShapeType::Cylinder: {
+      const double c = std::min(1.0, std::abs(local_n.z()));
+      return centre - 0.5 * shape.size.y() * c - shape.size.x() * std::sqrt(std::max(0.0, 1.0 - c * c));
+    }
+    case ShapeType::Sphere:
+      return centre - shape.size.x();
+  }
+  return centre;
+}
+
+}  // namespace
+
+double TrialScene::support_clearance(const std::vector<int>& ids, const LinkPoses& links,
+                                     const Eigen::Isometry3d& pose) const {
+  double lowest = std::numeric_limits<double>::infinity();
+  if (!has_support) return lowest;
+  const auto& prims = hand.collision_shapes();
+  for (int s : ids) {
+    const HandFclShape& sh = setup.shapes[s];
+    const Eigen::Isometry3d t = pose * links[sh.link] * sh.local;
+    lowest = std::min(lowest, lowest_along(prims[s], t, support_normal) - support_offset);
+  }
+  return lowest;
+}
+
 bool TrialScene::collides(const std::vector<int>& ids, const LinkPoses& links, const Eigen::Isometry3d& pose,
                           TrialWorkspace& w) const {
+  if (support_clearance(ids, links, pose) < 0) return true;
   const fcl::AABBd& box = w.object->getAABB();
   for (int s : ids) {
     Eigen::Isometry3d t;
@@ -82,7 +130,17 @@ Trial run_trial(const detail::TrialScene& scene, const Candidates& c, Eigen::Ind
   // Retract: coarse steps out of the object, then bisect back to the first touch.
   double d = 0, prev = 0;  // prev: the last distance found colliding
   bool failed = false;
+  // Backing out along -approach raises the hand off the support only if the approach points
+  // down into it; otherwise a hand that crosses the support now always will.
+  const bool retract_clears_support = scene.support_normal.dot(a) < 0;
+  bool support_blocked = false;
   while (scene.collides(setup.all_shapes, links, retracted(d), w)) {
+    if (scene.support_clearance(setup.all_shapes, links, retracted(d)) < 0 &&
+        (!retract_clears_support || d >= o.max_retract)) {
+      support_blocked = true;
+      failed = true;
+      break;
+    }
     if (d >= o.max_retract) {
       failed = true;
       break;
@@ -103,7 +161,7 @@ Trial run_trial(const detail::TrialScene& scene, const Candidates& c, Eigen::Ind
   res.retract = d;
   res.dofs = q;
   if (failed) {
-    res.status = GraspStatus::collision_after_retract;
+    res.status = support_blocked ? GraspStatus::support_collision : GraspStatus::collision_after_retract;
     return res;
   }
 
@@ -165,7 +223,7 @@ GraspTrials try_grasps(const PreparedObject& object, const HandModel& hand, cons
                        const GraspTrialOptions& options) {
   check(options);
   detail::check_candidates(candidates);
-  const detail::TrialScene scene{object, hand, hand.collision(), options};
+  const detail::TrialScene scene = detail::make_trial_scene(object, hand, options);
   const size_t m = static_cast<size_t>(candidates.size());
   std::vector<Trial> trials(m);
   detail::parallel_chunks(

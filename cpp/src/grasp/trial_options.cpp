@@ -13,6 +13,7 @@ const char* to_string(GraspStatus s) {
     case GraspStatus::not_force_closure: return "not_force_closure";
     case GraspStatus::no_contact: return "no_contact";
     case GraspStatus::collision_after_retract: return "collision_after_retract";
+    case GraspStatus::support_collision: return "support_collision";
   }
   return "unknown";
 }
@@ -37,6 +38,9 @@ void check(const GraspTrialOptions& o) {
   require(finite(o.cluster_radius) && o.cluster_radius >= 0, at, "cluster_radius", "be a length >= 0 in metres",
           o.cluster_radius);
   require(o.patch_grid >= 0 && o.patch_grid <= 32, at, "patch_grid", "be in 0..32", o.patch_grid);
+  require(o.support_normal.allFinite() && (o.support_normal.isZero(0) || o.support_normal.norm() > 1e-9), at,
+          "support_normal", "be finite: zero (no support) or a direction", o.support_normal.norm());
+  require(finite(o.support_offset), at, "support_offset", "be finite, metres", o.support_offset);
   require(o.threads >= 0 && o.threads <= 1024, at, "threads", "be in 0..1024 (0 = all cores)", o.threads);
 }
 

@@ -27,17 +27,27 @@ struct TrialScene {
   const HandModel& hand;
   const HandCollision& setup;
   const GraspTrialOptions& options;
+  // The support plane (options.support_normal made unit; has_support false without one).
+  bool has_support = false;
+  Vec3 support_normal = Vec3::Zero();
+  double support_offset = 0.0;
 
   TrialWorkspace workspace() const;
+  // How far the lowest point of any of the given shapes lies above the support plane
+  // (negative: it crosses it), metres; +infinity without a support.
+  double support_clearance(const std::vector<int>& ids, const LinkPoses& links, const Eigen::Isometry3d& pose) const;
   // Moves shape s to its pose in the object frame (returned in t) and says whether its
   // bounding box meets `box`: the cheap test before any FCL query.
   bool place_near(int s, const LinkPoses& links, const Eigen::Isometry3d& pose, const fcl::AABBd& box,
                   TrialWorkspace& w, Eigen::Isometry3d& t) const;
-  // Any of the given shapes intersecting the object, or (FCL's blind spot: a shape wholly
-  // inside a mesh does not collide with it) with its centre inside it.
+  // Any of the given shapes crossing the support plane or intersecting the object, or (FCL's
+  // blind spot: a shape wholly inside a mesh does not collide with it) with its centre inside it.
   bool collides(const std::vector<int>& ids, const LinkPoses& links, const Eigen::Isometry3d& pose,
                 TrialWorkspace& w) const;
 };
+
+// The scene of one try_grasps call: the support normal normalised.
+TrialScene make_trial_scene(const PreparedObject& object, const HandModel& hand, const GraspTrialOptions& options);
 
 // Closes every DoF from q toward the closed preshape until it touches (closing.cpp).
 void close_fingers(const TrialScene& scene, Vector& q, const Eigen::Isometry3d& pose, TrialWorkspace& w);

@@ -67,28 +67,50 @@ def best_grasps(grasp_set, n: int):
                                contact_normals=np.concatenate([q for _, q in pts]) if pts else empty)
 
 
-def placements(scene, n: int, seed: int, jitter: float = 0.05):
+def placements(scene, n: int, seed: int, jitter: float = 0.05, placement=None):
     """n object poses on the scene's table: the scene's spot +- ``jitter`` m in x and y,
-    a uniform random yaw; seeded. (run_trials lets each come to rest before using it.)"""
+    a uniform random yaw; seeded; resting as ``placement`` says (a
+    matgrasp.execution.placement.Placement; None: the object frame on the table top).
+    (run_trials lets each come to rest before using it.)"""
     rng = np.random.default_rng(seed)
     x0, y0 = scene.object_xy
     out = []
     for _ in range(n):
         dx, dy = rng.uniform(-jitter, jitter, 2)
-        out.append(scene.object_pose(xy=(x0 + dx, y0 + dy), yaw=float(rng.uniform(-math.pi, math.pi))))
+        xy, yaw = (x0 + dx, y0 + dy), float(rng.uniform(-math.pi, math.pi))
+        out.append(scene.object_pose(xy=xy, yaw=yaw) if placement is None else
+                   placement.object_pose(xy, yaw, scene.table_top_height))
     return out
+
+
+def check_support(grasp_set, placement) -> None:
+    """Warns when the grasps were planned for another table plane than the placement's (or for
+    none): their hands may then reach under the table or miss grasps that clear it."""
+    import warnings
+    planned = (grasp_set.info.get("parameters") or {}).get("support")
+    want = np.r_[placement.pose.normal, placement.pose.offset]
+    if planned is None or np.degrees(np.arccos(np.clip(np.dot(planned[:3], want[:3]), -1, 1))) > 1.0 \
+            or abs(planned[3] - want[3]) > 1e-3:
+        warnings.warn(f"run_trials: the grasps were planned for support {planned}, the object is placed on "
+                      f"{np.round(want, 4).tolist()} ({placement!r}); plan with plan_grasps(mesh, support=placement.pose)",
+                      stacklevel=3)
 
 
 def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed: int = 0,
                conditions=("servo_error",), robot=None, scene=None, joint_offset_std: Optional[float] = None,
                options: ExecutionOptions = ExecutionOptions(), shake: bool = True,
-               pictures: Optional[Path] = None, picture_conditions=None, progress=None, database=None):
+               pictures: Optional[Path] = None, picture_conditions=None, progress=None, database=None,
+               placement=None):
     """Run ``trials`` seeded placements x ``conditions``; returns a list of Trial. Pictures
     (external camera at pre-grasp, grasp and lift) of the first placement of each condition
     go to ``pictures`` (a folder) when given, for ``picture_conditions`` (default all).
     ``progress(trial)`` is called after each. Perception conditions estimate the object's pose
     from the head cameras with ``database`` (a matgrasp.perception.ObjectDatabase holding
-    ``name``), select and execute with that estimate; ground truth only judges the outcome."""
+    ``name``), select and execute with that estimate; ground truth only judges the outcome.
+    ``placement``: how the object stands on the table (default ``placement_for(mesh, name)``:
+    the paper's set-up for the bundled objects); the grasps should be planned for its table
+    plane (a warning says when they were not)."""
+    from matgrasp.execution.placement import placement_for
     from matgrasp.robot import load_robot, select_grasps, standard_scene
     from matgrasp.sim import sim_object
     from matgrasp.sim.armar import DEFAULT_JOINT_OFFSET_STD, SimulatedArmar
@@ -103,10 +125,12 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
     robot = robot or load_robot()
     scene = scene or standard_scene()
     std = DEFAULT_JOINT_OFFSET_STD if joint_offset_std is None else joint_offset_std
-    obj = sim_object(mesh, name, rgba=OBJECT_RGBA)
+    placement = placement_for(mesh, name) if placement is None else placement
+    check_support(grasp_set, placement)
+    obj = sim_object(mesh, name, rgba=OBJECT_RGBA, base=placement.base_box())
     chain = robot.chain("torso_right_arm")
     out = []
-    for p, pose in enumerate(placements(scene, trials, seed)):
+    for p, pose in enumerate(placements(scene, trials, seed, placement=placement)):
         # the object as it comes to rest where it was put (some bundled objects fall over)
         probe = SimulatedArmar(obj, pose, scene=scene, settle=0.0)
         rest = probe.settle_object()
@@ -219,4 +243,4 @@ def trial_line(t: Trial) -> str:
                if np.isfinite(t.pose_error) else ""))
 
 
-__all__ = ["CONDITIONS", "Trial", "best_grasps", "placements", "run_trials", "trial_line"]
+__all__ = ["CONDITIONS", "Trial", "best_grasps", "check_support", "placements", "run_trials", "trial_line"]

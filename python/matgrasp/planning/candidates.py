@@ -49,8 +49,8 @@ def candidate_options(r_n: Optional[float] = None, k: Optional[float] = None,
                       min_object_angle: Optional[float] = None, max_diameter: Optional[float] = None, *,
                       axis_threshold: Optional[float] = None, plane_threshold: Optional[float] = None,
                       min_neighbours: Optional[int] = None, axis_directions: int = _C.axis_directions,
-                      flipped: bool = _C.flipped, spread: Optional[float] = None, max_seeds: Optional[int] = None,
-                      seed: int = _C.seed, threads: int = _S.threads, symmetry: Optional[_core.LocalSymmetry] = None,
+                      flipped: bool = _C.flipped, plane_normal_approaches: bool = _C.plane_normal_approaches,
+                      spread: Optional[float] = None, max_seeds: Optional[int] = None, seed: int = _C.seed, threads: int = _S.threads, symmetry: Optional[_core.LocalSymmetry] = None,
                       stage: str = "candidate_grasps") -> _core.CandidateOptions:
     """A checked CandidateOptions. Symmetry parameters left None come from ``symmetry`` (when
     given) or the defaults; max_seeds / spread None mean off."""
@@ -62,7 +62,7 @@ def candidate_options(r_n: Optional[float] = None, k: Optional[float] = None,
         "symmetry.filter.min_object_angle": min_object_angle, "symmetry.filter.max_diameter": max_diameter,
         "symmetry.axis_threshold": axis_threshold, "symmetry.plane_threshold": plane_threshold,
         "symmetry.min_neighbours": min_neighbours, "symmetry.threads": threads},
-        axis_directions=axis_directions, flipped=flipped, spread=spread, max_seeds=max_seeds, seed=seed)
+        axis_directions=axis_directions, flipped=flipped, plane_normal_approaches=plane_normal_approaches, spread=spread, max_seeds=max_seeds, seed=seed)
     if max_seeds is not None and max_seeds < 1:
         raise ValueError(f"{stage}: max_seeds must be >= 1 (None = all seed spheres), got {max_seeds!r}")
     return arguments.checked(o)
@@ -76,7 +76,9 @@ def candidate_grasps(medial_axis: _core.MedialAxis, r_n: Optional[float] = None,
     Axis spheres give ``axis_directions`` approach directions on the circle around e1, with
     the hand orientation along e1; plane-rim spheres give one approach along +-e2 pointing
     from outside the rim toward the neighbourhood's centre of gravity, orientation along e1;
-    spheres inside a plane give none. ``flipped`` adds each candidate with the orientation
+    spheres inside a plane give none. ``plane_normal_approaches`` (off: the paper's rules) adds
+    approaches along both normals of a rim sphere's plane (top grasps of flat objects on a
+    table; with a ``support`` in the trial the one from below is dropped). ``flipped`` adds each candidate with the orientation
     negated. ``spread`` (metres) keeps at most one seed sphere per cube of that size and
     ``max_seeds`` caps their number (spatially even, seeded by ``seed``): the sphere filter
     keeps thousands of seeds on real objects, and each seed gives up to 8 candidates.

@@ -29,15 +29,17 @@ def planner_options(r_n: float = _P.candidates.symmetry.r_n, k: float = _P.candi
                     max_diameter: Optional[float] = None, max_seeds: Optional[int] = _P.candidates.max_seeds,
                     spread: Optional[float] = None, cone_edges: int = _P.trial.quality.cone_edges,
                     method: str = "expanding", threads: int = 0, min_extent: float = _P.min_extent,
-                    max_extent: float = _P.max_extent) -> _core.PlannerOptions:
+                    max_extent: float = _P.max_extent, support=None,
+                    plane_normal_approaches: bool = _P.candidates.plane_normal_approaches) -> _core.PlannerOptions:
     """A checked PlannerOptions from the keyword arguments of ``plan_grasps``."""
     o = _core.PlannerOptions()
     o.medial_axis = medial_axis_options(samples, seed, stage="plan_grasps")
     o.candidates = candidate_options(r_n, k, min_object_angle, max_diameter, max_seeds=max_seeds,
-                                     spread=spread, seed=seed, stage="plan_grasps")
+                                     spread=spread, seed=seed, plane_normal_approaches=plane_normal_approaches,
+                                     stage="plan_grasps")
     if max_seeds is None:
         o.candidates.max_seeds = 0  # every candidate
-    o.trial = trial_options(mu, cone_edges, method=method, stage="plan_grasps")
+    o.trial = trial_options(mu, cone_edges, method=method, support=support, stage="plan_grasps")
     arguments.fill(o, "plan_grasps", threads=threads, min_extent=min_extent, max_extent=max_extent)
     return arguments.checked(o)
 
@@ -81,7 +83,11 @@ def plan_grasps(mesh: MeshLike, hand="armar3_right", r_n: float = _P.candidates.
     candidates are tried) and spread thin out the candidate seeds evenly; max_seeds=None tries
     every candidate (tens of thousands on real objects). min_extent / max_extent (metres,
     default 0.01 / 1.0): objects outside are refused as a probable unit mistake. threads:
-    0 = all cores. progress: print a line of counts and timings. medial_axis: reuse a
+    0 = all cores. support: the table the object will rest on, (normal, offset) in the object
+    frame or a RestingPose (``resting_poses``): grasps whose hand would cross it fail
+    ("support_collision") and fingers stop on it; None plans for the object alone, as the
+    paper does. plane_normal_approaches: rim spheres also approached along their plane's
+    normals (top grasps of flat objects; off by default, the paper's candidates). progress: print a line of counts and timings. medial_axis: reuse a
     MedialAxis of this mesh (samples and seed then do not apply to it).
 
     Returns a GraspSet with one tried grasp per candidate: poses (G, 4, 4) in the object
@@ -118,7 +124,9 @@ def grasp_set(plan: _core.Plan, mesh: _core.TriangleMesh, hand: _core.HandModel,
                            "min_object_angle": o.candidates.symmetry.filter.min_object_angle,
                            "max_diameter": o.candidates.symmetry.filter.max_diameter or None,
                            "max_seeds": o.candidates.max_seeds or None, "spread": o.candidates.spread or None,
-                           "cone_edges": o.trial.quality.cone_edges, "method": o.trial.quality.method.name},
+                           "cone_edges": o.trial.quality.cone_edges, "method": o.trial.quality.method.name,
+                           "support": _support_info(o.trial),
+                           "plane_normal_approaches": bool(o.candidates.plane_normal_approaches)},
             "counts": {"spheres": len(plan.medial_axis), "candidates_all": _all_candidates(plan, o),
                        "tried": len(cands), "candidates": len(cands),
                        "force_closure": int(np.sum(trials.force_closure)),
@@ -130,6 +138,12 @@ def grasp_set(plan: _core.Plan, mesh: _core.TriangleMesh, hand: _core.HandModel,
     )
 
 
+def _support_info(trial: _core.GraspTrialOptions):
+    """The support plane as [nx, ny, nz, offset] (JSON-friendly), None without one."""
+    n = np.asarray(trial.support_normal, dtype=float)
+    return None if not n.any() else [*map(float, n), float(trial.support_offset)]
+
+
 def _all_candidates(plan: _core.Plan, o: _core.PlannerOptions) -> int:
     """How many candidates the symmetry gives before thinning by max_seeds / spread."""
     if not o.candidates.max_seeds and not o.candidates.spread:
@@ -138,4 +152,5 @@ def _all_candidates(plan: _core.Plan, o: _core.PlannerOptions) -> int:
     full.symmetry = o.candidates.symmetry
     full.axis_directions = o.candidates.axis_directions
     full.flipped = o.candidates.flipped
+    full.plane_normal_approaches = o.candidates.plane_normal_approaches
     return len(_core._candidate_grasps(plan.medial_axis, plan.symmetry, full))

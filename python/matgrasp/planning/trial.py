@@ -8,6 +8,8 @@ arrays, a row per candidate.
 
 from __future__ import annotations
 
+import numpy as np
+
 from matgrasp import _core, arguments
 from matgrasp.planning.mesh import MeshLike, prepare
 from matgrasp.planning.quality import METHODS
@@ -23,16 +25,40 @@ def trial_options(mu: float = _T.quality.mu, cone_edges: int = _T.quality.cone_e
                   gap_tolerance: float = _T.gap_tolerance, contact_distance: float = _T.contact_distance,
                   cluster_radius: float = _T.cluster_radius, patch_grid: int = _T.patch_grid,
                   self_collision: bool = _T.self_collision, method: str = "expanding", threads: int = _T.threads,
-                  stage: str = "try_grasps") -> _core.GraspTrialOptions:
+                  support=None, stage: str = "try_grasps") -> _core.GraspTrialOptions:
     """A checked GraspTrialOptions from keyword arguments (see ``try_grasps``)."""
     if method not in METHODS:
         raise ValueError(f"{stage}: method must be one of {sorted(METHODS)}, got {method!r}")
+    normal, offset = support_plane(support, stage)
     o = arguments.fill(_core.GraspTrialOptions(), stage, **{"quality.mu": mu, "quality.cone_edges": cone_edges},
                        retract_step=retract_step, max_retract=max_retract, gap_tolerance=gap_tolerance,
                        contact_distance=contact_distance, cluster_radius=cluster_radius, patch_grid=patch_grid,
                        self_collision=self_collision, threads=threads)
     o.quality.method = METHODS[method]
+    o.support_normal, o.support_offset = normal, offset
     return arguments.checked(o)
+
+
+def support_plane(support, stage: str = "try_grasps"):
+    """(normal (3,), offset) of a support given as None (no table: a zero normal), a
+    (normal, offset) pair or anything with ``.normal`` and ``.offset`` (a RestingPose): the
+    table is the plane normal . x = offset in the object frame, normal pointing into the
+    object's side."""
+    if support is None:
+        return np.zeros(3), 0.0
+    if hasattr(support, "normal") and hasattr(support, "offset"):
+        support = (support.normal, support.offset)
+    try:
+        normal, offset = support
+        normal = np.asarray(normal, dtype=float).reshape(3)
+        offset = float(offset)
+    except (TypeError, ValueError):
+        raise ValueError(f"{stage}: support must be None, (normal (3,), offset) or a RestingPose, "
+                         f"got {support!r}") from None
+    length = np.linalg.norm(normal)
+    if not (np.all(np.isfinite(normal)) and np.isfinite(offset) and length > 1e-9):
+        raise ValueError(f"{stage}: support must have a finite non-zero normal and a finite offset, got {support!r}")
+    return normal / length, offset / length
 
 
 def try_grasps(mesh: MeshLike, hand: _core.HandModel, candidates, mu: float = _T.quality.mu,
@@ -49,7 +75,10 @@ def try_grasps(mesh: MeshLike, hand: _core.HandModel, candidates, mu: float = _T
     backed out in ``retract_step`` steps until collision-free, then bisected back to touching
     within ``gap_tolerance``; every DoF then closes until the links it moves touch. Links
     within ``contact_distance`` give one contact each (nearest object point), merged within
-    ``cluster_radius``. ``patch_grid`` n > 0: a touching box shape also adds the object points
+    ``cluster_radius``. ``support``: a table the object rests on, (normal, offset) in the
+    object frame (the plane normal . x = offset, normal into the object's side) or a
+    RestingPose; no hand link may cross it (status "support_collision" when the hand cannot be
+    placed clear of it). ``patch_grid`` n > 0: a touching box shape also adds the object points
     nearest an n x n grid over its face toward the object. ``self_collision``: a closing DoF
     also stops when its links touch other links of the hand. method: "expanding" (fast,
     volume NaN) or "hull" (epsilon and volume). threads: 0 = all cores.

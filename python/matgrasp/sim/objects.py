@@ -181,6 +181,9 @@ class SimObject:
     density: float
     rgba: Tuple[float, float, float, float]
     friction: float
+    # A plate fixed under the object (the paper's cardboard the moon and star were wired to):
+    # (pose (4, 4) of the plate's centre in the object frame, full sizes (3,)), or None.
+    base: Optional[Tuple[np.ndarray, np.ndarray]] = None
 
     @property
     def volume(self) -> float:
@@ -188,6 +191,7 @@ class SimObject:
 
     @property
     def mass(self) -> float:
+        """The object's mass (kg), without a base plate."""
         return self.volume * self.density
 
     def mjcf(self, body_name: str = "object", pos=(0, 0, 0), quat=(1, 0, 0, 0)) -> Tuple[str, str, dict]:
@@ -203,18 +207,32 @@ class SimObject:
             asset_xml.append(f'<mesh name="{body_name}_part{i}" vertex="{fmt(p)}"/>')
             geoms.append(f'<geom name="{body_name}_part{i}" type="mesh" mesh="{body_name}_part{i}" '
                          f'class="object_collision" density="0" friction="{self.friction:.9g} 0.005 0.0001"/>')
+        if self.base is not None:
+            from matgrasp.sim.urdf_mjcf import matrix_quat
+            T, size = self.base
+            geoms.append(f'<geom name="{body_name}_base" type="box" size="{fmt(np.asarray(size) / 2)}" '
+                         f'pos="{fmt(T[:3, 3])}" quat="{fmt(matrix_quat(T[:3, :3]))}" class="object_collision" '
+                         f'group="1" density="{BASE_DENSITY:.9g}" rgba="{fmt(BASE_RGBA)}" '
+                         f'friction="{self.friction:.9g} 0.005 0.0001"/>')
         body = (f'<body name="{body_name}" pos="{fmt(pos)}" quat="{fmt(quat)}">'
                 f'<freejoint name="{body_name}_free"/>' + "".join(geoms) + "</body>")
         return "\n".join(asset_xml), body, assets
 
 
+#: A base plate is cardboard: ~700 kg/m^3, brown (clear of the yellow objects and the red marker).
+BASE_DENSITY = 700.0
+BASE_RGBA = (0.55, 0.42, 0.3, 1.0)
+
+
 def sim_object(mesh, name: Optional[str] = None, density: float = 200.0, rgba=(0.85, 0.2, 0.15, 1.0),
-               friction: float = 1.0, decomposition: str = "auto") -> SimObject:
+               friction: float = 1.0, decomposition: str = "auto", base=None) -> SimObject:
     """A simulator object from a mesh (TriangleMesh, path or (V, F), metres).
 
     ``density`` kg/m^3 (default 200: the paper's objects are light, hollow household items; a
     0.6 l bottle weighs 0.12 kg); ``friction`` the sliding coefficient against the fingers;
-    ``decomposition`` as ``convex_decomposition``'s method.
+    ``decomposition`` as ``convex_decomposition``'s method; ``base`` (pose (4, 4) in the
+    object frame, sizes (3,)) a cardboard plate fixed under the object (see
+    matgrasp.execution.placement).
     """
     if not (np.isfinite(density) and density > 0):
         raise ValueError(f"sim_object: density must be > 0 kg/m^3, got {density!r}")
@@ -227,8 +245,13 @@ def sim_object(mesh, name: Optional[str] = None, density: float = 200.0, rgba=(0
         name = Path(mesh).stem if isinstance(mesh, (str, os.PathLike)) else "object"
     if not hasattr(mesh, "vertices"):
         mesh = matgrasp.load_mesh(mesh)
+    if base is not None:
+        T, size = np.asarray(base[0], dtype=float), np.asarray(base[1], dtype=float)
+        if T.shape != (4, 4) or size.shape != (3,) or not (np.all(np.isfinite(T)) and np.all(size > 0)):
+            raise ValueError("sim_object: base must be (pose (4, 4), three positive sizes)")
+        base = (T, size)
     return SimObject(name, mesh, convex_decomposition(mesh, method=decomposition), float(density), rgba,
-                     float(friction))
+                     float(friction), base)
 
 
 __all__ = ["METHODS", "Decomposition", "convex_decomposition", "cache_dir", "shipped_dir", "mesh_volume",

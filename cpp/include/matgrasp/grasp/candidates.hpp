@@ -9,6 +9,10 @@ struct CandidateOptions {
   LocalSymmetryOptions symmetry;
   int axis_directions = 4;  // approach directions on the circle around a symmetry axis
   bool flipped = true;      // each candidate also with the hand orientation negated
+  // Rim spheres also get approaches along both normals of their local symmetry plane (fingers
+  // still spread along the rim, closing across it): top grasps of flat objects lying on a
+  // table, whose in-plane rim approaches run into the table. Off: the paper's candidates.
+  bool plane_normal_approaches = false;
   // Fewer, well-spread candidates: at most one seed sphere per cube of this size (metres,
   // 0 = off), and at most max_seeds seed spheres (0 = off; the cube size then grows until
   // the count fits). Ties are broken by a seeded shuffle: deterministic.

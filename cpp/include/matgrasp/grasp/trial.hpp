@@ -41,6 +41,13 @@ struct GraspTrialOptions {
   // links, and pairs already touching when open, excepted). Off: fingers may pass through
   // each other, as in a contact-only simulation.
   bool self_collision = true;
+  // A support the object rests on (a table), as the plane {x : support_normal . x =
+  // support_offset} in the object frame, the normal pointing away from the table into the
+  // object's side. No hand shape may cross it: the retract must clear it, a closing finger
+  // stops on it (a touch of the table is not a contact on the object). A zero normal (the
+  // default) means no support: the paper's planner, which plans for the object alone.
+  Vec3 support_normal = Vec3::Zero();
+  double support_offset = 0.0;
   int threads = 0;  // 0 = all hardware threads; results do not depend on it
 };
 
@@ -52,6 +59,7 @@ enum class GraspStatus : std::int8_t {
   not_force_closure = 1,        // >= 2 contacts, epsilon == 0
   no_contact = 2,               // fewer than 2 contacts after closing
   collision_after_retract = 3,  // still colliding after max_retract: nothing else tested
+  support_collision = 4,        // the hand cannot be placed clear of the support plane
 };
 
 const char* to_string(GraspStatus s);

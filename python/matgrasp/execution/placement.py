@@ -1,0 +1,112 @@
+"""How an object is put on the robot's table for execution: which way up, and whether it is
+fixed on a base plate, as the paper's experimenters did (Sec. IV: "In case of the moon and the
+star, we fixed the object with wire on a small piece of cardboard in order to ensure an
+upright pose of the object. In case of the clown, we put the object on a small pedestal in
+order to reduce the risk of collision between the hand and the table.").
+
+The placement fixes the table's plane in the object frame, so grasps are planned for it
+(``plan_grasps(mesh, support=placement.pose)``: no hand link below the table) and the
+simulator builds the same thing (the base plate fixed to the object, lifted with it).
+
+Any mesh: its modelled pose (object z up) when that pose stands by itself (tipping angle of at
+least MIN_TIPPING_ANGLE), else its most probable stable resting pose (``resting_poses``). The
+bundled objects: data/objects/placements.json, the paper's set-up (see that file's notes).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+from typing import Optional
+
+import numpy as np
+
+from matgrasp.planning.resting import RestingPose, pose_with_up, resting_poses
+
+#: An object whose modelled pose topples at a smaller tilt than this is laid down instead
+#: (a nudge of the hand or a settling drop tilts it a few degrees).
+MIN_TIPPING_ANGLE = math.radians(10.0)
+#: A base plate reaches this far beyond the object's footprint on every side (m) ...
+BASE_MARGIN = 0.015
+#: ... and is at least this wide (m).
+BASE_MIN_WIDTH = 0.06
+
+
+@dataclasses.dataclass(frozen=True)
+class Placement:
+    """pose: how the object rests (its table plane in the object frame; pass it to
+    ``plan_grasps(support=...)``); base: thickness (m) of a plate fixed under it (0: none);
+    note: why this placement."""
+
+    pose: RestingPose
+    base: float = 0.0
+    note: str = ""
+
+    def __post_init__(self):
+        if not (np.isfinite(self.base) and self.base >= 0):
+            raise ValueError(f"Placement.base: expected a thickness >= 0 m, got {self.base!r}")
+
+    def object_pose(self, xy, yaw: float, table_height: float) -> np.ndarray:
+        """(4, 4) object pose in the robot frame on a table top at ``table_height``: the base
+        (if any) on the table, the object on the base, its centre of mass above ``xy``."""
+        return self.pose.placed(xy, yaw, table_height + self.base)
+
+    def base_box(self):
+        """(pose (4, 4) of the plate's centre in the object frame, sizes (3,)), or None."""
+        if self.base <= 0:
+            return None
+        p = self.pose
+        R = p.rotation.T  # columns: the plate's x, y and the table normal, in the object frame
+        pts = p.support_points if len(p.support_points) else p.centre_of_mass[None]
+        # The plate covers the object's footprint (its points near the table) plus a margin.
+        a, b = pts @ R[:, 0], pts @ R[:, 1]
+        lo = np.array([a.min(), b.min()]) - BASE_MARGIN
+        hi = np.array([a.max(), b.max()]) + BASE_MARGIN
+        centre2 = (lo + hi) / 2
+        size2 = np.maximum(hi - lo, BASE_MIN_WIDTH)
+        T = np.eye(4)
+        T[:3, :3] = R
+        T[:3, 3] = R[:, 0] * centre2[0] + R[:, 1] * centre2[1] + p.normal * (p.offset - self.base / 2)
+        return T, np.array([size2[0], size2[1], self.base])
+
+    def __repr__(self) -> str:
+        n = ", ".join(f"{v:+.2f}" for v in self.pose.normal)
+        base = f", on a {1000 * self.base:.0f} mm base" if self.base else ""
+        return f"<Placement up ({n}){base}: {self.note}>"
+
+
+def default_placement(mesh) -> Placement:
+    """The modelled pose (object z up) if it stands by itself, else the most probable stable
+    resting pose of the object."""
+    upright = pose_with_up(mesh, (0.0, 0.0, 1.0))
+    if upright.tipping_angle >= MIN_TIPPING_ANGLE:
+        return Placement(upright, note="as modelled (z up)")
+    poses = resting_poses(mesh)
+    steady = [r for r in poses if r.tipping_angle >= MIN_TIPPING_ANGLE] or poses
+    if not steady:
+        raise ValueError("default_placement: the object has no stable resting pose on a flat table")
+    return Placement(steady[0], note=f"its most probable resting pose (p = {steady[0].probability:.2f}); "
+                                     f"upright it topples at {math.degrees(upright.tipping_angle):.1f} deg")
+
+
+def bundled_placements() -> dict:
+    """{name: entry} of data/objects/placements.json (up axis, base thickness, note)."""
+    from matgrasp.resources import data_dir
+    return json.loads((data_dir() / "objects" / "placements.json").read_text())["objects"]
+
+
+def placement_for(mesh, name: Optional[str] = None) -> Placement:
+    """The bundled object's placement (the paper's set-up) when ``mesh`` is that bundled
+    object (same content), else ``default_placement(mesh)``."""
+    from matgrasp.fingerprint import mesh_hash
+    from matgrasp.resources import bundled_objects
+    import matgrasp
+    entries, files = bundled_placements(), bundled_objects()
+    if name in entries and name in files and mesh_hash(mesh) == mesh_hash(matgrasp.load_mesh(files[name])):
+        e = entries[name]
+        return Placement(pose_with_up(mesh, e["up"]), base=float(e.get("base", 0.0)), note=e["note"])
+    return default_placement(mesh)
+
+
+__all__ = ["Placement", "default_placement", "placement_for", "bundled_placements", "MIN_TIPPING_ANGLE"]
