@@ -3,8 +3,10 @@ object, in three conditions with the ground-truth object pose:
 (a) open loop without calibration error, (b) open loop with it, (c) visual servoing with it;
 and (d) = (c) with the object's pose estimated from the head cameras (matgrasp.perception).
 
-Per object: plan (seed 0), then --trials placements on the table (+-5 cm, random yaw, the
-object's resting pose), grasp selection once per placement, one attempt per condition, judged
+Per object: placed as matgrasp.execution.placement.placement_for says (the paper's set-up:
+moon and star upright on cardboard, the clown on a pedestal; data/objects/placements.json),
+planned for that table (plan_for_placement, seed 0), then --trials placements on the table
+(+-5 cm, random yaw; it comes to rest), grasp selection once per placement, one attempt per condition, judged
 by the simulator's ground truth (rose >= 0.08 m, < 2 cm slip in the hand, >= 2 hand parts in
 contact), then the shake test (m g along 6 directions) on the held ones.
 
@@ -24,8 +26,14 @@ import time
 import numpy as np
 
 import matgrasp
+from matgrasp.execution.placement import Placement, placement_for, plan_for_placement
 from matgrasp.execution.trials import CONDITIONS, run_trials, trial_line
+from matgrasp.planning.resting import pose_with_up
 from matgrasp.resources import bundled_objects
+
+
+def _as_modelled(mesh) -> Placement:
+    return Placement(pose_with_up(mesh, (0, 0, 1)), note="as modelled")
 
 
 def main(argv=None):
@@ -35,6 +43,9 @@ def main(argv=None):
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--figures", default=None, help="folder for execution_<object>_<condition>.png frames")
     ap.add_argument("--verbose", action="store_true", help="one line per attempt")
+    ap.add_argument("--paper-planner", action="store_true",
+                    help="plan without the table and put every object down as modelled (z up), as before the "
+                         "placements: the baseline")
     ap.add_argument("--conditions", nargs="*", default=list(CONDITIONS), choices=list(CONDITIONS))
     args = ap.parse_args(argv)
     objects = bundled_objects()
@@ -50,8 +61,13 @@ def main(argv=None):
         database = _perception_database([objects[n] for n in names], None, print)
     for name in names:
         mesh = matgrasp.load_mesh(objects[name])
-        gs = matgrasp.plan_grasps(mesh, hand="armar3_right", seed=args.seed)
+        placement = placement_for(mesh, name) if not args.paper_planner else None
+        if args.paper_planner:  # the session-2 protocol: no table in planning, objects as modelled
+            gs = matgrasp.plan_grasps(mesh, hand="armar3_right", seed=args.seed)
+        else:
+            gs = plan_for_placement(mesh, placement, seed=args.seed)
         trials = run_trials(mesh, gs, name=name, trials=args.trials, seed=args.seed, conditions=conditions,
+                            placement=placement if placement is not None else _as_modelled(mesh),
                             robot=robot, database=database, pictures=args.figures, picture_conditions=("servo_error",),
                             progress=(lambda t: print("  " + trial_line(t), flush=True)) if args.verbose else None)
         rows.append((name, trials))

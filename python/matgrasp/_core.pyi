@@ -915,6 +915,14 @@ class CandidateOptions:
     def max_seeds(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def plane_normal_approaches(self) -> bool:
+        """
+        rim spheres also approached along their plane's normals (top grasps of flat objects)
+        """
+    @plane_normal_approaches.setter
+    def plane_normal_approaches(self, arg0: bool) -> None:
+        ...
+    @property
     def seed(self) -> int:
         ...
     @seed.setter
@@ -1087,12 +1095,15 @@ class GraspStatus:
       no_contact : fewer than 2 contacts after closing
     
       collision_after_retract : still colliding after max_retract: nothing else tried
+    
+      support_collision : the hand cannot be placed clear of the support plane (the table)
     """
     __members__: typing.ClassVar[dict[str, GraspStatus]]
     collision_after_retract: typing.ClassVar[GraspStatus]
     force_closure: typing.ClassVar[GraspStatus]
     no_contact: typing.ClassVar[GraspStatus]
     not_force_closure: typing.ClassVar[GraspStatus]
+    support_collision: typing.ClassVar[GraspStatus]
     @typing.overload
     def __eq__(self, other: GraspStatus) -> bool:
         ...
@@ -1193,6 +1204,22 @@ class GraspTrialOptions:
         """
     @self_collision.setter
     def self_collision(self, arg0: bool) -> None:
+        ...
+    @property
+    def support_normal(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (3,) the table's plane normal in the object frame, pointing into the object's side; zero = no table
+        """
+    @support_normal.setter
+    def support_normal(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        ...
+    @property
+    def support_offset(self) -> float:
+        """
+        metres: the table is the plane support_normal . x = support_offset
+        """
+    @support_offset.setter
+    def support_offset(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def threads(self) -> int:

@@ -39,6 +39,7 @@ def run_execute(args, out=print) -> int:
     """Run the trials of ``args`` (see add_execute_command); returns the exit code (0 when the
     command ran, whatever the success rate)."""
     import matgrasp
+    from matgrasp.execution.placement import placement_for, plan_for_placement
     from matgrasp.execution.trials import best_grasps, run_trials, trial_line
     from matgrasp.resources import bundled_objects
     if args.trials < 1:
@@ -61,13 +62,15 @@ def run_execute(args, out=print) -> int:
     for path in paths:
         name = Path(path).stem
         mesh = matgrasp.load_mesh(str(path), units=args.units)
-        gs = matgrasp.plan_grasps(mesh, hand="armar3_right", seed=args.seed)
+        placement = placement_for(mesh, name)
+        gs = plan_for_placement(mesh, placement, seed=args.seed)
         if top is not None:
             gs = best_grasps(gs, top)
-        out(f"{name}: {len(gs)} grasps planned, {int(gs.force_closure.sum())} force closure; "
-            f"{args.trials} placements, condition {condition}")
+        out(f"{name}: placed {placement.note}; {len(gs)} grasps planned for that table, "
+            f"{int(gs.force_closure.sum())} force closure; {args.trials} placements, condition {condition}")
         trials = run_trials(mesh, gs, name=name, trials=args.trials, seed=args.seed, conditions=(condition,),
-                            pictures=output, progress=lambda t: out(trial_line(t)), database=database)
+                            pictures=output, progress=lambda t: out(trial_line(t)), database=database,
+                            placement=placement)
         if output is not None:
             output.mkdir(parents=True, exist_ok=True)
             records = [dict(placement=t.placement, condition=t.condition, success=t.success, reason=t.reason,

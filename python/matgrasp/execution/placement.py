@@ -76,6 +76,29 @@ class Placement:
         return f"<Placement up ({n}){base}: {self.note}>"
 
 
+#: Planning for the table: more seed spheres than plan_grasps' default 64, since the table
+#: blocks most candidates (on the gnome 48 force-closure grasps of 388 with 64 seeds and a
+#: grasp for 7 of 10 placements; 159 of 1366 and 10 of 10 with 256).
+TABLE_MAX_SEEDS = 256
+#: ... and of those at most this many force-closure grasps (largest epsilon) go on to
+#: selection, whose IK takes ~10 ms a grasp (the bottle has ~700: 7 s a placement).
+TABLE_MAX_GRASPS = 150
+
+
+def plan_for_placement(mesh, placement: Placement, hand="armar3_right", seed: int = 0,
+                       top: Optional[int] = TABLE_MAX_GRASPS, **options):
+    """``plan_grasps`` for the object standing as ``placement`` says: the table as support
+    plane, top grasps of flat parts (plane_normal_approaches) and TABLE_MAX_SEEDS seeds
+    (keyword arguments override); the ``top`` (default TABLE_MAX_GRASPS) force-closure
+    grasps of largest epsilon (None: all tried grasps)."""
+    import matgrasp
+    from matgrasp.execution.trials import best_grasps
+    kw = dict(support=placement.pose, plane_normal_approaches=True, max_seeds=TABLE_MAX_SEEDS)
+    kw.update(options)
+    gs = matgrasp.plan_grasps(mesh, hand=hand, seed=seed, **kw)
+    return gs if top is None else best_grasps(gs, min(top, int(gs.force_closure.sum())))
+
+
 def default_placement(mesh) -> Placement:
     """The modelled pose (object z up) if it stands by itself, else the most probable stable
     resting pose of the object."""
@@ -109,4 +132,5 @@ def placement_for(mesh, name: Optional[str] = None) -> Placement:
     return default_placement(mesh)
 
 
-__all__ = ["Placement", "default_placement", "placement_for", "bundled_placements", "MIN_TIPPING_ANGLE"]
+__all__ = ["Placement", "default_placement", "placement_for", "plan_for_placement", "bundled_placements",
+           "MIN_TIPPING_ANGLE", "TABLE_MAX_SEEDS"]

@@ -56,15 +56,7 @@ class Trial:
 def best_grasps(grasp_set, n: int):
     """The GraspSet restricted to its n force-closure grasps of largest epsilon (selection
     runs IK per grasp: fewer grasps, a faster selection)."""
-    rows = grasp_set.best(n)
-    pts = [grasp_set.contacts(g) for g in rows]
-    offsets = np.concatenate([[0], np.cumsum([len(p) for p, _ in pts])]).astype(grasp_set.contact_offsets.dtype)
-    arrays = {f: getattr(grasp_set, f)[rows] for f in ("poses", "joint_values", "epsilon", "volume", "force_closure",
-                                                         "status", "candidate", "targets", "approaches", "orientations")}
-    empty = np.zeros((0, 3))
-    return dataclasses.replace(grasp_set, **arrays, contact_offsets=offsets,
-                               contact_points=np.concatenate([p for p, _ in pts]) if pts else empty,
-                               contact_normals=np.concatenate([q for _, q in pts]) if pts else empty)
+    return grasp_set.subset(grasp_set.best(n))
 
 
 def placements(scene, n: int, seed: int, jitter: float = 0.05, placement=None):

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -394,4 +395,65 @@ TEST(GraspTrial, BadInputThrows) {
   none.approaches.resize(0, 3);
   none.orientations.resize(0, 3);
   EXPECT_TRUE(run_trials(cube, *hand, none).empty());
+}
+
+// The table: a flat box (10 x 6 x 4 cm) resting on the plane z = -0.02 of its frame, grasped
+// from the top by the ARMAR hand across its 6 cm width. With the table given, no point of any
+// hand shape ends below the plane (the box shapes' corners are their lowest points); without
+// it, the fingers close through it. From below, or sideways at table height (the hand is
+// wider than the 2 cm between the box's middle and the table), the hand cannot be placed.
+TEST(GraspTrial, SupportPlaneKeepsTheHandAboveTheTable) {
+  const auto hand = load_hand("armar3_right", kHandsDir);
+  const TriangleMesh box = test::box(0.05, 0.03, 0.02);
+  auto lowest = [&](const OneTrial& r) {
+    double low = 1e9;
+    for (const auto& b : shape_boxes(*hand, r)) low = std::min(low, b.min().z());
+    return low;
+  };
+  GraspTrialOptions on_table;
+  on_table.support_normal = Vec3::UnitZ();
+  on_table.support_offset = -0.02;
+  const Candidates top = one_candidate(Vec3::Zero(), -Vec3::UnitZ(), Vec3::UnitX());
+  const OneTrial free = run_trials(box, *hand, top)[0];
+  const OneTrial held = run_trials(box, *hand, top, on_table)[0];
+  EXPECT_LT(lowest(free), -0.02 - 0.005);  // the fingertips end well below the table top
+  EXPECT_NE(held.status, GraspStatus::support_collision);
+  EXPECT_GE(lowest(held), -0.02 - 1e-9);
+  // Without the table the palm meets the box top; with it the open fingers, which reach
+  // past the palm along the approach, hold the hand higher: it backs out until they clear
+  // the table (bisected to the gap tolerance, as for the object).
+  EXPECT_GT(held.retract, free.retract + 0.005);
+  EXPECT_LE((held.dofs - hand->open_preshape()).cwiseAbs().sum(),
+            (free.dofs - hand->open_preshape()).cwiseAbs().sum());
+
+  const OneTrial below = run_trials(box, *hand, one_candidate(Vec3::Zero(), Vec3::UnitZ(), Vec3::UnitX()), on_table)[0];
+  EXPECT_EQ(below.status, GraspStatus::support_collision);
+  EXPECT_EQ(below.contacts.rows(), 0);
+  const OneTrial side = run_trials(box, *hand, one_candidate(Vec3::Zero(), Vec3::UnitY(), Vec3::UnitX()), on_table)[0];
+  EXPECT_EQ(side.status, GraspStatus::support_collision);
+  // The same side approach without the table is placed (touching the box).
+  EXPECT_NE(run_trials(box, *hand, one_candidate(Vec3::Zero(), Vec3::UnitY(), Vec3::UnitX()))[0].status,
+            GraspStatus::support_collision);
+
+  GraspTrialOptions bad;
+  bad.support_normal = Vec3(std::nan(""), 0, 1);
+  EXPECT_THROW(try_grasps(PreparedObject(box), *hand, top, bad), std::invalid_argument);
+  bad.support_normal = Vec3::UnitZ();
+  bad.support_offset = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(try_grasps(PreparedObject(box), *hand, top, bad), std::invalid_argument);
+}
+
+// A support plane given with a non-unit normal means the same plane (n . x = offset scaled).
+TEST(GraspTrial, SupportPlaneNormalIsNormalised) {
+  const auto hand = load_hand("armar3_right", kHandsDir);
+  const TriangleMesh box = test::box(0.05, 0.03, 0.02);
+  GraspTrialOptions unit, scaled;
+  unit.support_normal = Vec3::UnitZ();
+  unit.support_offset = -0.02;
+  scaled.support_normal = 4.0 * Vec3::UnitZ();
+  scaled.support_offset = -0.08;
+  const Candidates top = one_candidate(Vec3::Zero(), -Vec3::UnitZ(), Vec3::UnitX());
+  const OneTrial a = run_trials(box, *hand, top, unit)[0], b = run_trials(box, *hand, top, scaled)[0];
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_LE((a.dofs - b.dofs).cwiseAbs().maxCoeff(), 1e-12);
 }

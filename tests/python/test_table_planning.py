@@ -1,0 +1,149 @@
+"""Planning for a table: resting poses (known answers on a box and a tetrahedron), the support
+plane of the grasp trial as seen from Python, plane-normal approaches, and placements (the
+paper's base plates) in the simulator."""
+
+import math
+
+import numpy as np
+import pytest
+
+import matgrasp
+import shapes
+from matgrasp.planning.resting import pose_with_up, resting_poses
+from matgrasp.resources import bundled_objects
+
+
+def box_mesh(a=0.05, b=0.03, c=0.02):
+    V, F = shapes.box(a, b, c)
+    return matgrasp.load_mesh((V, F))
+
+
+def test_box_resting_poses_known_answers():
+    # A 10 x 6 x 4 cm box: six stable faces. On a face the centre of mass stands h above it
+    # and the nearest edge is m away: it topples at atan(m / h).
+    poses = resting_poses(box_mesh())
+    assert len(poses) == 6
+    assert sum(p.probability for p in poses) == pytest.approx(1.0, abs=1e-9)
+    by_axis = {}
+    for p in poses:
+        axis = int(np.argmax(np.abs(p.normal)))
+        assert abs(p.normal[axis]) == pytest.approx(1.0, abs=1e-9)
+        by_axis.setdefault(axis, []).append(p)
+    expected = {2: (0.02, 0.03), 1: (0.03, 0.02), 0: (0.05, 0.02)}  # axis: (height, margin)
+    for axis, (h, m) in expected.items():
+        pair = by_axis[axis]
+        assert len(pair) == 2
+        for p in pair:
+            assert p.com_height == pytest.approx(h, abs=1e-9)
+            assert math.degrees(p.tipping_angle) == pytest.approx(math.degrees(math.atan2(m, h)), abs=1e-6)
+            assert p.offset == pytest.approx(-h, abs=1e-9)
+        # opposite faces are equally likely (20,000 directions: +-0.01)
+        assert pair[0].probability == pytest.approx(pair[1].probability, abs=0.01)
+    # bigger faces are likelier
+    share = {a: sum(p.probability for p in ps) for a, ps in by_axis.items()}
+    assert share[2] > share[1] > share[0] > 0.05
+
+
+def test_tetrahedron_lands_on_each_face_alike():
+    V = np.array([[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]], float) * 0.03
+    F = np.array([[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 2]])
+    poses = resting_poses(matgrasp.load_mesh((V, F)))
+    assert len(poses) == 4
+    for p in poses:
+        assert p.probability == pytest.approx(0.25, abs=0.01)
+        # centroid over the face's centroid, 1/3 of the face-to-face distance (inradius):
+        # the nearest edge is at the incircle radius r_in of the face, the height the inradius.
+        side = math.sqrt(8) * 0.03
+        inradius, incircle = side / math.sqrt(24), side / math.sqrt(12)
+        assert p.com_height == pytest.approx(inradius, rel=1e-9)
+        assert p.tipping_angle == pytest.approx(math.atan2(incircle, inradius), rel=1e-9)
+
+
+def test_placed_pose_puts_the_lowest_point_on_the_table_under_the_centre():
+    mesh = box_mesh()
+    p = [q for q in resting_poses(mesh) if q.normal[0] > 0.9][0]
+    T = p.placed((0.3, 0.6), yaw=0.7, table_height=0.95)
+    V = np.asarray(mesh.vertices) @ T[:3, :3].T + T[:3, 3]
+    assert V[:, 2].min() == pytest.approx(0.95, abs=1e-12)
+    com = T[:3, :3] @ p.centre_of_mass + T[:3, 3]
+    assert com[:2] == pytest.approx([0.3, 0.6], abs=1e-12)
+    assert T[:3, :3] @ p.normal == pytest.approx([0, 0, 1], abs=1e-12)
+
+
+def test_pose_with_up_says_which_bundled_figures_topple():
+    # the look-alikes' centres of mass: the clown topples at ~5 deg, the gnome at once; the
+    # bottle stands (the simulator agrees: tests/python/test_sim_objects.py, and below).
+    objects = bundled_objects()
+    tip = {n: math.degrees(pose_with_up(matgrasp.load_mesh(objects[n])).tipping_angle)
+           for n in ("clown", "gnome", "bottle")}
+    assert tip["clown"] < 10
+    assert tip["gnome"] < 1
+    assert tip["bottle"] > 15
+
+
+def test_support_argument_is_checked():
+    mesh = box_mesh()
+    for bad in ("table", ((0, 0, 0), 0.0), ((0, 0, 1), float("nan")), ((0, 1), 0.0)):
+        with pytest.raises(ValueError, match="support"):
+            matgrasp.plan_grasps(mesh, support=bad)
+
+
+def test_support_plane_keeps_every_grasp_above_the_table():
+    # The bundled box standing on its end: every placed hand has all its shapes' corners on
+    # the table's side (the plane x = -0.05 of the box frame); without the table some go under.
+    from matgrasp.execution.placement import placement_for
+    mesh = matgrasp.load_mesh(bundled_objects()["box"])
+    pl = placement_for(mesh, "box")
+    hand = matgrasp.load_hand("armar3_right")
+    sizes = np.array([s.size for s in hand.collision_shapes])
+    corners = np.array([[sx, sy, sz] for sx in (-0.5, 0.5) for sy in (-0.5, 0.5) for sz in (-0.5, 0.5)])
+
+    def lowest(gs, g):
+        S = hand.shape_poses(gs.joint_values[g])
+        pts = np.einsum("sij,skj->ski", S[:, :3, :3], corners[None] * sizes[:, None]) + S[:, None, :3, 3]
+        world = pts.reshape(-1, 3) @ gs.poses[g][:3, :3].T + gs.poses[g][:3, 3]
+        return float(np.min(world @ pl.pose.normal) - pl.pose.offset)
+
+    with_table = matgrasp.plan_grasps(mesh, support=pl.pose, seed=0)
+    without = matgrasp.plan_grasps(mesh, seed=0)
+    placed = np.flatnonzero(with_table.status != "support_collision")
+    assert len(placed) > 10 and with_table.force_closure.sum() > 5
+    assert min(lowest(with_table, g) for g in placed) >= -1e-6
+    assert min(lowest(without, g) for g in range(len(without))) < -0.005
+    assert with_table.info["parameters"]["support"] == pytest.approx([*pl.pose.normal, pl.pose.offset])
+
+
+def test_plane_normal_approaches_add_two_per_rim_candidate():
+    mesh = box_mesh()
+    ma = matgrasp.medial_axis(mesh, seed=0)
+    plain = matgrasp.candidate_grasps(ma)
+    more = matgrasp.candidate_grasps(ma, plane_normal_approaches=True)
+    rim = int(np.sum(plain.classes == "plane_rim"))
+    assert rim > 0
+    assert len(more) == len(plain) + 2 * rim
+    # the box's medial plane is z = 0: the new approaches run along +-z, perpendicular to the
+    # orientations (along the rims)
+    vertical = lambda c: int(np.sum(np.abs(c.approaches[:, 2]) > 0.99))
+    assert vertical(more) - vertical(plain) == 2 * rim
+    assert np.abs(np.einsum("ij,ij->i", more.approaches, more.orientations)).max() < 1e-9
+
+
+def test_base_plate_holds_a_toppling_figure_upright():
+    pytest.importorskip("mujoco")
+    from matgrasp.execution.placement import Placement, placement_for
+    from matgrasp.robot import standard_scene
+    from matgrasp.sim import sim_object
+    from matgrasp.sim.armar import SimulatedArmar
+    mesh = matgrasp.load_mesh(bundled_objects()["gnome"])
+    scene = standard_scene()
+    tilts = {}
+    for label, pl in (("base", placement_for(mesh, "gnome")), ("none", Placement(pose_with_up(mesh)))):
+        T = pl.object_pose(scene.object_xy, 0.4, scene.table_top_height)
+        sim = SimulatedArmar(sim_object(mesh, "gnome", base=pl.base_box()), T, scene=scene, settle=0.0)
+        rest = sim.settle_object()
+        sim.close()
+        R = T[:3, :3].T @ rest[:3, :3]
+        tilts[label] = math.degrees(math.acos(np.clip((np.trace(R) - 1) / 2, -1, 1)))
+    assert placement_for(mesh, "gnome").base > 0
+    assert tilts["base"] < 1.0
+    assert tilts["none"] > 30.0
