@@ -85,15 +85,24 @@ TABLE_MAX_SEEDS = 256
 TABLE_MAX_GRASPS = 150
 
 
+#: ... and the hand is kept this far above the table (m): a hand planned to graze it ends a
+#: few millimetres lower under the arm's calibration error and drags its palm on the table,
+#: stalling the approach (the bottle: 3 of 10 attempts with the error and servoing).
+TABLE_CLEARANCE = 0.02
+
+
 def plan_for_placement(mesh, placement: Placement, hand="armar3_right", seed: int = 0,
-                       top: Optional[int] = TABLE_MAX_GRASPS, **options):
+                       top: Optional[int] = TABLE_MAX_GRASPS, clearance: float = TABLE_CLEARANCE, **options):
     """``plan_grasps`` for the object standing as ``placement`` says: the table as support
-    plane, top grasps of flat parts (plane_normal_approaches) and TABLE_MAX_SEEDS seeds
-    (keyword arguments override); the ``top`` (default TABLE_MAX_GRASPS) force-closure
-    grasps of largest epsilon (None: all tried grasps)."""
+    plane raised by ``clearance`` (m), top grasps of flat parts (plane_normal_approaches) and
+    TABLE_MAX_SEEDS seeds (keyword arguments override); the ``top`` (default
+    TABLE_MAX_GRASPS) force-closure grasps of largest epsilon (None: all tried grasps)."""
     import matgrasp
     from matgrasp.execution.trials import best_grasps
-    kw = dict(support=placement.pose, plane_normal_approaches=True, max_seeds=TABLE_MAX_SEEDS)
+    if not (np.isfinite(clearance) and clearance >= 0):
+        raise ValueError(f"plan_for_placement: clearance must be >= 0 m, got {clearance!r}")
+    support = (placement.pose.normal, placement.pose.offset + clearance)
+    kw = dict(support=support, plane_normal_approaches=True, max_seeds=TABLE_MAX_SEEDS)
     kw.update(options)
     gs = matgrasp.plan_grasps(mesh, hand=hand, seed=seed, **kw)
     return gs if top is None else best_grasps(gs, min(top, int(gs.force_closure.sum())))
@@ -133,4 +142,4 @@ def placement_for(mesh, name: Optional[str] = None) -> Placement:
 
 
 __all__ = ["Placement", "default_placement", "placement_for", "plan_for_placement", "bundled_placements",
-           "MIN_TIPPING_ANGLE", "TABLE_MAX_SEEDS"]
+           "MIN_TIPPING_ANGLE", "TABLE_CLEARANCE", "TABLE_MAX_GRASPS", "TABLE_MAX_SEEDS"]

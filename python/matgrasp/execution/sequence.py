@@ -25,6 +25,7 @@ import numpy as np
 from matgrasp.execution.gaze import gaze_angles
 from matgrasp.execution.records import AttemptRecord
 from matgrasp.execution.servo import HAND_FRAME, chain_q, move_chain, servo_to
+from matgrasp.planning.hand import SQUEEZE, closing_targets
 from matgrasp.robot.driver import ArmarDriver
 
 CHAIN = "torso_right_arm"
@@ -43,7 +44,7 @@ class ExecutionOptions:
     min_move_time: float = 0.6
     approach_waypoints: int = 4
     approach_time: float = 1.5
-    squeeze: float = 0.15
+    squeeze: float = SQUEEZE
     hand_effort: float = 2.0
     close_time: float = 1.2
     lift: float = 0.10
@@ -273,11 +274,9 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
 
     # closed DoFs plus the squeeze, within the joint limits (a DoF resting on its limit is
     # not blocked by the object)
-    target = {}
-    for j, d in enumerate(dofs):
-        i = robot.joint_names.index(d)
-        goal = hand_q[j] if d == "palm_flexion" else hand_q[j] + o.squeeze
-        target[d] = float(np.clip(goal, robot.lower_limits[i], robot.upper_limits[i]))
+    rows = [robot.joint_names.index(d) for d in dofs]
+    goal = closing_targets(hand_q, dofs, o.squeeze, robot.lower_limits[rows], robot.upper_limits[rows])
+    target = {d: float(g) for d, g in zip(dofs, goal)}
     driver.command_hand(target, o.hand_effort)
     driver.wait(o.close_time)
     hs = driver.hand_state()

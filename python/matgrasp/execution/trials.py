@@ -77,12 +77,13 @@ def placements(scene, n: int, seed: int, jitter: float = 0.05, placement=None):
 
 def check_support(grasp_set, placement) -> None:
     """Warns when the grasps were planned for another table plane than the placement's (or for
-    none): their hands may then reach under the table or miss grasps that clear it."""
+    none): their hands may then reach under the table or miss grasps that clear it. A plane
+    raised by up to 5 cm (a clearance, as plan_for_placement keeps) counts as the same."""
     import warnings
     planned = (grasp_set.info.get("parameters") or {}).get("support")
     want = np.r_[placement.pose.normal, placement.pose.offset]
     if planned is None or np.degrees(np.arccos(np.clip(np.dot(planned[:3], want[:3]), -1, 1))) > 1.0 \
-            or abs(planned[3] - want[3]) > 1e-3:
+            or not (-1e-3 <= planned[3] - want[3] <= 0.05):
         warnings.warn(f"run_trials: the grasps were planned for support {planned}, the object is placed on "
                       f"{np.round(want, 4).tolist()} ({placement!r}); plan with plan_grasps(mesh, support=placement.pose)",
                       stacklevel=3)

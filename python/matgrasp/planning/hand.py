@@ -5,7 +5,9 @@ from __future__ import annotations
 import functools
 import os
 from pathlib import Path
-from typing import Union
+from typing import Sequence, Union
+
+import numpy as np
 
 from matgrasp import _core
 from matgrasp.resources import data_dir
@@ -43,6 +45,31 @@ def load_hand(name_or_path: Union[str, os.PathLike]) -> HandModel:
     return _load_cached(name_or_path, stamp)
 
 
+#: How far past the planned contact angles (rad) a closing command drives every finger DoF.
+#: The planner stops each finger at first touch, where a position-controlled finger presses
+#: with ~0 N m: in the simulator planned force-closure grasps held 52 % without and 96 % with
+#: this squeeze (benchmarks/README_execution.md, floating hand); closing every DoF to its
+#: limit instead held 87 % (fingers curl past thin handles). The palm flexion, a posture
+#: rather than a grip, is not squeezed.
+SQUEEZE = 0.15
+
+
+def closing_targets(joint_values, dof_names: Sequence[str], squeeze: float = SQUEEZE,
+                    lower=None, upper=None) -> np.ndarray:
+    """The DoF targets that execute a planned grasp: its closed joint values plus ``squeeze``
+    on every finger DoF (all but "palm_flexion"), clipped to [lower, upper] when given."""
+    q = np.asarray(joint_values, dtype=float).copy()
+    if q.shape != (len(dof_names),):
+        raise ValueError(f"closing_targets: {q.shape} joint values for {len(dof_names)} DoFs")
+    if not (np.isfinite(squeeze) and squeeze >= 0):
+        raise ValueError(f"closing_targets: squeeze must be >= 0 rad, got {squeeze!r}")
+    fingers = np.array([d != "palm_flexion" for d in dof_names])
+    q[fingers] += squeeze
+    if lower is not None or upper is not None:
+        q = np.clip(q, -np.inf if lower is None else lower, np.inf if upper is None else upper)
+    return q
+
+
 @functools.lru_cache(maxsize=16)
 def _load_cached(name_or_path: str, stamp) -> HandModel:
     # HandModel is immutable, so one model per file (and modification time) is shared: its
@@ -52,5 +79,5 @@ def _load_cached(name_or_path: str, stamp) -> HandModel:
 
 __all__ = [
     "HandModel", "HandLink", "HandJoint", "CollisionShape", "JointType", "ShapeType",
-    "HANDS_DIR", "bundled_hands", "load_hand",
+    "HANDS_DIR", "SQUEEZE", "bundled_hands", "closing_targets", "load_hand",
 ]

@@ -21,6 +21,7 @@ import numpy as np
 
 from matgrasp.resources import data_dir
 from matgrasp.sim._mujoco import mujoco
+from matgrasp.planning.hand import SQUEEZE, closing_targets
 from matgrasp.sim.hand_mjcf import finger_of, hand_actuators, to_xml
 from matgrasp.sim.objects import SimObject
 from matgrasp.sim.physics import ROBOT_CONAFFINITY, ROBOT_CONTYPE, VISUAL_XML, PhysicsSettings
@@ -131,7 +132,7 @@ class FloatingHandRig:
 
     # -- one trial ------------------------------------------------------------------------
 
-    def trial(self, grasp_pose, joint_values, squeeze: float = 0.15, close_time: float = 0.5,
+    def trial(self, grasp_pose, joint_values, squeeze: float = SQUEEZE, close_time: float = 0.5,
               settle_time: float = 0.5, lift: float = 0.10, lift_time: float = 1.0, hold_time: float = 1.0,
               shake_time: float = 0.5, min_rise: float = 0.08, max_slip: float = 0.02, shake: bool = True,
               on_stage=None) -> HoldResult:
@@ -154,10 +155,7 @@ class FloatingHandRig:
         d.mocap_pos[0] = pose[:3, 3]
         d.mocap_quat[0] = matrix_quat(pose[:3, :3])
         lo, hi = m.actuator_ctrlrange[:, 0], m.actuator_ctrlrange[:, 1]
-        target = q.copy()
-        fingers = np.array([finger_of(n) != "palm" for n in self.dofs])
-        target[fingers] += squeeze
-        target = np.clip(target, lo, hi)
+        target = closing_targets(q, self.dofs, squeeze, lo, hi)
         mujoco.mj_forward(m, d)
         if on_stage:
             on_stage("grasp")
