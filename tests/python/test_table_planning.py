@@ -147,3 +147,30 @@ def test_base_plate_holds_a_toppling_figure_upright():
     assert placement_for(mesh, "gnome").base > 0
     assert tilts["base"] < 1.0
     assert tilts["none"] > 30.0
+
+
+def test_closing_targets_squeeze_fingers_not_the_palm():
+    from matgrasp.planning.hand import SQUEEZE, closing_targets
+    names = ["palm_flexion", "thumb_j0", "index_j0"]
+    q = closing_targets([0.3, 0.5, 1.5], names, lower=[-1.6, 0, 0], upper=[1.6, 1.57, 1.57])
+    assert q == pytest.approx([0.3, 0.5 + SQUEEZE, 1.57])   # the last clipped at its limit
+    assert closing_targets([0.3, 0.5, 1.5], names, squeeze=0.0) == pytest.approx([0.3, 0.5, 1.5])
+    with pytest.raises(ValueError, match="squeeze"):
+        closing_targets([0.3, 0.5, 1.5], names, squeeze=-0.1)
+    with pytest.raises(ValueError, match="joint values"):
+        closing_targets([0.3, 0.5], names)
+
+
+def test_trials_warn_when_grasps_ignore_the_table():
+    from matgrasp.execution.placement import placement_for, plan_for_placement
+    from matgrasp.execution.trials import check_support
+    mesh = matgrasp.load_mesh(bundled_objects()["box"])
+    pl = placement_for(mesh, "box")
+    with pytest.warns(UserWarning, match="planned for support None"):
+        check_support(matgrasp.plan_grasps(mesh, seed=0, max_seeds=8), pl)
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        gs = plan_for_placement(mesh, pl, max_seeds=8)
+        check_support(gs, pl)   # the 1 cm clearance is the same table
+    assert gs.info["parameters"]["support"][3] == pytest.approx(pl.pose.offset + 0.01)

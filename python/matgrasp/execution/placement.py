@@ -80,23 +80,22 @@ class Placement:
 #: blocks most candidates (on the gnome 48 force-closure grasps of 388 with 64 seeds and a
 #: grasp for 7 of 10 placements; 159 of 1366 and 10 of 10 with 256).
 TABLE_MAX_SEEDS = 256
-#: ... and of those at most this many force-closure grasps (largest epsilon) go on to
-#: selection, whose IK takes ~10 ms a grasp (the bottle has ~700: 7 s a placement).
-TABLE_MAX_GRASPS = 150
 
 
 #: ... and the hand is kept this far above the table (m): a hand planned to graze it ends a
 #: few millimetres lower under the arm's calibration error and drags its palm on the table,
-#: stalling the approach (the bottle: 3 of 10 attempts with the error and servoing).
-TABLE_CLEARANCE = 0.02
+#: stalling the approach (the bottle: 3 of 10 attempts with the error and servoing). 2 cm
+#: cost the clown on its pedestal 5 of 10 placements (no grasp left).
+TABLE_CLEARANCE = 0.01
 
 
 def plan_for_placement(mesh, placement: Placement, hand="armar3_right", seed: int = 0,
-                       top: Optional[int] = TABLE_MAX_GRASPS, clearance: float = TABLE_CLEARANCE, **options):
+                       top: Optional[int] = None, clearance: float = TABLE_CLEARANCE, **options):
     """``plan_grasps`` for the object standing as ``placement`` says: the table as support
     plane raised by ``clearance`` (m), top grasps of flat parts (plane_normal_approaches) and
-    TABLE_MAX_SEEDS seeds (keyword arguments override); the ``top`` (default
-    TABLE_MAX_GRASPS) force-closure grasps of largest epsilon (None: all tried grasps)."""
+    TABLE_MAX_SEEDS seeds (keyword arguments override); with ``top``, only its ``top``
+    force-closure grasps of largest epsilon (None: all tried grasps; selection with
+    max_selected tries them best first and stops early)."""
     import matgrasp
     from matgrasp.execution.trials import best_grasps
     if not (np.isfinite(clearance) and clearance >= 0):
@@ -142,4 +141,4 @@ def placement_for(mesh, name: Optional[str] = None) -> Placement:
 
 
 __all__ = ["Placement", "default_placement", "placement_for", "plan_for_placement", "bundled_placements",
-           "MIN_TIPPING_ANGLE", "TABLE_CLEARANCE", "TABLE_MAX_GRASPS", "TABLE_MAX_SEEDS"]
+           "MIN_TIPPING_ANGLE", "TABLE_CLEARANCE", "TABLE_MAX_SEEDS"]

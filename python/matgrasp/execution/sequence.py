@@ -188,7 +188,7 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
 
     if selection is None:
         selection = select_grasps(grasp_set, T_obj, robot, scene=scene, object_mesh=object_mesh,
-                                  pregrasp_distance=o.pregrasp_distance)
+                                  pregrasp_distance=o.pregrasp_distance, max_selected=o.max_grasps)
     if selection.joint_names != list(chain.joint_names):
         raise ValueError(f"selection: made for joints {selection.joint_names}, expected {list(chain.joint_names)}")
     clock.stage("select")

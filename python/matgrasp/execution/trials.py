@@ -137,7 +137,8 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
                 settled = sim.object_pose()
                 t = time.perf_counter()
                 selection = select_grasps(grasp_set, settled, robot, scene=scene, object_mesh=mesh,
-                                          pregrasp_distance=options.pregrasp_distance)
+                                          pregrasp_distance=options.pregrasp_distance,
+                                          max_selected=options.max_grasps)
                 select_s = time.perf_counter() - t
             monitor = HoldMonitor(sim)
             frames = {}
@@ -169,7 +170,8 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
                     continue
                 t = time.perf_counter()
                 chosen = select_grasps(grasp_set, believed, robot, scene=scene, object_mesh=mesh,
-                                       pregrasp_distance=options.pregrasp_distance)
+                                       pregrasp_distance=options.pregrasp_distance,
+                                       max_selected=options.max_grasps)
                 chosen_s = time.perf_counter() - t
             t = time.perf_counter()
             rec = execute_grasp(sim, grasp_set, believed, robot, scene=scene, object_mesh=mesh, selection=chosen,

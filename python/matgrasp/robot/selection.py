@@ -65,7 +65,7 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = T
                   chain: str = "torso_right_arm", scene=None, object_mesh=None, collision: bool = True,
                   pregrasp_distance: float = 0.1, force_closure_only: bool = True,
                   ik_restarts: int = 20, ik_timeout: float = 0.1, ik_clock=time.thread_time,
-                  seed: int = 0) -> SelectedGrasps:
+                  seed: int = 0, max_selected=None) -> SelectedGrasps:
     """Select and rank the grasps of ``grasp_set`` (object frame) for the object at
     ``object_pose`` (4, 4, robot frame).
 
@@ -78,7 +78,10 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = T
     ik_restarts: random restarts per IK (the budget that keeps the result deterministic);
     ik_timeout (s): a cap per IK besides, measured by ik_clock (default this thread's CPU
     time, so a busy machine does not turn reachable grasps into "ik_failed"); 20 restarts
-    take ~20 ms.
+    take ~20 ms. max_selected: stop once this many grasps passed, trying them by descending
+    epsilon (the best ones are the same as without the cap, up to ties; the untried ones get
+    the reason "not_needed"): a GraspSet of hundreds of force-closure grasps then costs the
+    IK of a few dozen.
     """
     from matgrasp.robot.scene import standard_scene
     T_obj = check_pose(object_pose, "object_pose")
@@ -86,6 +89,8 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = T
         raise ValueError(f"object_pose: expected one (4, 4) pose, got shape {T_obj.shape}")
     if not (np.isfinite(pregrasp_distance) and pregrasp_distance >= 0):
         raise ValueError(f"pregrasp_distance: expected a non-negative length, got {pregrasp_distance!r}")
+    if max_selected is not None and (int(max_selected) != max_selected or max_selected < 1):
+        raise ValueError(f"max_selected: expected a positive integer or None, got {max_selected!r}")
     if int(ik_restarts) != ik_restarts or ik_restarts < 0:
         raise ValueError(f"ik_restarts: expected a non-negative integer, got {ik_restarts!r}")
     if len(grasp_set.poses) != len(grasp_set):
@@ -129,7 +134,17 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = T
     if ik and open_.any():
         checker = scene.collision_checker(kc, object_mesh=object_mesh, object_pose=T_obj) if collision else None
         t_ik = time.perf_counter()
-        for g in np.flatnonzero(open_):
+        todo = np.flatnonzero(open_)
+        if max_selected is not None:
+            eps_all = np.asarray(grasp_set.epsilon, dtype=float)
+            todo = todo[np.argsort(-eps_all[todo], kind="stable")]
+        found = 0
+        for n_done, g in enumerate(todo):
+            if max_selected is not None and found >= max_selected:
+                rest = todo[n_done:]
+                reasons[rest] = "not_needed"
+                open_[rest] = False
+                break
             r = solve_ik(kc, hand[g], frame="hand_base", collision=checker, timeout=ik_timeout,
                          max_restarts=ik_restarts, seed=seed + int(g), clock=ik_clock)
             if not r.success:
@@ -143,6 +158,7 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = T
                 open_[g] = False
                 continue
             q[g], q_pre[g] = r.q, rp.q
+            found += 1
             span = kc.upper_limits - kc.lower_limits
             margin[g] = float(np.min(np.minimum(r.q - kc.lower_limits, kc.upper_limits - r.q) / span))
             manip[g] = kc.manipulability(r.q, "gcp")
