@@ -174,3 +174,57 @@ def test_trials_warn_when_grasps_ignore_the_table():
         gs = plan_for_placement(mesh, pl, max_seeds=8)
         check_support(gs, pl)   # the 1 cm clearance is the same table
     assert gs.info["parameters"]["support"][3] == pytest.approx(pl.pose.offset + 0.01)
+
+
+def test_robustness_shares_and_limits():
+    from matgrasp.planning.robustness import with_robustness
+    mesh = box_mesh()
+    gs = matgrasp.plan_grasps(mesh, seed=0, max_seeds=16)
+    fc = gs.force_closure
+    assert fc.sum() > 3 and np.isnan(gs.robustness).all()   # not computed by the planner
+    rob = with_robustness(gs, mesh, shift=0.01).robustness
+    assert set(np.unique(rob)) <= {0.0, 0.25, 0.5, 0.75, 1.0}
+    assert (rob[~fc] == 0).all()
+    # a shift far below the trial's bisection tolerance changes nothing; one of 30 cm
+    # leaves the hand beside the 10 cm box: no contact, nothing holds
+    assert with_robustness(gs, mesh, shift=1e-7).robustness[fc].mean() > 0.95
+    assert (with_robustness(gs, mesh, shift=0.3).robustness == 0).all()
+    with pytest.raises(ValueError, match="another object"):
+        with_robustness(gs, box_mesh(0.05, 0.03, 0.025))
+
+
+def test_graspset_keeps_robustness_through_subset_and_files(tmp_path):
+    from matgrasp.planning.graspset import GraspSet
+    from matgrasp.planning.robustness import with_robustness
+    mesh = box_mesh()
+    gs = with_robustness(matgrasp.plan_grasps(mesh, seed=0, max_seeds=8), mesh)
+    for ext in ("json", "npz"):
+        back = GraspSet.load(gs.save(tmp_path / f"g.{ext}"))
+        assert back == gs
+        assert np.array_equal(back.robustness, gs.robustness)
+    rows = gs.best(3)
+    assert np.array_equal(gs.subset(rows).robustness, gs.robustness[rows])
+    # a file written before robustness existed loads with NaN
+    import json
+    d = json.loads((tmp_path / "g.json").read_text())
+    del d["robustness"]
+    (tmp_path / "old.json").write_text(json.dumps(d))
+    assert np.isnan(GraspSet.load(tmp_path / "old.json").robustness).all()
+
+
+def test_selection_ranks_robust_grasps_first():
+    import dataclasses
+    pytest.importorskip("pinocchio")
+    from matgrasp.robot import load_robot, select_grasps, standard_scene
+    mesh = box_mesh()
+    gs = matgrasp.plan_grasps(mesh, seed=0, max_seeds=16)
+    fc = np.flatnonzero(gs.force_closure)
+    by_eps = fc[np.argsort(-gs.epsilon[fc])]
+    rob = np.zeros(len(gs))
+    rob[by_eps] = np.linspace(0, 1, len(by_eps))    # the least epsilon is the most robust
+    scene = standard_scene()
+    robot = load_robot()
+    plain = select_grasps(gs, scene.object_pose(), robot, ik=False)
+    ranked = select_grasps(dataclasses.replace(gs, robustness=rob), scene.object_pose(), robot, ik=False)
+    assert list(plain.index) == list(by_eps)
+    assert list(ranked.index) == list(by_eps[::-1])

@@ -90,12 +90,15 @@ TABLE_CLEARANCE = 0.01
 
 
 def plan_for_placement(mesh, placement: Placement, hand="armar3_right", seed: int = 0,
-                       top: Optional[int] = None, clearance: float = TABLE_CLEARANCE, **options):
+                       top: Optional[int] = None, clearance: float = TABLE_CLEARANCE, robustness: bool = True,
+                       **options):
     """``plan_grasps`` for the object standing as ``placement`` says: the table as support
     plane raised by ``clearance`` (m), top grasps of flat parts (plane_normal_approaches) and
     TABLE_MAX_SEEDS seeds (keyword arguments override); with ``top``, only its ``top``
     force-closure grasps of largest epsilon (None: all tried grasps; selection with
-    max_selected tries them best first and stops early)."""
+    max_selected tries them best first and stops early); robustness: rate each force-closure
+    grasp's robustness to a 1 cm pose error (selection ranks by it first)."""
+    from matgrasp.planning.robustness import with_robustness
     import matgrasp
     from matgrasp.execution.trials import best_grasps
     if not (np.isfinite(clearance) and clearance >= 0):
@@ -104,7 +107,9 @@ def plan_for_placement(mesh, placement: Placement, hand="armar3_right", seed: in
     kw = dict(support=support, plane_normal_approaches=True, max_seeds=TABLE_MAX_SEEDS)
     kw.update(options)
     gs = matgrasp.plan_grasps(mesh, hand=hand, seed=seed, **kw)
-    return gs if top is None else best_grasps(gs, min(top, int(gs.force_closure.sum())))
+    if top is not None:
+        gs = best_grasps(gs, min(top, int(gs.force_closure.sum())))
+    return with_robustness(gs, mesh, hand) if robustness else gs
 
 
 def default_placement(mesh) -> Placement:

@@ -29,6 +29,9 @@ from matgrasp.planning.hand import SQUEEZE, closing_targets
 from matgrasp.robot.driver import ArmarDriver
 
 CHAIN = "torso_right_arm"
+#: The largest joint change (rad) between approach waypoints 2.5 cm apart that is still the
+#: same arm configuration (a restarted IK may find another one).
+MAX_APPROACH_JOINT_STEP = 0.3
 
 
 @dataclasses.dataclass(frozen=True)
@@ -50,7 +53,7 @@ class ExecutionOptions:
     lift: float = 0.10
     lift_time: float = 1.5
     hold_time: float = 2.0
-    max_grasps: int = 10
+    max_grasps: int = 20
     path_samples: int = 20
     via_heights: tuple = (0.1, 0.2, 0.3)
     via_backoffs: tuple = (0.0, 0.1)
@@ -155,6 +158,27 @@ def _collision_free_path(chain, checker, q_from, q_to, pregrasp_pose, grasp_pose
     return None
 
 
+def _approach_waypoints(chain, T_pre, T_grasp, q, offset, n: int):
+    """Joint vectors along the straight line from the pre-grasp to the grasp pose (each
+    shifted by minus ``offset``, the servo's calibration error), each by local IK from the
+    previous; None where the line leaves the arm's reach."""
+    out = []
+    for s in np.linspace(0, 1, n + 1)[1:]:
+        target = np.asarray(T_grasp, dtype=float).copy()
+        target[:3, 3] = T_pre[:3, 3] + (T_grasp[:3, 3] - T_pre[:3, 3]) * s - offset
+        r = _ik_local(chain, target, q)
+        if r.position_error > 0.005 or r.orientation_error > 0.05:
+            # local IK can stall near a joint limit: restarts, but only a solution close to
+            # the arm's current configuration (no swing of the arm next to the object)
+            r = chain.ik(target, frame=HAND_FRAME, q0=q, position_tolerance=1e-4, orientation_tolerance=1e-3,
+                         timeout=0.05)
+            if not r.success or np.max(np.abs(r.q - q)) > MAX_APPROACH_JOINT_STEP:
+                return None
+        q = r.q
+        out.append(q)
+    return out
+
+
 def _ik_local(chain, target, q0):
     return chain.ik(target, frame=HAND_FRAME, q0=q0, restarts=False, position_tolerance=1e-4,
                     orientation_tolerance=1e-3, timeout=0.02)
@@ -208,6 +232,10 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
             if "palm_flexion" in names:
                 open_hand[names.index("palm_flexion")] = selection.hand_q[i][names.index("palm_flexion")]
             sweep = _HandSweep(chain, open_hand, object_mesh, T_obj)
+        if _approach_waypoints(chain, selection.pregrasp_poses[i], selection.poses[i], selection.pregrasp_q[i],
+                               np.zeros(3), o.approach_waypoints) is None:
+            record.tried.append((int(selection.index[i]), "approach_unreachable"))
+            continue
         path = _collision_free_path(chain, checker, q_now, selection.pregrasp_q[i], selection.pregrasp_poses[i],
                                     selection.poses[i], o, sweep)
         if path is None:
@@ -250,17 +278,10 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
     # approach on the straight line from the pre-grasp to the grasp pose, corrected by the
     # calibration error the servo measured
     T_pre, T_grasp = selection.pregrasp_poses[k], selection.poses[k]
-    q = chain_q(driver, chain)
-    waypoints = []
-    for s in np.linspace(0, 1, o.approach_waypoints + 1)[1:]:
-        target = T_grasp.copy()
-        target[:3, 3] = T_pre[:3, 3] + (T_grasp[:3, 3] - T_pre[:3, 3]) * s - offset
-        r = _ik_local(chain, target, q)
-        if r.position_error > 0.005 or r.orientation_error > 0.05:
-            record.reason = "approach_ik_failed"
-            return record
-        q = r.q
-        waypoints.append(q)
+    waypoints = _approach_waypoints(chain, T_pre, T_grasp, chain_q(driver, chain), offset, o.approach_waypoints)
+    if waypoints is None:
+        record.reason = "approach_ik_failed"
+        return record
     for q in waypoints:
         move_chain(driver, chain, q, o.joint_speed, o.approach_time / len(waypoints), settle=0.0)
     driver.wait(0.3)

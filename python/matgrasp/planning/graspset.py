@@ -13,7 +13,10 @@ import numpy as np
 from matgrasp.fileio import atomic_write
 
 _ARRAYS = ("poses", "joint_values", "epsilon", "volume", "force_closure", "candidate",
-           "targets", "approaches", "orientations", "contact_offsets", "contact_points", "contact_normals")
+           "targets", "approaches", "orientations", "contact_offsets", "contact_points", "contact_normals",
+           "robustness")
+#: Arrays a file may lack (written before they existed): filled with NaN on loading.
+_OPTIONAL = ("robustness",)
 FORMAT = "matgrasp.GraspSet/1"
 
 
@@ -29,7 +32,8 @@ class GraspSet:
     contact_points[contact_offsets[g]:contact_offsets[g+1]] (C, 3), with inward normals
     contact_normals; info: parameters, counts, timings and provenance: ``info["object"]``
     (source, mesh_hash of the mesh at its scale, extent), ``info["hand"]`` (name, source),
-    ``info["software"]``.
+    ``info["software"]``. robustness (G,): the share of force-closure trials with the hand
+    shifted off its pose (``matgrasp.planning.robustness``), NaN where not computed.
     """
 
     poses: np.ndarray
@@ -47,6 +51,14 @@ class GraspSet:
     contact_normals: np.ndarray
     dof_names: List[str] = dataclasses.field(default_factory=list)
     info: Dict[str, Any] = dataclasses.field(default_factory=dict)
+    robustness: Any = None
+
+    def __post_init__(self):
+        if self.robustness is None:
+            self.robustness = np.full(len(self.epsilon), np.nan)
+        self.robustness = np.asarray(self.robustness, dtype=float)
+        if self.robustness.shape != (len(self.epsilon),):
+            raise ValueError(f"GraspSet: robustness has shape {self.robustness.shape} for {len(self.epsilon)} grasps")
 
     def __len__(self) -> int:
         return len(self.epsilon)
@@ -152,7 +164,8 @@ class GraspSet:
                 if str(z["format"]) != FORMAT:
                     raise ValueError(f"{path}: not a {FORMAT} file")
                 return cls(status=z["status"].astype(str), dof_names=[str(s) for s in z["dof_names"]],
-                           info=json.loads(str(z["info"])), **{k: z[k] for k in _ARRAYS})
+                           info=json.loads(str(z["info"])),
+                           **{k: z[k] for k in _ARRAYS if k in z.files or k not in _OPTIONAL})
         raise ValueError(f"GraspSet.load: use a .json or .npz path, got {path!r}")
 
     def _to_json(self) -> dict:
@@ -165,12 +178,14 @@ class GraspSet:
 
     @classmethod
     def _from_json(cls, d) -> "GraspSet":
-        arrays = {k: np.array(d[k]["data"], dtype=d[k]["dtype"]).reshape(d[k]["shape"]) for k in _ARRAYS}
+        arrays = {k: np.array(d[k]["data"], dtype=d[k]["dtype"]).reshape(d[k]["shape"]) for k in _ARRAYS
+                  if k in d or k not in _OPTIONAL}
         return cls(status=np.array(d["status"], dtype=str), dof_names=list(d["dof_names"]), info=d["info"], **arrays)
 
     def __eq__(self, other) -> bool:
         if not isinstance(other, GraspSet):
             return NotImplemented
-        return (all(np.array_equal(getattr(self, k), getattr(other, k)) for k in _ARRAYS)
+        return (all(np.array_equal(getattr(self, k), getattr(other, k), equal_nan=getattr(self, k).dtype.kind == "f")
+                    for k in _ARRAYS)
                 and np.array_equal(self.status, other.status) and self.dof_names == other.dof_names
                 and self.info == other.info)

@@ -5,8 +5,9 @@ Steps, each dropping grasps with a reason: not force closure (unless asked to ke
 the reachability map says the grasp pose's cell was never reached ("unreachable_map") -> IK
 of the grasp pose with collision checks against the table, the object and the robot itself
 ("ik_failed", "collision") -> IK of the pre-grasp pose, started at the grasp solution so the
-approach is a short motion ("pregrasp_unreachable"). The rest are ranked by epsilon, ties by
-the distance to the joint limits, then by manipulability.
+approach is a short motion ("pregrasp_unreachable"). The rest are ranked by robustness to pose
+error (when the GraspSet carries it, matgrasp.planning.robustness), then epsilon, ties by the
+distance to the joint limits, then by manipulability.
 
 Frames: a GraspSet pose is the hand base in the object frame; object_pose is the object in the
 robot frame, so the hand base in the robot frame is object_pose @ grasp_pose. The pre-grasp
@@ -59,6 +60,12 @@ class SelectedGrasps:
 
     def __repr__(self) -> str:
         return f"<SelectedGrasps {len(self)} of {len(self.reasons)} selected; dropped {self.dropped()}>"
+
+
+def _robustness(grasp_set) -> np.ndarray:
+    """(G,) the set's robustness, 0 where not computed (a set without it ranks by epsilon)."""
+    r = getattr(grasp_set, "robustness", None)
+    return np.zeros(len(grasp_set.epsilon)) if r is None else np.nan_to_num(np.asarray(r, dtype=float), nan=0.0)
 
 
 def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = True, *,
@@ -136,8 +143,7 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = T
         t_ik = time.perf_counter()
         todo = np.flatnonzero(open_)
         if max_selected is not None:
-            eps_all = np.asarray(grasp_set.epsilon, dtype=float)
-            todo = todo[np.argsort(-eps_all[todo], kind="stable")]
+            todo = todo[np.lexsort((-np.asarray(grasp_set.epsilon, dtype=float)[todo], -_robustness(grasp_set)[todo]))]
         found = 0
         for n_done, g in enumerate(todo):
             if max_selected is not None and found >= max_selected:
@@ -166,9 +172,11 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = T
 
     rows = np.flatnonzero(open_)
     eps = np.asarray(grasp_set.epsilon, dtype=float)
-    # Best first: epsilon, then joint-limit margin, then manipulability (np.lexsort: last key
-    # is the primary one; NaN margins (ik=False) sort as equal).
-    order = np.lexsort((-np.nan_to_num(manip[rows]), -np.nan_to_num(margin[rows]), -eps[rows]))
+    # Best first: robustness to pose error (when the set has it), epsilon, then joint-limit
+    # margin, then manipulability (np.lexsort: last key is the primary one; NaN margins
+    # (ik=False) sort as equal).
+    order = np.lexsort((-np.nan_to_num(manip[rows]), -np.nan_to_num(margin[rows]), -eps[rows],
+                        -_robustness(grasp_set)[rows]))
     rows = rows[order]
     return SelectedGrasps(
         index=rows, poses=hand[rows], pregrasp_poses=pre[rows], q=q[rows], pregrasp_q=q_pre[rows],
