@@ -29,7 +29,8 @@ def add_execute_command(subparsers) -> argparse.ArgumentParser:
                    help="estimate the object's pose from the head cameras (matgrasp.perception) instead of "
                         "knowing it: condition servo_error_perception")
     p.add_argument("--top", type=int, default=None,
-                   help="consider only the N force-closure grasps of largest epsilon (faster selection)")
+                   help="consider only the N force-closure grasps of largest epsilon (faster planning and "
+                        "selection; fewer placements find a reachable one)")
     p.add_argument("--output", default=None, help="folder for the attempt records (JSON) and frames (PNG)")
     p.set_defaults(func=run_execute)
     return p
@@ -40,7 +41,7 @@ def run_execute(args, out=print) -> int:
     command ran, whatever the success rate)."""
     import matgrasp
     from matgrasp.execution.placement import placement_for, plan_for_placement
-    from matgrasp.execution.trials import best_grasps, run_trials, trial_line
+    from matgrasp.execution.trials import run_trials, trial_line
     from matgrasp.resources import bundled_objects
     if args.trials < 1:
         raise ValueError(f"--trials: expected >= 1, got {args.trials}")
@@ -63,9 +64,7 @@ def run_execute(args, out=print) -> int:
         name = Path(path).stem
         mesh = matgrasp.load_mesh(str(path), units=args.units)
         placement = placement_for(mesh, name)
-        gs = plan_for_placement(mesh, placement, seed=args.seed)
-        if top is not None:
-            gs = best_grasps(gs, top)
+        gs = plan_for_placement(mesh, placement, seed=args.seed, top=top)
         out(f"{name}: placed {placement.note}; {len(gs)} grasps planned for that table, "
             f"{int(gs.force_closure.sum())} force closure; {args.trials} placements, condition {condition}")
         trials = run_trials(mesh, gs, name=name, trials=args.trials, seed=args.seed, conditions=(condition,),
