@@ -137,22 +137,10 @@ def resting_poses(mesh: MeshLike, *, min_probability: float = 0.0, directions: i
         pts = v[idx]
         normals[f] = nrm
         heights[f] = float(np.max(pts @ nrm) - com @ nrm)
-        # in-plane frame
-        a = np.cross(nrm, [1.0, 0, 0] if abs(nrm[0]) < 0.9 else [0, 1.0, 0])
-        a /= np.linalg.norm(a)
-        b = np.cross(nrm, a)
-        p2 = np.column_stack([pts @ a, pts @ b])
-        c2 = np.array([com @ a, com @ b])
-        ring = _convex_ring(p2)
-        poly = p2[ring]
-        edges = np.roll(poly, -1, axis=0) - poly
-        # outward edge normals of a counter-clockwise ring
-        en = np.column_stack([edges[:, 1], -edges[:, 0]])
-        en /= np.maximum(np.linalg.norm(en, axis=1, keepdims=True), 1e-300)
-        d = np.einsum("ij,ij->i", en, poly - c2)  # distance from the centre to each edge line, + inside
-        margins[f] = d.min() if len(poly) >= 3 else -np.inf
+        ring, d = _footprint(pts, com, nrm)
+        margins[f] = d.min() if len(ring) >= 3 else -np.inf
         corners.append(pts[ring])
-        e = int(np.argmin(d)) if len(poly) >= 2 else 0
+        e = int(np.argmin(d)) if len(ring) >= 2 else 0
         over_edge.append((idx[ring[e]], idx[ring[(e + 1) % len(ring)]]))
 
     # Which face each drop direction lands on: the face plane the ray from the centre of
@@ -208,6 +196,23 @@ def _pose(up, offset, p, tip, h, pts, com):
                        tipping_angle=tip, com_height=float(h), support_points=pts, centre_of_mass=com)
 
 
+def _footprint(pts: np.ndarray, com: np.ndarray, normal: np.ndarray):
+    """The convex outline of ``pts`` seen along ``normal`` (indices into pts, counter-
+    clockwise) and the distance of the projected centre of mass to each of its edge lines
+    (positive inside)."""
+    a = np.cross(normal, [1.0, 0, 0] if abs(normal[0]) < 0.9 else [0, 1.0, 0])
+    a /= np.linalg.norm(a)
+    b = np.cross(normal, a)
+    p2 = np.column_stack([pts @ a, pts @ b])
+    c2 = np.array([com @ a, com @ b])
+    ring = _convex_ring(p2)
+    poly = p2[ring]
+    edges = np.roll(poly, -1, axis=0) - poly
+    outward = np.column_stack([edges[:, 1], -edges[:, 0]])
+    outward /= np.maximum(np.linalg.norm(outward, axis=1, keepdims=True), 1e-300)
+    return ring, np.einsum("ij,ij->i", outward, poly - c2)
+
+
 def _convex_ring(p2: np.ndarray) -> np.ndarray:
     """Indices of the 2-D convex hull of p2, counter-clockwise (monotone chain)."""
     order = np.lexsort((p2[:, 1], p2[:, 0]))
@@ -245,21 +250,12 @@ def pose_with_up(mesh: MeshLike, up=(0.0, 0.0, 1.0), contact_band: float = 1e-3)
     h = v @ n
     offset = float(h.min())
     touching = v[h <= offset + contact_band]
-    a = np.cross(n, [1.0, 0, 0] if abs(n[0]) < 0.9 else [0, 1.0, 0])
-    a /= np.linalg.norm(a)
-    b = np.cross(n, a)
-    p2 = np.column_stack([touching @ a, touching @ b])
-    c2 = np.array([com @ a, com @ b])
-    ring = _convex_ring(p2)
+    ring, d = _footprint(touching, com, n)
     height = float(com @ n - offset)
     if len(ring) >= 3:
-        poly = p2[ring]
-        edges = np.roll(poly, -1, axis=0) - poly
-        en = np.column_stack([edges[:, 1], -edges[:, 0]])
-        en /= np.maximum(np.linalg.norm(en, axis=1, keepdims=True), 1e-300)
-        margin = float(np.einsum("ij,ij->i", en, poly - c2).min())
-    else:
-        margin = -float(np.min(np.linalg.norm(p2 - c2, axis=1)))
+        margin = float(d.min())
+    else:  # a point or an edge: the centre of mass is beside it
+        margin = -float(np.min(np.linalg.norm(np.cross(touching - com, n), axis=1)))
     return RestingPose(normal=n, offset=offset, rotation=_rotation_to_z(n), probability=float("nan"),
                        tipping_angle=float(np.arctan2(margin, height)), com_height=height,
                        support_points=touching[ring], centre_of_mass=com)
