@@ -228,3 +228,29 @@ def test_selection_ranks_robust_grasps_first():
     ranked = select_grasps(dataclasses.replace(gs, robustness=rob), scene.object_pose(), robot, ik=False)
     assert list(plain.index) == list(by_eps)
     assert list(ranked.index) == list(by_eps[::-1])
+
+
+def test_symmetric_lookalike_pose_is_turned_to_stand_as_placed():
+    # The box on its end looks the same turned over (a half turn about its centre): perception
+    # may return either pose; only the one with the planned "up" pointing up fits the grasps.
+    from matgrasp.execution.placement import placement_for, upright_equivalent
+    from matgrasp.perception.symmetry import axis_angle, detect_symmetry
+    mesh = matgrasp.load_mesh(bundled_objects()["box"])
+    pl = placement_for(mesh, "box")
+    from types import SimpleNamespace
+    centre = np.asarray(matgrasp.prepare(mesh).centroid)
+    sym = detect_symmetry(SimpleNamespace(vertices=np.asarray(mesh.vertices), faces=np.asarray(mesh.faces),
+                                          centroid=centre))
+    assert len(sym.rotations) >= 2
+    truth = pl.object_pose((0.25, 0.66), 0.3, 0.95)
+    flip = np.eye(4)
+    flip[:3, :3] = axis_angle([0, 0, 1], np.pi)       # about the box's long axis, through its centre
+    flip[:3, 3] = centre - flip[:3, :3] @ centre
+    seen = truth @ flip
+    assert (seen[:3, :3] @ pl.pose.normal)[2] < -0.99      # turned over
+    fixed = upright_equivalent(seen, sym, pl)
+    assert (fixed[:3, :3] @ pl.pose.normal)[2] > 0.99
+    # the same box in the same place: truth composed with one of its symmetries
+    relative = np.linalg.inv(truth) @ fixed
+    assert min(np.abs(relative - S).max() for S in sym.transforms()) < 1e-6
+    assert upright_equivalent(truth, None, pl) is not None

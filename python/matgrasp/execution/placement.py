@@ -112,6 +112,20 @@ def plan_for_placement(mesh, placement: Placement, hand="armar3_right", seed: in
     return with_robustness(gs, mesh, hand) if robustness else gs
 
 
+def upright_equivalent(pose, symmetry, placement: Placement) -> np.ndarray:
+    """Of the poses a symmetric object looks the same in (``pose`` composed with each
+    transform of ``symmetry``, a matgrasp.perception ObjectSymmetry), the one whose planned
+    "up" (``placement.pose.normal``) points most nearly up. Perception cannot tell them apart
+    (the box on its end is the same turned over), but grasps planned for the table are only
+    right in the one that stands as placed: turned over, the table would be on top."""
+    T = np.asarray(pose, dtype=float)
+    if symmetry is None:
+        return T
+    candidates = T[None] @ symmetry.transforms()
+    up = candidates[:, :3, :3] @ placement.pose.normal
+    return candidates[int(np.argmax(up[:, 2]))]
+
+
 def default_placement(mesh) -> Placement:
     """The modelled pose (object z up) if it stands by itself, else the most probable stable
     resting pose of the object."""
@@ -145,5 +159,5 @@ def placement_for(mesh, name: Optional[str] = None) -> Placement:
     return default_placement(mesh)
 
 
-__all__ = ["Placement", "default_placement", "placement_for", "plan_for_placement", "bundled_placements",
+__all__ = ["Placement", "default_placement", "upright_equivalent", "placement_for", "plan_for_placement", "bundled_placements",
            "MIN_TIPPING_ANGLE", "TABLE_CLEARANCE", "TABLE_MAX_SEEDS"]

@@ -160,7 +160,7 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
             believed, chosen, chosen_s = settled, selection, select_s
             pose_error = rotation_error = float("nan")
             if cfg.get("perception"):
-                believed, pose_error, rotation_error = _perceive(sim, database, name, settled, robot, scene)
+                believed, pose_error, rotation_error = _perceive(sim, database, name, settled, robot, scene, placement)
                 if believed is None:
                     trial = Trial(p, c, settled, AttemptRecord(), False, "not_recognized")
                     out.append(trial)
@@ -208,10 +208,13 @@ def _save_frames(path: Path, frames: dict) -> None:
     img.save(path)
 
 
-def _perceive(sim, database, name, truth, robot, scene):
+def _perceive(sim, database, name, truth, robot, scene, placement=None):
     """The object's pose as the head cameras see it (None when it is not recognised), and its
     position and orientation errors against the simulator's truth. The robot first looks at
-    the table spot where objects are put (it knows the table, not the object's pose)."""
+    the table spot where objects are put (it knows the table, not the object's pose). Of a
+    symmetric object's look-alike poses the one standing as ``placement`` says is taken
+    (``upright_equivalent``)."""
+    from matgrasp.execution.placement import upright_equivalent
     from matgrasp.execution.gaze import gaze_angles
     spot = scene.object_pose()[:3, 3] + [0.0, 0.0, 0.05]
     sim.move_joints(gaze_angles(robot, sim.joint_state().as_dict(), spot), 1.0)
@@ -221,8 +224,17 @@ def _perceive(sim, database, name, truth, robot, scene):
     if not found:
         return None, float("nan"), float("nan")
     est, sym = found[0].pose, found[0].symmetry
-    rot = sym.rotation_error(est[:3, :3], truth[:3, :3]) if sym is not None else float("nan")
-    return est, float(np.linalg.norm(est[:3, 3] - truth[:3, 3])), float(rot)
+    if placement is not None:
+        est = upright_equivalent(est, sym, placement)
+    if sym is None:
+        return est, float(np.linalg.norm(est[:3, 3] - truth[:3, 3])), float("nan")
+    # errors modulo the symmetry (BOP): the look-alike pose nearest the truth in rotation,
+    # and its position (an object frame off the symmetry axis moves with the turn)
+    look_alikes = est[None] @ sym.transforms()
+    angles = [np.arccos(np.clip((np.trace(T[:3, :3].T @ truth[:3, :3]) - 1) / 2, -1, 1)) for T in look_alikes]
+    nearest = look_alikes[int(np.argmin(angles))]
+    rot = sym.rotation_error(est[:3, :3], truth[:3, :3])
+    return est, float(np.linalg.norm(nearest[:3, 3] - truth[:3, 3])), float(rot)
 
 
 def trial_line(t: Trial) -> str:
