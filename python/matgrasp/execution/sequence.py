@@ -32,6 +32,9 @@ CHAIN = "torso_right_arm"
 #: The largest joint change (rad) between approach waypoints 2.5 cm apart that is still the
 #: same arm configuration (a restarted IK may find another one).
 MAX_APPROACH_JOINT_STEP = 0.3
+#: How many grasps may be abandoned at their pre-grasp (approach out of reach once corrected)
+#: before the attempt gives up.
+MAX_PREGRASP_RETRIES = 3
 
 
 @dataclasses.dataclass(frozen=True)
@@ -222,13 +225,18 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
 
     checker = scene.collision_checker(chain, object_mesh=object_mesh, object_pose=T_obj) if object_mesh is not None \
         else scene.collision_checker(chain)
-    q_now = chain_q(driver, chain)
-    k, path = None, None
+    dofs = list(driver.hand_dof_names())
+    names = list(getattr(grasp_set, "dof_names", []) or dofs)
+    if sorted(names) != sorted(dofs):
+        raise ValueError(f"grasp_set: planned for hand DoFs {names}, the driver's hand has {dofs}")
+    # Grasps in rank order: the first with a reachable approach line and a clear path is
+    # driven to its pre-grasp; if there, with the servo's correction, its approach leaves the
+    # arm's reach, the next one is tried from where the hand is (it has touched nothing yet).
+    k, waypoints, offset, at_pregrasp = None, None, np.zeros(3), 0
     for i in range(min(len(selection), o.max_grasps)):
         sweep = None
         if object_mesh is not None:
             open_hand = np.zeros(len(selection.hand_q[i]))
-            names = list(getattr(grasp_set, "dof_names", []) or [])
             if "palm_flexion" in names:
                 open_hand[names.index("palm_flexion")] = selection.hand_q[i][names.index("palm_flexion")]
             sweep = _HandSweep(chain, open_hand, object_mesh, T_obj)
@@ -236,52 +244,51 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
                                np.zeros(3), o.approach_waypoints) is None:
             record.tried.append((int(selection.index[i]), "approach_unreachable"))
             continue
-        path = _collision_free_path(chain, checker, q_now, selection.pregrasp_q[i], selection.pregrasp_poses[i],
-                                    selection.poses[i], o, sweep)
+        path = _collision_free_path(chain, checker, chain_q(driver, chain), selection.pregrasp_q[i],
+                                    selection.pregrasp_poses[i], selection.poses[i], o, sweep)
         if path is None:
             record.tried.append((int(selection.index[i]), "path_collision"))
             continue
-        k = i
-        break
+        record.grasp = int(selection.index[i])
+        planned = np.asarray(selection.hand_q[i], dtype=float)
+        hand_q = np.array([planned[names.index(d)] for d in dofs])   # in the driver's order
+        open_q = {d: (hand_q[j] if d == "palm_flexion" else 0.0) for j, d in enumerate(dofs)}
+        driver.command_hand(open_q, o.hand_effort)
+        # the head follows the torso's yaw to keep the grasp point (where the marker will be) in view
+        look = (selection.pregrasp_poses[i][:3, 3] + selection.poses[i][:3, 3]) / 2
+        after = driver.joint_state().as_dict()
+        after.update(zip(chain.joint_names, selection.pregrasp_q[i]))
+        driver.move_joints(gaze_angles(robot, after, look), 1.0)
+        for q in path:
+            move_chain(driver, chain, q, o.joint_speed, o.min_move_time)
+        clock.stage("pregrasp")
+        notify("pregrasp")
+
+        offset = np.zeros(3)
+        if o.visual_servoing:
+            servo = servo_to(driver, chain, selection.pregrasp_poses[i], threshold=o.servo_threshold,
+                             max_iterations=o.servo_max_iterations, joint_speed=o.joint_speed, min_time=0.4)
+            record.servo_errors = servo.errors
+            record.marker_seen = servo.seen
+            offset = servo.offset
+        clock.stage("servo")
+        notify("servo")
+
+        # approach on the straight line from the pre-grasp to the grasp pose, corrected by the
+        # calibration error the servo measured
+        waypoints = _approach_waypoints(chain, selection.pregrasp_poses[i], selection.poses[i],
+                                        chain_q(driver, chain), offset, o.approach_waypoints)
+        if waypoints is not None:
+            k = i
+            break
+        record.tried.append((int(selection.index[i]), "approach_ik_failed"))
+        at_pregrasp += 1
+        if at_pregrasp >= MAX_PREGRASP_RETRIES:
+            break
     if k is None:
-        record.reason = "all_paths_collide"
+        record.reason = "approach_ik_failed" if at_pregrasp else "all_paths_collide"
         return record
-    record.grasp = int(selection.index[k])
-    dofs = list(driver.hand_dof_names())
-    planned = np.asarray(selection.hand_q[k], dtype=float)
-    names = list(getattr(grasp_set, "dof_names", []) or dofs)
-    if sorted(names) != sorted(dofs):
-        raise ValueError(f"grasp_set: planned for hand DoFs {names}, the driver's hand has {dofs}")
-    hand_q = np.array([planned[names.index(d)] for d in dofs])   # in the driver's order
-    open_q = {d: (hand_q[j] if d == "palm_flexion" else 0.0) for j, d in enumerate(dofs)}
-    driver.command_hand(open_q, o.hand_effort)
-    # the head follows the torso's yaw to keep the grasp point (where the marker will be) in view
-    look = (selection.pregrasp_poses[k][:3, 3] + selection.poses[k][:3, 3]) / 2
-    after = driver.joint_state().as_dict()
-    after.update(zip(chain.joint_names, selection.pregrasp_q[k]))
-    driver.move_joints(gaze_angles(robot, after, look), 1.0)
-    for q in path:
-        move_chain(driver, chain, q, o.joint_speed, o.min_move_time)
-    clock.stage("pregrasp")
-    notify("pregrasp")
-
-    offset = np.zeros(3)
-    if o.visual_servoing:
-        servo = servo_to(driver, chain, selection.pregrasp_poses[k], threshold=o.servo_threshold,
-                         max_iterations=o.servo_max_iterations, joint_speed=o.joint_speed, min_time=0.4)
-        record.servo_errors = servo.errors
-        record.marker_seen = servo.seen
-        offset = servo.offset
-    clock.stage("servo")
-    notify("servo")
-
-    # approach on the straight line from the pre-grasp to the grasp pose, corrected by the
-    # calibration error the servo measured
-    T_pre, T_grasp = selection.pregrasp_poses[k], selection.poses[k]
-    waypoints = _approach_waypoints(chain, T_pre, T_grasp, chain_q(driver, chain), offset, o.approach_waypoints)
-    if waypoints is None:
-        record.reason = "approach_ik_failed"
-        return record
+    T_grasp = selection.poses[k]
     for q in waypoints:
         move_chain(driver, chain, q, o.joint_speed, o.approach_time / len(waypoints), settle=0.0)
     driver.wait(0.3)
