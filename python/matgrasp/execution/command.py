@@ -1,7 +1,9 @@
-"""``matgrasp execute MESH [--trials N] [--seed S] [--output DIR]``: plan grasps of a mesh,
-place it on the simulated ARMAR-IIIb's table N times (seeded), execute with visual servoing
-and the calibration error, print one line per attempt and end with ``success K/N``.
-MESH ``bundled`` runs every bundled object and prints a table per object before that line.
+"""``matgrasp execute MESH [--trials N] [--seed S] [--output DIR]``: place a mesh on the
+simulated ARMAR-IIIb's table N times (seeded; standing as the bundled objects' placements say,
+any other mesh as modelled if that stands, else in its most probable resting pose), plan grasps
+for that table, execute with visual servoing and the calibration error, print one line per
+attempt and end with ``success K/N``. MESH ``bundled`` runs every bundled object and prints a
+table per object before that line.
 
 cli.py wires it with ``add_execute_command(subparsers)``; ``run_execute(args)`` is what runs.
 """
