@@ -5,7 +5,7 @@ by side with a classical 3D baseline (PPF + ICP on the SGBM point cloud) on the 
     PYTHONPATH=python .venv/bin/python benchmarks/bench_perception.py \
         [--placements 200] [--multi 100] [--baseline-placements 10] [--output benchmarks/figures]
 
-Frames come from the MuJoCo scene of tests/python/perception_frames.py (table, single-
+Frames come from the MuJoCo scene of tests/python/perception/perception_frames.py (table, single-
 coloured objects resting upright at random positions 0.5-0.8 m in front of the robot and
 random yaw, colours drawn at random so that colour carries no identity). Prints markdown
 tables; writes the figure perception_errors.png to --output and, with --json, every frame's
@@ -30,7 +30,7 @@ import time  # noqa: E402
 import numpy as np  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "tests" / "python"))
+sys.path.insert(0, str(ROOT / "tests" / "python" / "perception"))
 
 import perception_frames as pf  # noqa: E402
 

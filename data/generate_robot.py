@@ -10,7 +10,7 @@ One source of truth: the numbers below are ARMAR-IIIb's (read from the public Si
 "ArmarIII" by KIT, its DH table, joint limits, hull sizes and masses, and the IVT stereo
 calibration; no file of either was copied), and the right hand is the project's own hand model
 data/hands/armar3_right.urdf, embedded at the hand base with its mimic joints. The simulator
-is generated from the written file. tests/python/test_robot_model.py regenerates the file and
+is generated from the written file. tests/python/robot/test_robot_model.py regenerates the file and
 compares bytes, so edit this script, never the URDF.
 
 Marks used in the comments: [F] a number of the Simox / IVT models, [E] an estimate of ours.

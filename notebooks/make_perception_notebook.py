@@ -2,7 +2,7 @@
 
     python notebooks/make_perception_notebook.py
 
-Outputs are not stored; tests/python/test_perception_notebook.py executes the notebook with
+Outputs are not stored; tests/python/perception/test_perception_notebook.py executes the notebook with
 MATGRASP_NOTEBOOK_QUICK=1 (fewer objects and views).
 """
 
@@ -36,7 +36,7 @@ from matgrasp.resources import bundled_objects, data_dir
 QUICK = os.environ.get("MATGRASP_NOTEBOOK_QUICK") == "1"
 # the rendered test scene lives with the tests of a source checkout
 root = os.environ.get("MATGRASP_SOURCE_ROOT") or str(data_dir().parent)
-sys.path.insert(0, os.path.join(root, "tests", "python"))
+sys.path.insert(0, os.path.join(root, "tests", "python", "perception"))
 import perception_frames as pf
 from matgrasp.perception import ObjectDatabase, segment, pair_regions
 from matgrasp.perception import metrics

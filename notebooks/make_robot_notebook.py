@@ -2,7 +2,7 @@
 
     python notebooks/make_robot_notebook.py
 
-Outputs are not stored; tests/python/test_robot_notebook.py executes it with
+Outputs are not stored; tests/python/robot/test_robot_notebook.py executes it with
 MATGRASP_NOTEBOOK_QUICK=1 (a smaller reachability map and fewer grasps).
 """
 

@@ -4,7 +4,7 @@ Pinocchio (PyPI ``pin``) parses the URDF and does the single-configuration kinem
 kinematics, frame Jacobians and (through coal) collision. What runs on many configurations at
 once (sampling the reachability space, batched IK) uses ``batch_fk`` / ``batch_jacobian``, a
 vectorised numpy product of the chain's joint transforms taken from Pinocchio's own model, so
-both agree to rounding (tests/python/test_robot_model.py checks 1e-9). Measured here (CPU
+both agree to rounding (tests/python/robot/test_robot_model.py checks 1e-9). Measured here (CPU
 time, 8-DoF chain): plain FK costs the same either way, ~1.3 us per configuration for a
 Python loop over Pinocchio with the pose copied out and for numpy in blocks of 16,384; the
 numpy version exists for the batched IK, which needs every target's Jacobian in one array

@@ -9,7 +9,7 @@ import pytest
 import matgrasp
 import shapes
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+ROOT = pathlib.Path(__file__).resolve().parents[3]
 
 
 def one(target, approach, orientation):

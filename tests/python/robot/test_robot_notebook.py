@@ -10,7 +10,7 @@ pytest.importorskip("pinocchio")
 nbformat = pytest.importorskip("nbformat")
 nbclient = pytest.importorskip("nbclient")
 
-NOTEBOOKS = pathlib.Path(__file__).resolve().parents[2] / "notebooks"
+NOTEBOOKS = pathlib.Path(__file__).resolve().parents[3] / "notebooks"
 
 
 def test_robot_notebook(tmp_path, monkeypatch):

@@ -15,7 +15,7 @@ import matgrasp
 from matgrasp.robot import CollisionChecker, load_robot, standard_scene
 from matgrasp.robot.camera import ARMAR_WIDE
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+ROOT = pathlib.Path(__file__).resolve().parents[3]
 URDF = ROOT / "data" / "robots" / "armar3b.urdf"
 HIP = np.array([0.0, 0.158, 0.890])
 DEG = math.pi / 180

@@ -72,7 +72,7 @@ def test_placed_pose_puts_the_lowest_point_on_the_table_under_the_centre():
 
 def test_pose_with_up_says_which_bundled_figures_topple():
     # the look-alikes' centres of mass: the clown topples at ~5 deg, the gnome at once; the
-    # bottle stands (the simulator agrees: tests/python/test_sim_objects.py, and below).
+    # bottle stands (the simulator agrees: tests/python/sim/test_sim_objects.py, and below).
     objects = bundled_objects()
     tip = {n: math.degrees(pose_with_up(matgrasp.load_mesh(objects[n])).tipping_angle)
            for n in ("clown", "gnome", "bottle")}
