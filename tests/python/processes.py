@@ -1,5 +1,4 @@
-"""Test helper: the live child processes of a process (Linux /proc), for tests that check
-nothing is left running."""
+"""Test helper: live processes (Linux /proc), for tests that check nothing is left running."""
 
 import pathlib
 
@@ -11,8 +10,9 @@ def _cmdline(proc):
         return b""
 
 
-def children(pid):
-    """Pids of the live (not zombie) children of pid, Python's resource tracker excepted."""
+def _live(match):
+    """Pids of the live (not zombie) processes whose /proc/PID/stat fields (after the command
+    name) satisfy match(fields, proc_dir)."""
     out = []
     for p in pathlib.Path("/proc").iterdir():
         if p.name.isdigit():
@@ -20,6 +20,17 @@ def children(pid):
                 fields = (p / "stat").read_text().rsplit(")", 1)[1].split()
             except OSError:
                 continue
-            if int(fields[1]) == pid and fields[0] != "Z" and b"resource_tracker" not in _cmdline(p):
-                out.append(int(p.name))  # Python's own resource tracker lives as long as we do
+            if fields[0] != "Z" and match(fields, p):
+                out.append(int(p.name))
     return out
+
+
+def children(pid):
+    """Pids of the live children of pid, Python's resource tracker excepted (it lives as long
+    as we do)."""
+    return _live(lambda f, p: int(f[1]) == pid and b"resource_tracker" not in _cmdline(p))
+
+
+def group_members(pgid):
+    """Pids of the live processes of the process group pgid."""
+    return _live(lambda f, p: int(f[2]) == pgid)

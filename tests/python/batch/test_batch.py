@@ -20,7 +20,7 @@ from matgrasp.batch import isolation
 from matgrasp.batch.isolation import run_isolated
 from matgrasp.batch.parameters import base_parameters
 from matgrasp.resources import bundled_objects
-from processes import children
+from processes import children, group_members
 
 # The array fields of a GraspSet (everything but dof_names and info, which holds timings).
 _ARRAYS = [f.name for f in dataclasses.fields(matgrasp.GraspSet) if f.name not in ("dof_names", "info", "status")]
@@ -284,19 +284,6 @@ def _batch_process(args, **kw):
                             start_new_session=True, **kw)  # its own process group, like a terminal job
 
 
-def _group_alive(pgid):
-    alive = []
-    for p in pathlib.Path("/proc").iterdir():
-        if p.name.isdigit():
-            try:
-                fields = (p / "stat").read_text().rsplit(")", 1)[1].split()
-            except OSError:
-                continue
-            if int(fields[2]) == pgid and fields[0] != "Z":
-                alive.append(int(p.name))
-    return alive
-
-
 def _wait_for_outputs(out, n, proc, limit=60):
     t = time.monotonic()
     while time.monotonic() - t < limit:
@@ -321,9 +308,9 @@ FAST_ARGS = ["--samples", "2000", "--max-seeds", "2", "--workers", "1"]
 
 def _settle(pgid):
     t = time.monotonic()
-    while _group_alive(pgid) and time.monotonic() - t < 10:
+    while group_members(pgid) and time.monotonic() - t < 10:
         time.sleep(0.1)
-    return _group_alive(pgid)
+    return group_members(pgid)
 
 
 def test_ctrl_c_then_a_killed_run_then_a_rerun_that_completes(six_objects, tmp_path):
