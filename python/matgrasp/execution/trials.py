@@ -220,7 +220,9 @@ def _perceive(sim, database, name, truth, robot, scene, placement=None):
     sim.move_joints(gaze_angles(robot, sim.joint_state().as_dict(), spot), 1.0)
     sim.wait(1.2)
     images = sim.stereo_images()
-    found = [d for d in database.recognize(images.left, images.right, images.camera) if d.name == name]
+    upright = {name: placement.pose.normal} if placement is not None else None
+    found = [d for d in database.recognize(images.left, images.right, images.camera, upright=upright)
+             if d.name == name]
     if not found:
         return None, float("nan"), float("nan")
     est, sym = found[0].pose, found[0].symmetry

@@ -71,8 +71,12 @@ def _query(region, camera, point, size):
 
 def recognize(db, left, right, stereo, min_score: float = 0.9, max_candidates: int = 3,
               views_per_candidate: int = 2, segmentation: dict | None = None,
-              iterations: int = 8, coarse_iterations: int = 4, finalists: int = 2) -> list:
-    """Detections, one per region pair, in the order of the pairs (largest regions first)."""
+              iterations: int = 8, coarse_iterations: int = 4, finalists: int = 2, upright=None) -> list:
+    """Detections, one per region pair, in the order of the pairs (largest regions first).
+    upright: {object name: (3,) object-frame axis known to point up} (how the objects were put
+    on the table); hypotheses of such an object whose axis points more than 45 deg off the
+    vertical are dropped when any other is left (silhouettes cannot tell a mug from the same mug
+    upside down and turned about)."""
     for name, img in (("left", left), ("right", right)):
         a = np.asarray(img)
         if a.ndim != 3 or a.shape[2] != 3 or a.dtype != np.uint8:
@@ -121,6 +125,11 @@ def recognize(db, left, right, stereo, min_score: float = 0.9, max_candidates: i
         for i, v, pose in hyps:
             res = refine_pose(db.objects[i].silhouette.coarse(), pose, obs, iterations=coarse_iterations)
             fits.append((res.rms_px if np.isfinite(res.rms_px) else 1e9, i, v, res.pose))
+        if upright:
+            def stands(f):
+                axis = upright.get(db.objects[f[1]].name)
+                return axis is None or (f[3][:3, :3] @ np.asarray(axis, dtype=float))[2] >= np.cos(np.pi / 4)
+            fits = [f for f in fits if stands(f)] or fits
         fits.sort(key=lambda f: f[0])
         scored = []
         for _, i, v, pose in [f for f in fits if f[0] <= 1.5 * fits[0][0]][:finalists]:

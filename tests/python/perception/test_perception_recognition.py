@@ -133,3 +133,17 @@ def test_bad_recognition_input_is_refused(world):
     with pytest.raises(ValueError, match="min_score"):
         db.recognize(img, img, r.stereo, min_score=2.0)
     assert db.recognize(img, img, r.stereo) == []
+
+
+def test_upright_prior_keeps_standing_hypotheses(world):
+    # How the object was put down (the mug's z axis up): the detection stands that way and is as
+    # accurate as without the prior; a prior no hypothesis meets falls back to all of them.
+    db, r, _ = world
+    gt = pf.table_pose(0.02, 0.68, 1.1)
+    frame = r.render([("mug", gt, pf.PALETTE["green"])])
+    dets = db.recognize(*frame, r.stereo, upright={"mug": (0.0, 0.0, 1.0)})
+    assert [d.name for d in dets] == ["mug"]
+    assert (dets[0].pose[:3, :3] @ [0.0, 0.0, 1.0])[2] > np.cos(np.pi / 4)
+    rot, trans = pose_errors(db, "mug", dets[0].pose, gt)
+    assert rot < 3.0 and trans < 4.0, (rot, trans)
+    assert len(db.recognize(*frame, r.stereo, upright={"mug": (1.0, 0.0, 0.0)})) == 1
