@@ -61,13 +61,14 @@ def main(argv=None):
         database = _perception_database([objects[n] for n in names], None, print)
     for name in names:
         mesh = matgrasp.load_mesh(objects[name])
-        placement = placement_for(mesh, name) if not args.paper_planner else None
         if args.paper_planner:  # the session-2 protocol: no table in planning, objects as modelled
+            placement = _as_modelled(mesh)
             gs = matgrasp.plan_grasps(mesh, hand="armar3_right", seed=args.seed)
         else:
+            placement = placement_for(mesh, name)
             gs = plan_for_placement(mesh, placement, seed=args.seed)
         trials = run_trials(mesh, gs, name=name, trials=args.trials, seed=args.seed, conditions=conditions,
-                            placement=placement if placement is not None else _as_modelled(mesh),
+                            placement=placement,
                             robot=robot, database=database, pictures=args.figures, picture_conditions=("servo_error",),
                             progress=(lambda t: print("  " + trial_line(t), flush=True)) if args.verbose else None)
         rows.append((name, trials))

@@ -100,7 +100,6 @@ def plan_for_placement(mesh, placement: Placement, hand="armar3_right", seed: in
     grasp's robustness to a 1 cm pose error (selection ranks by it first)."""
     from matgrasp.planning.robustness import with_robustness
     import matgrasp
-    from matgrasp.execution.trials import best_grasps
     if not (np.isfinite(clearance) and clearance >= 0):
         raise ValueError(f"plan_for_placement: clearance must be >= 0 m, got {clearance!r}")
     support = (placement.pose.normal, placement.pose.offset + clearance)
@@ -108,7 +107,7 @@ def plan_for_placement(mesh, placement: Placement, hand="armar3_right", seed: in
     kw.update(options)
     gs = matgrasp.plan_grasps(mesh, hand=hand, seed=seed, **kw)
     if top is not None:
-        gs = best_grasps(gs, min(top, int(gs.force_closure.sum())))
+        gs = gs.subset(gs.best(top))
     return with_robustness(gs, mesh, hand) if robustness else gs
 
 

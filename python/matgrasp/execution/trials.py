@@ -53,12 +53,6 @@ class Trial:
     rotation_error: float = float("nan")  # perception: the same for orientation (rad, modulo symmetry)
 
 
-def best_grasps(grasp_set, n: int):
-    """The GraspSet restricted to its n force-closure grasps of largest epsilon (selection
-    runs IK per grasp: fewer grasps, a faster selection)."""
-    return grasp_set.subset(grasp_set.best(n))
-
-
 def placements(scene, n: int, seed: int, jitter: float = 0.05, placement=None):
     """n object poses on the scene's table: the scene's spot +- ``jitter`` m in x and y,
     a uniform random yaw; seeded; resting as ``placement`` says (a
@@ -252,4 +246,4 @@ def trial_line(t: Trial) -> str:
                if np.isfinite(t.pose_error) else ""))
 
 
-__all__ = ["CONDITIONS", "Trial", "best_grasps", "check_support", "placements", "run_trials", "trial_line"]
+__all__ = ["CONDITIONS", "Trial", "check_support", "placements", "run_trials", "trial_line"]

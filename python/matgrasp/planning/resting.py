@@ -31,20 +31,23 @@ class RestingPose:
 
     normal (3,): the table's normal in the object frame, pointing from the table into the
     object (the object frame's "up" in this pose); offset: the table is the plane
-    normal . x = offset (the object lies on normal . x >= offset). rotation (3, 3): a rotation
-    taking the object frame to a frame with this normal as +z (compose with a yaw about z to
-    place the object); probability: quasi-static probability of landing in this pose;
+    normal . x = offset (the object lies on normal . x >= offset). ``rotation`` (3, 3): a
+    rotation taking the object frame to a frame with this normal as +z (compose with a yaw about
+    z to place the object); probability: quasi-static probability of landing in this pose;
     tipping_angle (rad): the tilt that topples it; com_height (m): its centre of mass above the
     table; support_points (K, 3): the hull face's corners; centre_of_mass (3,) (object frame)."""
 
     normal: np.ndarray
     offset: float
-    rotation: np.ndarray
     probability: float
     tipping_angle: float
     com_height: float
     support_points: np.ndarray
     centre_of_mass: np.ndarray
+
+    @property
+    def rotation(self) -> np.ndarray:
+        return _rotation_to_z(self.normal)
 
     def placed(self, xy=(0.0, 0.0), yaw: float = 0.0, table_height: float = 0.0) -> np.ndarray:
         """(4, 4) object pose in the world: resting in this pose on a table at
@@ -82,9 +85,9 @@ def _fibonacci_sphere(n: int) -> np.ndarray:
     return np.column_stack([r * np.cos(phi), r * np.sin(phi), z])
 
 
-def _merge_coplanar(eq: np.ndarray, simplices: np.ndarray, neighbors: np.ndarray, tol: float):
+def _merge_coplanar(eq: np.ndarray, neighbors: np.ndarray, tol: float, size: float):
     """Labels of the hull's triangles grouped into planar faces (adjacent triangles whose
-    planes agree within ``tol`` radians and ``tol`` x size metres)."""
+    planes agree within ``tol`` radians and ``tol`` x ``size`` metres)."""
     n = len(eq)
     label = -np.ones(n, dtype=np.int64)
     k = 0
@@ -96,7 +99,7 @@ def _merge_coplanar(eq: np.ndarray, simplices: np.ndarray, neighbors: np.ndarray
         while stack:
             t = stack.pop()
             for u in neighbors[t]:
-                if label[u] < 0 and eq[u, :3] @ eq[start, :3] > np.cos(tol) and abs(eq[u, 3] - eq[start, 3]) < tol:
+                if label[u] < 0 and eq[u, :3] @ eq[start, :3] > np.cos(tol) and abs(eq[u, 3] - eq[start, 3]) < tol * size:
                     label[u] = k
                     stack.append(u)
         k += 1
@@ -118,10 +121,8 @@ def resting_poses(mesh: MeshLike, *, min_probability: float = 0.0, directions: i
     com = np.asarray(obj.centroid, dtype=float)
     size = float(np.ptp(v, axis=0).max())
     hull = ConvexHull(v)
-    eq = hull.equations.copy()  # outward n . x + c <= 0 inside
-    eq[:, 3] /= size            # offsets in object sizes for the coplanarity test
-    label, faces = _merge_coplanar(eq, hull.simplices, hull.neighbors, coplanar_tolerance)
-    eq[:, 3] *= size
+    eq = hull.equations  # outward n . x + c <= 0 inside
+    label, faces = _merge_coplanar(eq, hull.neighbors, coplanar_tolerance, size)
 
     # Per face: outward normal, the centre of mass's height above it, the projected centre's
     # signed distance to the face's edges (positive inside) and which edge is most violated.
@@ -192,7 +193,7 @@ def resting_poses(mesh: MeshLike, *, min_probability: float = 0.0, directions: i
 
 
 def _pose(up, offset, p, tip, h, pts, com):
-    return RestingPose(normal=up, offset=offset, rotation=_rotation_to_z(up), probability=float(p),
+    return RestingPose(normal=up, offset=offset, probability=float(p),
                        tipping_angle=tip, com_height=float(h), support_points=pts, centre_of_mass=com)
 
 
@@ -256,7 +257,7 @@ def pose_with_up(mesh: MeshLike, up=(0.0, 0.0, 1.0), contact_band: float = 1e-3)
         margin = float(d.min())
     else:  # a point or an edge: the centre of mass is beside it
         margin = -float(np.min(np.linalg.norm(np.cross(touching - com, n), axis=1)))
-    return RestingPose(normal=n, offset=offset, rotation=_rotation_to_z(n), probability=float("nan"),
+    return RestingPose(normal=n, offset=offset, probability=float("nan"),
                        tipping_angle=float(np.arctan2(margin, height)), com_height=height,
                        support_points=touching[ring], centre_of_mass=com)
 

@@ -30,7 +30,7 @@ from matgrasp.robot.driver import CHAINS, HandState, JointState, StereoImages, c
 from matgrasp.robot.model import CHAINS as ROBOT_CHAINS
 from matgrasp.robot.scene import Scene, standard_scene
 from matgrasp.sim._mujoco import mujoco
-from matgrasp.sim.hand_mjcf import finger_of, hand_actuators, to_xml
+from matgrasp.sim.hand_mjcf import finger_of, hand_actuators, parts_touching, to_xml
 from matgrasp.sim.objects import SimObject
 from matgrasp.sim.physics import (ROBOT_CONAFFINITY, ROBOT_CONTYPE, VISUAL_XML, WORLD_CONAFFINITY,
                                   WORLD_CONTYPE, PhysicsSettings)
@@ -268,15 +268,7 @@ class SimulatedArmar:
         """Hand parts (thumb, index, middle, ring, pinky, palm) touching the object now."""
         if self.obj is None:
             return ()
-        m, d = self.model, self.data
-        parts = set()
-        for c in d.contact[: d.ncon]:
-            b1, b2 = m.geom_bodyid[c.geom1], m.geom_bodyid[c.geom2]
-            if self._obj_body in (b1, b2):
-                other = b2 if b1 == self._obj_body else b1
-                if other in self._finger_of_body:
-                    parts.add(self._finger_of_body[other])
-        return tuple(sorted(parts))
+        return parts_touching(self.model, self.data, self._obj_body, self._finger_of_body)
 
     @property
     def object_mass(self) -> float:

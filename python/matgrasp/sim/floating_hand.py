@@ -22,7 +22,7 @@ import numpy as np
 from matgrasp.resources import data_dir
 from matgrasp.sim._mujoco import mujoco
 from matgrasp.planning.hand import SQUEEZE, closing_targets
-from matgrasp.sim.hand_mjcf import finger_of, hand_actuators, to_xml
+from matgrasp.sim.hand_mjcf import finger_of, hand_actuators, parts_touching, to_xml
 from matgrasp.sim.objects import SimObject
 from matgrasp.sim.physics import ROBOT_CONAFFINITY, ROBOT_CONTYPE, VISUAL_XML, PhysicsSettings
 from matgrasp.sim.urdf_mjcf import GeomStyle, build_body_tree, matrix_quat, mimic_equalities, read_urdf
@@ -86,7 +86,7 @@ class FloatingHandRig:
         self._hand_qadr = m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "hand_free")]
         self._dof_qadr = np.array([m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, d)] for d in self.dofs])
         self._body_finger = {b: finger_of(mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, b) or "")
-                             for b in range(m.nbody)}
+                             for b in range(1, m.nbody) if b != self._obj_body}
         self.mass = float(m.body_subtreemass[self._obj_body])
 
     # -- state queries --------------------------------------------------------------------
@@ -107,15 +107,7 @@ class FloatingHandRig:
 
     def fingers_in_contact(self) -> tuple:
         """Hand parts (thumb, index, ..., palm) touching the object now."""
-        m, d = self.model, self.data
-        parts = set()
-        for c in d.contact[: d.ncon]:
-            b1, b2 = m.geom_bodyid[c.geom1], m.geom_bodyid[c.geom2]
-            if self._obj_body in (b1, b2):
-                other = b2 if b1 == self._obj_body else b1
-                if other != 0:
-                    parts.add(self._body_finger[other])
-        return tuple(sorted(parts))
+        return parts_touching(self.model, self.data, self._obj_body, self._body_finger)
 
     def _object_in_hand(self) -> np.ndarray:
         return np.linalg.solve(self.hand_pose(), self.object_pose())[:3, 3]

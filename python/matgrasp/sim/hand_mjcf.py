@@ -26,6 +26,18 @@ def hand_actuators(model: UrdfModel, dofs: List[str], settings: PhysicsSettings,
     return out
 
 
+def parts_touching(model, data, body: int, part_of_body: dict) -> tuple:
+    """Hand parts (``part_of_body``: body id -> part name) in contact with ``body`` now, sorted."""
+    parts = set()
+    for c in data.contact[: data.ncon]:
+        b1, b2 = model.geom_bodyid[c.geom1], model.geom_bodyid[c.geom2]
+        if body in (b1, b2):
+            other = b2 if b1 == body else b1
+            if other in part_of_body:
+                parts.add(part_of_body[other])
+    return tuple(sorted(parts))
+
+
 def finger_of(link: str) -> str:
     """Which part of the hand a link belongs to: thumb, index, middle, ring, pinky or palm."""
     for finger in ("thumb", "index", "middle", "ring", "pinky"):

@@ -22,11 +22,12 @@ def database():
 
 def test_bottle_executed_on_its_perceived_pose(database):
     from matgrasp.execution.placement import placement_for
-    from matgrasp.execution.trials import best_grasps, run_trials
+    from matgrasp.execution.trials import run_trials
     mesh = matgrasp.load_mesh(bundled_objects()["bottle"])
     # planned for the table it stands on, with its 1 cm clearance (plan_for_placement's)
     upright = placement_for(mesh, "bottle").pose
-    gs = best_grasps(matgrasp.plan_grasps(mesh, seed=0, support=(upright.normal, upright.offset + 0.01)), 20)
+    gs = matgrasp.plan_grasps(mesh, seed=0, support=(upright.normal, upright.offset + 0.01))
+    gs = gs.subset(gs.best(20))
     trials = run_trials(mesh, gs, name="bottle", trials=2, seed=0, conditions=("servo_error_perception",),
                         database=database, shake=False)
     assert len(trials) == 2

@@ -11,7 +11,6 @@ pytest.importorskip("cv2")
 
 import matgrasp
 from matgrasp.execution import ExecutionOptions, execute_grasp
-from matgrasp.execution.trials import best_grasps
 from matgrasp.resources import bundled_objects
 from matgrasp.robot import load_robot, select_grasps, standard_scene
 from matgrasp.sim import sim_object
@@ -23,7 +22,7 @@ from matgrasp.sim.monitor import HoldMonitor
 def bottle():
     mesh = matgrasp.load_mesh(bundled_objects()["bottle"])
     gs = matgrasp.plan_grasps(mesh, hand="armar3_right", seed=0)
-    gs = best_grasps(gs, 40)                     # a shorter grasp selection
+    gs = gs.subset(gs.best(40))                  # a shorter grasp selection
     robot, scene = load_robot(), standard_scene()
     sim = SimulatedArmar(sim_object(mesh, "bottle"), scene=scene)
     selection = select_grasps(gs, sim.object_pose(), robot, scene=scene, object_mesh=mesh)
