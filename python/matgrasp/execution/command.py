@@ -21,6 +21,8 @@ def add_execute_command(subparsers) -> argparse.ArgumentParser:
     p.add_argument("mesh", help="mesh file (any format load_mesh reads), a bundled object's name, or "
                                 "'bundled' for all of them")
     p.add_argument("--units", default="m", help="units of the mesh file (default m)")
+    p.add_argument("--target-size", type=float, default=None,
+                   help="rescale the mesh so its largest extent is this many metres")
     p.add_argument("--trials", type=int, default=5, help="seeded placements on the table (default 5)")
     p.add_argument("--seed", type=int, default=0, help="seed of planning, placements and calibration error")
     p.add_argument("--condition", default="servo_error",
@@ -60,11 +62,13 @@ def run_execute(args, out=print) -> int:
         paths = [path]
     output = Path(args.output) if args.output else None
     condition = "servo_error_perception" if getattr(args, "perception", False) else args.condition
-    database = _perception_database(paths, args.units, out) if condition.endswith("perception") else None
+    target_size = getattr(args, "target_size", None)
+    database = (_perception_database(paths, args.units, out, target_size) if condition.endswith("perception")
+                else None)
     rows, ok_all, n_all = [], 0, 0
     for path in paths:
         name = Path(path).stem
-        mesh = matgrasp.load_mesh(str(path), units=args.units)
+        mesh = matgrasp.load_mesh(str(path), units=args.units, target_size=target_size)
         placement = placement_for(mesh, name)
         gs = plan_for_placement(mesh, placement, seed=args.seed, top=top)
         out(f"{name}: placed {placement.note}; {len(gs)} grasps planned for that table, "
@@ -93,7 +97,7 @@ def run_execute(args, out=print) -> int:
     return 0
 
 
-def _perception_database(paths, units, out):
+def _perception_database(paths, units, out, target_size=None):
     """The object database perception identifies the objects with: every bundled object plus
     the meshes given, trained once and cached by their content hashes (training takes tens of
     seconds; a cached database loads in a fraction of one)."""
@@ -105,7 +109,7 @@ def _perception_database(paths, units, out):
     from matgrasp.resources import bundled_objects
     meshes = {name: matgrasp.load_mesh(str(p)) for name, p in bundled_objects().items()}
     for p in paths:
-        meshes.setdefault(Path(p).stem, matgrasp.load_mesh(str(p), units=units))
+        meshes.setdefault(Path(p).stem, matgrasp.load_mesh(str(p), units=units, target_size=target_size))
     key = hashlib.sha256(";".join(f"{n}={matgrasp.mesh_hash(m)}" for n, m in sorted(meshes.items())).encode())
     base = os.environ.get("MATGRASP_CACHE") or os.path.join(os.environ.get("XDG_CACHE_HOME") or
                                                               os.path.expanduser("~/.cache"), "matgrasp")

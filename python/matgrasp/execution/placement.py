@@ -135,8 +135,10 @@ def default_placement(mesh) -> Placement:
     steady = [r for r in poses if r.tipping_angle >= MIN_TIPPING_ANGLE] or poses
     if not steady:
         raise ValueError("default_placement: the object has no stable resting pose on a flat table")
-    return Placement(steady[0], note=f"its most probable resting pose (p = {steady[0].probability:.2f}); "
-                                     f"upright it topples at {math.degrees(upright.tipping_angle):.1f} deg")
+    why = (f"topples at {math.degrees(upright.tipping_angle):.1f} deg of tilt" if upright.tipping_angle > 0 else
+           "does not stand: its centre of mass is outside its footprint")
+    return Placement(steady[0], note=f"in its most probable resting pose (p = {steady[0].probability:.2f}); "
+                                     f"as modelled (z up) it {why}")
 
 
 def bundled_placements() -> dict:

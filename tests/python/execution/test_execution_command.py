@@ -11,7 +11,11 @@ pytest.importorskip("matgrasp.sim")  # sets MUJOCO_GL (headless) before mujoco l
 pytest.importorskip("pinocchio")
 pytest.importorskip("cv2")
 
+import numpy as np  # noqa: E402
+
+import matgrasp  # noqa: E402
 from matgrasp.execution.command import add_execute_command, run_execute
+from matgrasp.resources import bundled_objects  # noqa: E402
 
 
 def parser():
@@ -48,3 +52,17 @@ def test_bad_arguments_raise(tmp_path):
         run_execute(parser().parse_args(["execute", "bottle", "--trials", "0"]), out=lambda s: None)
     with pytest.raises(ValueError, match="top"):
         run_execute(parser().parse_args(["execute", "bottle", "--top", "0"]), out=lambda s: None)
+
+
+def test_wrong_units_message_names_options_execute_has():
+    # a metre file read as mm is refused; the options the message suggests are execute's own
+    lines = []
+    args = parser().parse_args(["execute", "bottle", "--units", "mm", "--trials", "1"])
+    args.mesh = str(bundled_objects()["bottle"])
+    with pytest.raises(matgrasp.MeshError, match="--units m or --target-size") as e:
+        run_execute(args, out=lines.append)
+    fixed = parser().parse_args(["execute", args.mesh, "--units", "mm", "--target-size", "0.2"])
+    assert fixed.target_size == 0.2 and fixed.units == "mm"
+    mesh = matgrasp.load_mesh(args.mesh, units="mm", target_size=0.2)
+    assert np.ptp(np.asarray(mesh.vertices), axis=0).max() == pytest.approx(0.2, rel=1e-9)
+    assert "0.0002" in str(e.value)
