@@ -1,5 +1,6 @@
 """matgrasp.execution: executing a planned grasp against any ArmarDriver (paper, Sec. II-E):
-pre-grasp, visual servoing on the wrist marker, approach, force-limited closing, lift, hold.
+the arm's self-calibration on the wrist marker, pre-grasp, visual servoing, approach,
+force-limited closing, lift, hold.
 
 It uses only the driver protocol (matgrasp.robot.driver), the robot model and grasp selection
 (matgrasp.robot); a simulator's ground truth never enters it.
@@ -9,6 +10,8 @@ from matgrasp.execution.records import STAGES, AttemptRecord
 from matgrasp.execution.sequence import CHAIN, ExecutionOptions, execute_grasp
 from matgrasp.execution.servo import ServoResult, servo_to
 from matgrasp.execution.marker import MarkerThresholds, find_marker, locate_marker
+from matgrasp.execution.calibration import ArmCalibration, CalibratedDriver, calibrate_arm, estimate_joint_offsets
 
 __all__ = ["STAGES", "AttemptRecord", "CHAIN", "ExecutionOptions", "execute_grasp", "ServoResult", "servo_to",
-           "MarkerThresholds", "find_marker", "locate_marker"]
+           "MarkerThresholds", "find_marker", "locate_marker", "ArmCalibration", "CalibratedDriver", "calibrate_arm",
+           "estimate_joint_offsets"]

@@ -26,9 +26,10 @@ def add_execute_command(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--trials", type=int, default=5, help="seeded placements on the table (default 5)")
     p.add_argument("--seed", type=int, default=0, help="seed of planning, placements and calibration error")
     p.add_argument("--condition", default="servo_error",
-                   choices=["open_loop", "open_loop_error", "servo_error"],
+                   choices=["open_loop", "open_loop_error", "servo_error", "servo_error_uncalibrated"],
                    help="open_loop: exact arm; open_loop_error: calibration error; servo_error: error + "
-                        "visual servoing (default)")
+                        "the arm's self-calibration on the wrist marker + visual servoing (default); "
+                        "servo_error_uncalibrated: error + visual servoing alone")
     p.add_argument("--perception", action="store_true",
                    help="estimate the object's pose from the head cameras (matgrasp.perception) instead of "
                         "knowing it: condition servo_error_perception")
@@ -80,7 +81,8 @@ def run_execute(args, out=print) -> int:
             output.mkdir(parents=True, exist_ok=True)
             records = [dict(placement=t.placement, condition=t.condition, success=t.success, reason=t.reason,
                             rise=t.rise, slip=t.slip, contacts=list(t.contacts), shake_held=t.shake_held,
-                            hand_error=t.hand_error, grasp_error=t.grasp_error, object_pose=t.object_pose.tolist(),
+                            hand_error=t.hand_error, calibrated_hand_error=t.calibrated_hand_error,
+                            grasp_error=t.grasp_error, object_pose=t.object_pose.tolist(),
                             pose_error=t.pose_error, rotation_error=t.rotation_error,
                             record=t.record.as_dict())
                        for t in trials]

@@ -139,13 +139,34 @@ def fit_marker_circle(image, radius_px: float, thresholds: MarkerThresholds = Ma
     return float(c[0]), float(c[1])
 
 
+def sphere_image_centre(cam, centre, radius: float) -> np.ndarray:
+    """(2,) pixel of the centre of a sphere's image (an ellipse) for a sphere at ``centre`` (3,)
+    robot frame. Off the optical axis the ellipse's centre lies outward of the projected
+    sphere centre (the silhouette cone spans theta -+ alpha, alpha = asin(r / distance), and
+    tan is convex): 0.2-0.4 px here, opposite in the two cameras, which put the triangulated
+    marker 0.7 mm too near the head on average before this correction."""
+    c = (np.linalg.inv(cam.pose) @ np.append(np.asarray(centre, dtype=float), 1.0))[:3]
+    dist = float(np.linalg.norm(c))
+    lateral = float(np.hypot(c[0], c[1]))
+    if dist <= radius or c[2] <= 0:
+        return cam.project([centre])[0]
+    theta, alpha = np.arctan2(lateral, c[2]), np.arcsin(radius / dist)
+    if theta + alpha >= np.pi / 2 - 1e-3:
+        return cam.project([centre])[0]
+    rho = (np.tan(theta + alpha) + np.tan(theta - alpha)) / 2    # normalised image plane
+    direction = c[:2] / lateral if lateral > 0 else np.zeros(2)
+    x, y = rho * direction
+    return np.array([cam.fx * x + cam.cx, cam.fy * y + cam.cy])
+
+
 def locate_marker(images: StereoImages, thresholds: MarkerThresholds = MarkerThresholds(),
                   iterations: int = 3) -> Optional[np.ndarray]:
     """(3,) marker centre in the robot frame from a stereo pair, or None if either image
     misses it. A marker showing at least ``min_visible_fraction`` of its disc is located by
     its blob centroid; a partly hidden one by the circle through its visible outline
     (``fit_marker_circle``), whose radius in pixels follows from the depth of the previous
-    estimate (first: the centroids' triangulation), a few rounds."""
+    estimate (first: the centroids' triangulation), a few rounds; each round also removes the
+    perspective shift of a sphere's image centre (``sphere_image_centre``)."""
     a = find_marker(images.left, thresholds)
     b = find_marker(images.right, thresholds)
     if a is None or b is None:
@@ -166,8 +187,11 @@ def locate_marker(images: StereoImages, thresholds: MarkerThresholds = MarkerThr
             if c is None:
                 return None
             centres.append(c)
-        point = images.camera.triangulate([centres[0]], [centres[1]])[0]
+        shifts = [sphere_image_centre(cam, point, thresholds.marker_radius) - cam.project([point])[0]
+                   for cam in cams]
+        point = images.camera.triangulate([np.subtract(centres[0], shifts[0])],
+                                          [np.subtract(centres[1], shifts[1])])[0]
     return point
 
 
-__all__ = ["MarkerThresholds", "find_marker", "fit_marker_circle", "locate_marker"]
+__all__ = ["MarkerThresholds", "find_marker", "fit_marker_circle", "locate_marker", "sphere_image_centre"]

@@ -6,7 +6,7 @@ import dataclasses
 from typing import Dict, List, Tuple
 
 #: The stages of an attempt in order; ``AttemptRecord.stage`` is the last one reached.
-STAGES = ("select", "pregrasp", "servo", "approach", "close", "lift", "hold", "done")
+STAGES = ("select", "calibrate", "pregrasp", "servo", "approach", "close", "lift", "hold", "done")
 
 
 @dataclasses.dataclass
@@ -17,8 +17,9 @@ class AttemptRecord:
     grasp wants it, once per servo iteration (first = open-loop error); marker_seen: whether the
     servo saw the marker in both images; fingers_blocked: hand DoFs that stopped short of their
     target after closing (the driver's own sign of holding something); holding: the driver's
-    judgement after the hold (at least two DoFs still blocked); sim_seconds / wall_seconds per
-    stage and in total."""
+    judgement after the hold (at least two DoFs still blocked); calibration: the arm's
+    self-calibration used (``ArmCalibration.as_dict()``; empty when none); sim_seconds /
+    wall_seconds per stage and in total."""
 
     grasp: int = -1
     tried: List[Tuple[int, str]] = dataclasses.field(default_factory=list)
@@ -28,6 +29,7 @@ class AttemptRecord:
     marker_seen: bool = False
     fingers_blocked: Tuple[str, ...] = ()
     holding: bool = False
+    calibration: Dict[str, object] = dataclasses.field(default_factory=dict)
     sim_seconds: Dict[str, float] = dataclasses.field(default_factory=dict)
     wall_seconds: Dict[str, float] = dataclasses.field(default_factory=dict)
 

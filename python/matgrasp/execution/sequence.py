@@ -1,6 +1,8 @@
 """execute_grasp: the paper's execution sequence (Sec. II-E, III) against any ArmarDriver.
 
-object pose -> select_grasps (reachable, IK, collision-free, ranked) -> for the best grasp
+object pose -> select_grasps (reachable, IK, collision-free, ranked) -> with visual feedback,
+the arm's self-calibration (the wrist marker shown to the head at a few poses: joint offsets,
+matgrasp.execution.calibration; the rest runs on the corrected joint angles) -> for the best grasp
 whose joint-space path to its pre-grasp is collision-free (sampled straight segments, direct
 or through the pre-grasp pose raised over the table; arm against table and object, open hand
 against the object): open the hand, move to the pre-grasp
@@ -25,6 +27,7 @@ import numpy as np
 from matgrasp.execution.gaze import gaze_angles
 from matgrasp.execution.records import AttemptRecord
 from matgrasp.execution.servo import HAND_FRAME, chain_q, move_chain, servo_to
+from matgrasp.execution.sweep import HandSweep
 from matgrasp.planning.hand import SQUEEZE, closing_targets
 from matgrasp.robot.driver import ArmarDriver
 
@@ -43,7 +46,12 @@ class ExecutionOptions:
 
     pregrasp_distance: float = 0.10
     visual_servoing: bool = True
+    #: with visual servoing: calibrate the arm's joint offsets first (calibrate_arm)
+    self_calibration: bool = True
     servo_threshold: float = 0.005
+    #: a servo offset shorter than this (m) is taken for the marker's measurement noise at
+    #: grasp poses (a partly hidden ball is located to 1-3 mm) and not applied
+    servo_deadband: float = 0.005
     servo_max_iterations: int = 6
     servo_at_grasp: bool = False
     joint_speed: float = 0.6
@@ -67,7 +75,7 @@ class ExecutionOptions:
                      "close_time", "lift_time"):
             if not (getattr(self, name) > 0):
                 raise ValueError(f"ExecutionOptions.{name}: expected > 0, got {getattr(self, name)!r}")
-        for name in ("pregrasp_distance", "squeeze", "lift", "hold_time"):
+        for name in ("pregrasp_distance", "squeeze", "lift", "hold_time", "servo_deadband"):
             if not (getattr(self, name) >= 0):
                 raise ValueError(f"ExecutionOptions.{name}: expected >= 0, got {getattr(self, name)!r}")
         if self.max_grasps < 1 or self.path_samples < 2 or self.approach_waypoints < 1:
@@ -87,32 +95,6 @@ class _Clock:
         self.record.wall_seconds[name] = self.record.wall_seconds.get(name, 0.0) + now_wall - self.t_wall
         self.t_sim, self.t_wall = now_sim, now_wall
         self.record.stage = name
-
-
-class _HandSweep:
-    """Does the open hand pass through the object? The robot's collision checker leaves the
-    hand out of the arm-object test (a grasp touches the object by design), but on the way to
-    the pre-grasp the hand must not push the object over. Points on the hand's collision boxes
-    (corners grown by ``margin``, centres), tested for being inside the object mesh."""
-
-    def __init__(self, chain, hand_q, object_mesh, object_pose, margin: float = 0.005):
-        import matgrasp
-        self.chain, self.mesh = chain, object_mesh
-        self.inv_obj = np.linalg.inv(object_pose)
-        hand = matgrasp.load_hand("armar3_right")
-        poses = hand.shape_poses(np.asarray(hand_q, dtype=float))
-        signs = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)] + [[0, 0, 0]], float)
-        pts = []
-        for shape, pose in zip(hand.collision_shapes, poses):
-            half = np.asarray(shape.size, dtype=float)[:3] / 2 + margin
-            local = signs * half
-            pts.append(local @ pose[:3, :3].T + pose[:3, 3])
-        self.points = np.vstack(pts)                     # in the hand base frame
-
-    def collides(self, q) -> bool:
-        import matgrasp
-        T = self.inv_obj @ self.chain.fk(q, HAND_FRAME)
-        return bool(np.any(matgrasp.points_inside(self.mesh, self.points @ T[:3, :3].T + T[:3, 3])))
 
 
 def _path_collides(checker, q_from, q_to, samples: int, sweep=None) -> bool:
@@ -188,16 +170,18 @@ def _ik_local(chain, target, q0):
 
 
 def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=None, object_mesh=None,
-                  selection=None, options: ExecutionOptions = ExecutionOptions(),
+                  selection=None, options: ExecutionOptions = ExecutionOptions(), calibration=None,
                   on_stage: Optional[Callable[[str], None]] = None) -> AttemptRecord:
     """Execute the best executable grasp of ``grasp_set`` (object frame) on the object at
     ``object_pose`` (4, 4, robot frame: ground truth or perception's estimate).
 
     robot: matgrasp.robot.load_robot(); scene: the Scene (table) for collision checks;
     object_mesh: the object's mesh for the arm-object checks; selection: a SelectedGrasps from
-    an earlier select_grasps (else computed here); on_stage(name) is called after "pregrasp",
-    "servo", "approach", "close" and "hold" (a simulator's benchmark records ground truth and
-    pictures there). Returns an AttemptRecord.
+    an earlier select_grasps (else computed here); calibration: an ArmCalibration from an
+    earlier calibrate_arm (else, with ``options.visual_servoing`` and
+    ``options.self_calibration``, the arm is calibrated here once a grasp is selected);
+    on_stage(name) is called after "calibrate", "pregrasp", "servo", "approach", "close" and "hold" (a
+    simulator's benchmark records ground truth and pictures there). Returns an AttemptRecord.
     """
     from matgrasp.robot.scene import standard_scene
     from matgrasp.robot.selection import select_grasps
@@ -222,6 +206,15 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
     if len(selection) == 0:
         record.reason = "no_grasp_selected"
         return record
+    if calibration is None and o.visual_servoing and o.self_calibration:
+        from matgrasp.execution.calibration import calibrate_arm
+        calibration = calibrate_arm(driver, robot, scene=scene, object_mesh=object_mesh, object_pose=T_obj)
+    if calibration is not None:
+        from matgrasp.execution.calibration import CalibratedDriver
+        driver = CalibratedDriver(driver, calibration.offsets)
+        record.calibration = calibration.as_dict()
+    clock.stage("calibrate")
+    notify("calibrate")
 
     checker = scene.collision_checker(chain, object_mesh=object_mesh, object_pose=T_obj) if object_mesh is not None \
         else scene.collision_checker(chain)
@@ -239,7 +232,7 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
             open_hand = np.zeros(len(selection.hand_q[i]))
             if "palm_flexion" in names:
                 open_hand[names.index("palm_flexion")] = selection.hand_q[i][names.index("palm_flexion")]
-            sweep = _HandSweep(chain, open_hand, object_mesh, T_obj)
+            sweep = HandSweep(chain, open_hand, object_mesh, T_obj)
         if _approach_waypoints(chain, selection.pregrasp_poses[i], selection.poses[i], selection.pregrasp_q[i],
                                np.zeros(3), o.approach_waypoints) is None:
             record.tried.append((int(selection.index[i]), "approach_unreachable"))
@@ -270,7 +263,7 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
                              max_iterations=o.servo_max_iterations, joint_speed=o.joint_speed, min_time=0.4)
             record.servo_errors = servo.errors
             record.marker_seen = servo.seen
-            offset = servo.offset
+            offset = servo.offset if np.linalg.norm(servo.offset) >= o.servo_deadband else np.zeros(3)
         clock.stage("servo")
         notify("servo")
 

@@ -4,7 +4,10 @@ benchmarks/bench_execution.py. This module is the one place where execution meet
 simulator: execute_grasp itself only sees the driver.
 
 Conditions: "open_loop" (exact kinematics, no servoing), "open_loop_error" (calibration
-error, no servoing), "servo_error" (calibration error, visual servoing).
+error, no servoing), "servo_error" (calibration error, the arm's self-calibration on the wrist
+marker, then visual servoing), "servo_error_uncalibrated" (the same without the
+self-calibration: servoing alone, as the paper), "servo_error_perception" (as servo_error,
+the object's pose from the head cameras).
 """
 
 from __future__ import annotations
@@ -24,6 +27,7 @@ CONDITIONS = {
     "open_loop": dict(error=False, servo=False),
     "open_loop_error": dict(error=True, servo=False),
     "servo_error": dict(error=True, servo=True),
+    "servo_error_uncalibrated": dict(error=True, servo=True, calibrate=False),
     # the same, with the object pose estimated from the head cameras instead of known
     "servo_error_perception": dict(error=True, servo=True, perception=True),
 }
@@ -46,6 +50,7 @@ class Trial:
     contacts: tuple = ()
     shake_held: Optional[bool] = None
     hand_error: float = float("nan")     # calibration error at the grasp (m), true vs model
+    calibrated_hand_error: float = float("nan")  # the same with the self-calibration's offsets
     grasp_error: float = float("nan")    # true hand to where the grasp wants it on the true object (m)
     wall_seconds: float = 0.0             # the attempt without grasp selection
     select_seconds: float = 0.0
@@ -148,6 +153,7 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
                     monitor.grasped()
                     q = np.array([sim.joint_state().position(n) for n in chain.joint_names])
                     he[0] = float(np.linalg.norm(sim.hand_pose()[:3, 3] - chain.fk(q, "hand_base")[:3, 3]))
+                    at["q_close"], at["hand_close"] = q, sim.hand_pose()
                 if want and stage in ("pregrasp", "close", "hold"):
                     frames[stage] = sim.picture()
 
@@ -169,9 +175,15 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
                 chosen_s = time.perf_counter() - t
             t = time.perf_counter()
             rec = execute_grasp(sim, grasp_set, believed, robot, scene=scene, object_mesh=mesh, selection=chosen,
-                                options=dataclasses.replace(options, visual_servoing=cfg["servo"]), on_stage=on_stage)
+                                options=dataclasses.replace(options, visual_servoing=cfg["servo"],
+                                                            self_calibration=cfg.get("calibrate", True)),
+                                on_stage=on_stage)
             trial = Trial(p, c, settled, rec, False, rec.reason or "incomplete", hand_error=hand_error[0],
                           select_seconds=chosen_s, pose_error=pose_error, rotation_error=rotation_error)
+            if rec.calibration and "q_close" in at_grasp:
+                qc = at_grasp["q_close"] + np.array([rec.calibration["offsets"][n] for n in chain.joint_names])
+                trial.calibrated_hand_error = float(np.linalg.norm(at_grasp["hand_close"][:3, 3]
+                                                                   - chain.fk(qc, "hand_base")[:3, 3]))
             if at_grasp and rec.grasp >= 0:
                 wanted = at_grasp["object"] @ grasp_set.poses[rec.grasp]
                 trial.grasp_error = float(np.linalg.norm(at_grasp["hand"][:3, 3] - wanted[:3, 3]))
@@ -236,10 +248,12 @@ def _perceive(sim, database, name, truth, robot, scene, placement=None):
 def trial_line(t: Trial) -> str:
     r = t.record
     servo = (f" servo {1000 * r.servo_errors[0]:.1f}->{1000 * r.servo_errors[-1]:.1f} mm" if r.servo_errors else
-             " servo: marker not seen" if t.condition == "servo_error" else "")
+             " servo: marker not seen" if t.condition.startswith("servo") else "")
     return (f"placement {t.placement} {t.condition}: {'success' if t.success else 'FAIL'} ({t.reason}) grasp {r.grasp} "
             f"stage {r.stage} rise {t.rise:.3f} m slip {1000 * t.slip:.1f} mm contacts {','.join(t.contacts) or '-'}"
-            f" shake {t.shake_held} calibration error {1000 * t.hand_error:.1f} mm, hand off the grasp "
+            f" shake {t.shake_held} calibration error {1000 * t.hand_error:.1f} mm"
+            + (f" ({1000 * t.calibrated_hand_error:.1f} mm calibrated)" if np.isfinite(t.calibrated_hand_error) else "")
+            + ", hand off the grasp "
             f"{1000 * t.grasp_error:.1f} mm{servo} sim {r.total_sim_seconds:.1f} s "
             f"wall {t.wall_seconds:.1f} s (+ select {t.select_seconds:.1f} s)"
             + (f" perceived pose off by {1000 * t.pose_error:.1f} mm, {np.degrees(t.rotation_error):.1f} deg"

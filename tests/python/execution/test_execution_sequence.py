@@ -57,15 +57,16 @@ def run(bottle, moved_by=(0.0, 0.0, 0.0), servo=True, **options):
 def test_known_good_grasp_lifts_the_bottle(bottle):
     sim, monitor, rec, stages = run(bottle)
     assert rec.completed and rec.reason == "" and rec.grasp >= 0
-    assert stages == ["pregrasp", "servo", "approach", "close", "hold"]
+    assert stages == ["calibrate", "pregrasp", "servo", "approach", "close", "hold"]
+    assert rec.calibration["shown"] >= 4                          # the marker seen at most poses
     truth = monitor.judge()
     assert truth.success, truth
     assert truth.rise > 0.09 and truth.slip < 0.02 and len(truth.contacts) >= 2
     assert rec.holding and len(rec.fingers_blocked) >= 2          # the driver's view agrees
     assert monitor.shake(truth).shake_held
-    # robot time spent: moves, closing, 1.5 s lift, 2 s hold; faster than real time on 2 cores is
-    # a benchmark's business, here only the sequence's own length
-    assert 6.0 < rec.total_sim_seconds < 20.0
+    # robot time spent: ~8 s calibration, moves, closing, 1.5 s lift, 2 s hold; faster than
+    # real time on 2 cores is a benchmark's business, here only the sequence's own length
+    assert 12.0 < rec.total_sim_seconds < 30.0
     sim.close()
 
 

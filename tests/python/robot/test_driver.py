@@ -12,7 +12,7 @@ pytest.importorskip("pinocchio")
 from matgrasp.robot import load_robot
 from matgrasp.robot.camera import ARMAR_WIDE, PinholeCamera, StereoCamera
 from matgrasp.robot.driver import ArmarDriver, HandState, JointState, StereoImages
-from matgrasp.execution.marker import find_marker, locate_marker
+from matgrasp.execution.marker import find_marker, locate_marker, sphere_image_centre
 from matgrasp.execution.servo import servo_to, marker_in_hand
 
 MARKER_RADIUS = 0.02
@@ -80,7 +80,7 @@ class FakeArmar:
         for cam in (self.camera.left, self.camera.right):
             img = np.full((cam.height, cam.width, 3), 90, np.uint8)
             p = self.true_marker()
-            u, v = cam.project([p])[0]
+            u, v = sphere_image_centre(cam, p, MARKER_RADIUS)   # a ball's image: off the axis, outward
             depth = (np.linalg.inv(cam.pose) @ np.append(p, 1))[2]
             r = cam.fx * MARKER_RADIUS / depth
             # sub-pixel drawing: 4 fractional bits

@@ -1,0 +1,238 @@
+"""Kinematic self-calibration with the head cameras: the arm shows its wrist marker at a few
+poses, the stereo head triangulates it, and least squares finds the torso / arm joint offsets
+(encoder zero errors) that make the model's forward kinematics put the marker where it was
+seen. The idea is that of Birbach, Frese and Baeuml (ICRA 2012, "Automatic and self-contained
+calibration of a multi-sensorial humanoid's upper body"), reduced to joint offsets and one
+marker.
+
+Why: visual servoing on the marker corrects the hand's position only (the marker is one
+point); the orientation still comes from the kinematic model, and with 0.03 rad offsets per
+joint the hand is turned by ~5 deg, 1-1.5 cm at the fingertips. Offsets upstream of the wrist
+move the marker a lot and are observable; the two wrist offsets move it by ~2 mm (the marker
+sits 7 cm from the wrist axes) and stay close to the prior.
+
+``CalibratedDriver`` wraps any ArmarDriver with the estimated offsets (it reports encoder
+angle + offset and commands target - offset), so execution code runs unchanged on it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Dict, List, Mapping, Optional, Sequence
+
+import numpy as np
+
+from matgrasp.execution.marker import MarkerThresholds, locate_marker
+from matgrasp.execution.servo import MARKER_FRAME, chain_q, move_chain
+from matgrasp.robot.driver import ArmarDriver, JointState
+
+CHAIN = "torso_right_arm"
+#: Prior on each offset (rad, standard deviation): the regulariser that keeps offsets the
+#: marker hardly sees (the wrist) near zero. Twice the simulator's default error, so it
+#: does not pretend to know the error's size.
+PRIOR_STD = 0.06
+#: Marker triangulation noise (m, standard deviation) assumed by the least squares.
+MARKER_STD = 0.001
+#: Joint-space step (rad, largest joint) between collision tests along a move: 2 cm at the
+#: hand of a 1 m arm.
+PATH_STEP = 0.02
+
+
+class CalibratedDriver:
+    """An ArmarDriver seen through joint offset estimates ``offsets`` {joint: rad}: the true
+    angle is taken to be the encoder's plus the offset."""
+
+    def __init__(self, driver: ArmarDriver, offsets: Mapping[str, float]):
+        if not isinstance(driver, ArmarDriver):
+            raise ValueError(f"driver: expected an ArmarDriver, got {type(driver).__name__}")
+        self._driver = driver
+        self.offsets = {str(k): float(v) for k, v in offsets.items()}
+        bad = [k for k, v in self.offsets.items() if not np.isfinite(v)]
+        if bad:
+            raise ValueError(f"offsets: not finite for {bad}")
+
+    def joint_names(self, chain):
+        return self._driver.joint_names(chain)
+
+    def joint_state(self) -> JointState:
+        s = self._driver.joint_state()
+        pos = np.array([p + self.offsets.get(n, 0.0) for n, p in zip(s.names, s.positions)])
+        return JointState(s.names, pos, s.velocities, s.time)
+
+    def move_joints(self, targets, duration):
+        self._driver.move_joints({n: float(v) - self.offsets.get(n, 0.0) for n, v in targets.items()}, duration)
+
+    def hand_dof_names(self):
+        return self._driver.hand_dof_names()
+
+    def command_hand(self, targets, max_effort):
+        self._driver.command_hand(targets, max_effort)
+
+    def hand_state(self):
+        return self._driver.hand_state()
+
+    def stereo_images(self):
+        return self._driver.stereo_images()
+
+    def time(self):
+        return self._driver.time()
+
+    def wait(self, seconds):
+        self._driver.wait(seconds)
+
+
+@dataclasses.dataclass(frozen=True)
+class OffsetEstimate:
+    """offsets, std (rad, per chain joint): the estimate and its standard deviation (from the
+    linearised least squares); residuals (m): per observation used, seen minus modelled marker
+    after the fit; used: which observations were kept (outliers over ``OUTLIER`` dropped)."""
+
+    offsets: np.ndarray
+    std: np.ndarray
+    residuals: np.ndarray
+    used: np.ndarray
+
+
+#: An observation this far (m) from the fitted model is a wrong blob or a bad triangulation.
+OUTLIER = 0.01
+
+
+def estimate_joint_offsets(chain, qs, markers, *, prior_std: float = PRIOR_STD, marker_std: float = MARKER_STD,
+                           iterations: int = 10) -> OffsetEstimate:
+    """Joint offsets d (chain order) that minimise sum_k |fk_marker(q_k + d) - m_k|^2 / marker_std^2
+    + |d|^2 / prior_std^2 (Gauss-Newton; qs (K, dofs) encoder angles, markers (K, 3) seen
+    marker centres, robot frame). One round of outlier removal (> OUTLIER m) when at least
+    three observations remain."""
+    qs = chain.check_q(np.atleast_2d(np.asarray(qs, dtype=float)), "qs")
+    markers = np.asarray(markers, dtype=float).reshape(-1, 3)
+    if len(qs) != len(markers) or len(qs) == 0 or not np.all(np.isfinite(markers)):
+        raise ValueError(f"estimate_joint_offsets: expected as many finite marker positions as joint vectors "
+                         f"(>= 1), got {len(markers)} and {len(qs)}")
+    if not (prior_std > 0 and marker_std > 0):
+        raise ValueError("estimate_joint_offsets: prior_std and marker_std must be > 0")
+    n = chain.num_dofs
+
+    def fit(rows):
+        d = np.zeros(n)
+        for _ in range(iterations):
+            A = np.eye(n) / prior_std ** 2
+            b = -d / prior_std ** 2
+            for k in rows:
+                q = qs[k] + d
+                r = markers[k] - chain.fk(q, MARKER_FRAME)[:3, 3]
+                J = chain.jacobian(q, MARKER_FRAME)[:3]
+                A += J.T @ J / marker_std ** 2
+                b += J.T @ r / marker_std ** 2
+            step = np.linalg.solve(A, b)
+            d = d + step
+            if np.max(np.abs(step)) < 1e-7:
+                break
+        res = np.array([np.linalg.norm(markers[k] - chain.fk(qs[k] + d, MARKER_FRAME)[:3, 3]) for k in range(len(qs))])
+        return d, np.linalg.inv(A), res
+
+    rows = np.arange(len(qs))
+    d, cov, res = fit(rows)
+    keep = res <= OUTLIER
+    if not keep.all() and keep.sum() >= 3:
+        rows = np.flatnonzero(keep)
+        d, cov, res = fit(rows)
+    used = np.zeros(len(qs), bool)
+    used[rows] = True
+    return OffsetEstimate(d, np.sqrt(np.diag(cov)), res[rows], used)
+
+
+@dataclasses.dataclass
+class ArmCalibration:
+    """The result of ``calibrate_arm``: offsets and std {joint: rad}; shown: calibration
+    poses the marker was seen at (of ``poses``); skipped: poses left out because the way there
+    collides; residual_rms (m) of the fit; sim_seconds: robot time taken."""
+
+    offsets: Dict[str, float]
+    std: Dict[str, float]
+    shown: int
+    poses: int
+    skipped: int
+    residual_rms: float
+    sim_seconds: float
+
+    def as_dict(self) -> dict:
+        return dataclasses.asdict(self)
+
+
+def calibration_poses(robot, chain: str = CHAIN) -> np.ndarray:
+    """(P, dofs) the robot's shipped calibration poses (data/robots/<robot>_calibration_poses.json,
+    written by data/generate_calibration_poses.py)."""
+    import json
+    from matgrasp.resources import data_dir
+    path = data_dir() / "robots" / f"{robot.name}_calibration_poses.json"
+    if not path.is_file():
+        raise FileNotFoundError(f"no calibration poses for robot {robot.name!r}: expected {path} "
+                                f"(data/generate_calibration_poses.py writes it)")
+    doc = json.loads(path.read_text())
+    names = list(robot.chain(chain).joint_names)
+    if doc.get("joint_names") != names:
+        raise ValueError(f"{path}: poses for joints {doc.get('joint_names')}, the chain {chain} has {names}")
+    return np.asarray(doc["poses"], dtype=float)
+
+
+def calibrate_arm(driver: ArmarDriver, robot, *, scene=None, object_mesh=None, object_pose=None,
+                  poses: Optional[Sequence[Sequence[float]]] = None, joint_speed: float = 0.8,
+                  min_move_time: float = 0.6, settle: float = 0.3,
+                  thresholds: MarkerThresholds = MarkerThresholds(), prior_std: float = PRIOR_STD,
+                  marker_std: float = MARKER_STD) -> ArmCalibration:
+    """Show the wrist marker to the head cameras at each calibration pose (default the robot's
+    shipped ones), triangulate it, and estimate the torso / arm joint offsets. A pose whose
+    straight joint-space way from the previous one collides with the table, the object (arm and
+    open hand, when ``object_mesh`` and ``object_pose`` are given) or the robot itself is
+    skipped. With no
+    marker seen the offsets are zero (and ``shown`` says 0). The arm ends at the last pose
+    reached."""
+    from matgrasp.execution.gaze import gaze_angles
+    from matgrasp.robot.scene import standard_scene
+    scene = scene or standard_scene()
+    chain = robot.chain(CHAIN)
+    P = calibration_poses(robot) if poses is None else chain.check_q(np.atleast_2d(np.asarray(poses, float)), "poses")
+    with_object = object_mesh is not None and object_pose is not None
+    checker = scene.collision_checker(chain, object_mesh=object_mesh, object_pose=object_pose) \
+        if with_object else scene.collision_checker(chain)
+    sweep = None
+    if with_object:
+        from matgrasp.execution.sweep import HandSweep
+        sweep = HandSweep(chain, np.zeros(len(driver.hand_dof_names())), object_mesh, object_pose)
+    t0 = driver.time()
+    qs: List[np.ndarray] = []
+    seen: List[np.ndarray] = []
+    skipped = 0
+    here = chain_q(driver, chain)
+    for target in P:
+        steps = max(2, int(np.ceil(np.max(np.abs(target - here)) / PATH_STEP)) + 1)
+        blocked = [checker.in_collision(q) or (sweep is not None and sweep.collides(q))
+                   for q in (here + (target - here) * s for s in np.linspace(0, 1, steps))]
+        # where the arm starts touching something (the open hand at rest can reach the
+        # object) only what follows the first clear sample counts
+        first_clear = blocked.index(False) if False in blocked else len(blocked)
+        if first_clear == len(blocked) or any(blocked[first_clear:]):
+            skipped += 1
+            continue
+        state = driver.joint_state().as_dict()
+        state.update(zip(chain.joint_names, target))
+        driver.move_joints(gaze_angles(robot, state, chain.fk(target, MARKER_FRAME)[:3, 3]), 1.0)
+        move_chain(driver, chain, target, joint_speed, min_move_time, settle=settle)
+        here = chain_q(driver, chain)
+        m = locate_marker(driver.stereo_images(), thresholds)
+        if m is not None:
+            qs.append(here)
+            seen.append(m)
+    names = list(chain.joint_names)
+    if not seen:
+        zero = {n: 0.0 for n in names}
+        return ArmCalibration(zero, {n: prior_std for n in names}, 0, len(P), skipped, float("nan"),
+                              driver.time() - t0)
+    est = estimate_joint_offsets(chain, np.array(qs), np.array(seen), prior_std=prior_std, marker_std=marker_std)
+    return ArmCalibration(dict(zip(names, est.offsets.tolist())), dict(zip(names, est.std.tolist())),
+                          int(est.used.sum()), len(P), skipped, float(np.sqrt(np.mean(est.residuals ** 2))),
+                          driver.time() - t0)
+
+
+__all__ = ["CalibratedDriver", "OffsetEstimate", "ArmCalibration", "estimate_joint_offsets", "calibration_poses",
+           "calibrate_arm", "PRIOR_STD", "MARKER_STD", "OUTLIER"]
