@@ -60,8 +60,9 @@ if(MATGRASP_BUILD_PYTHON)
   # Robot and hand models: one data home (data/), shipped in the wheel as matgrasp/data/.
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/data/hands/ DESTINATION matgrasp/data/hands
           FILES_MATCHING PATTERN "*.urdf")
+  # with each robot's arm self-calibration poses (data/generate_calibration_poses.py)
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/data/robots/ DESTINATION matgrasp/data/robots
-          OPTIONAL FILES_MATCHING PATTERN "*.urdf")
+          OPTIONAL FILES_MATCHING PATTERN "*.urdf" PATTERN "*_calibration_poses.json")
   # The bundled objects' convex decompositions for the simulator (keyed by mesh_hash).
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/data/decompositions/ DESTINATION matgrasp/data/decompositions
           OPTIONAL FILES_MATCHING PATTERN "*.npz")

@@ -64,7 +64,7 @@ def main(argv=None):
     Q = chain.random_q(args.samples, np.random.default_rng(args.seed))
     marker = chain.fk(Q, "wrist_marker")[:, :3, 3]
     hand_base = chain.fk(Q, "hand_base")
-    points = hand_points(np.zeros(len(sim.hand_dof_names())))
+    points = hand_points()
     lowest = np.min(np.einsum("nij,pj->npi", hand_base[:, :3, :3], points) + hand_base[:, None, :3, 3], axis=1)[:, 2]
     top = scene.table_top_height
     over_table = ((marker[:, 2] > top + CLEARANCE) & (lowest > top + CLEARANCE) & (np.abs(marker[:, 0]) < 0.45)

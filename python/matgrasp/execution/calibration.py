@@ -85,7 +85,7 @@ class CalibratedDriver:
 class OffsetEstimate:
     """offsets, std (rad, per chain joint): the estimate and its standard deviation (from the
     linearised least squares); residuals (m): per observation used, seen minus modelled marker
-    after the fit; used: which observations were kept (outliers over ``OUTLIER`` dropped)."""
+    after the fit; used: which observations were kept (outliers dropped)."""
 
     offsets: np.ndarray
     std: np.ndarray
@@ -101,8 +101,8 @@ def estimate_joint_offsets(chain, qs, markers, *, prior_std: float = PRIOR_STD, 
                            iterations: int = 10) -> OffsetEstimate:
     """Joint offsets d (chain order) that minimise sum_k |fk_marker(q_k + d) - m_k|^2 / marker_std^2
     + |d|^2 / prior_std^2 (Gauss-Newton; qs (K, dofs) encoder angles, markers (K, 3) seen
-    marker centres, robot frame). One round of outlier removal (> OUTLIER m) when at least
-    three observations remain."""
+    marker centres, robot frame). While an observation is more than OUTLIER m from the fit,
+    the one worst predicted by the fit of the others is dropped (at least three stay)."""
     qs = chain.check_q(np.atleast_2d(np.asarray(qs, dtype=float)), "qs")
     markers = np.asarray(markers, dtype=float).reshape(-1, 3)
     if len(qs) != len(markers) or len(qs) == 0 or not np.all(np.isfinite(markers)):
@@ -130,11 +130,19 @@ def estimate_joint_offsets(chain, qs, markers, *, prior_std: float = PRIOR_STD, 
         res = np.array([np.linalg.norm(markers[k] - chain.fk(qs[k] + d, MARKER_FRAME)[:3, 3]) for k in range(len(qs))])
         return d, np.linalg.inv(A), res
 
-    rows = np.arange(len(qs))
+    def predicted_error(k, d):
+        return float(np.linalg.norm(markers[k] - chain.fk(qs[k] + d, MARKER_FRAME)[:3, 3]))
+
+    rows = list(range(len(qs)))
     d, cov, res = fit(rows)
-    keep = res <= OUTLIER
-    if not keep.all() and keep.sum() >= 3:
-        rows = np.flatnonzero(keep)
+    # a wrong observation pulls the fit toward itself and can make good ones look off: test
+    # each against the fit of the others and drop the worst, while one is > OUTLIER away
+    while np.max(res[rows]) > OUTLIER and len(rows) > 3:
+        errors = {k: predicted_error(k, fit([r for r in rows if r != k])[0]) for k in rows}
+        worst = max(errors, key=errors.get)
+        if errors[worst] <= OUTLIER:
+            break
+        rows.remove(worst)
         d, cov, res = fit(rows)
     used = np.zeros(len(qs), bool)
     used[rows] = True
@@ -198,7 +206,7 @@ def calibrate_arm(driver: ArmarDriver, robot, *, scene=None, object_mesh=None, o
     sweep = None
     if with_object:
         from matgrasp.execution.sweep import HandSweep
-        sweep = HandSweep(chain, np.zeros(len(driver.hand_dof_names())), object_mesh, object_pose)
+        sweep = HandSweep(chain, None, object_mesh, object_pose)
     t0 = driver.time()
     qs: List[np.ndarray] = []
     seen: List[np.ndarray] = []
