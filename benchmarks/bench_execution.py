@@ -1,7 +1,9 @@
 """Grasp execution on the simulated ARMAR-IIIb: success over seeded placements of every bundled
 object, in three conditions with the ground-truth object pose:
-(a) open loop without calibration error, (b) open loop with it, (c) visual servoing with it;
-and (d) = (c) with the object's pose estimated from the head cameras (matgrasp.perception).
+(a) open loop without calibration error, (b) open loop with it, (c) the arm's self-calibration
+on the wrist marker and visual servoing, with it (servo_error; servo_error_uncalibrated: the
+servo alone, as the paper); and (d) = (c) with the object's pose estimated from the head
+cameras (matgrasp.perception).
 
 Per object: placed as matgrasp.execution.placement.placement_for says (the paper's set-up:
 moon and star upright on cardboard, the clown on a pedestal; data/objects/placements.json),
@@ -86,8 +88,12 @@ def main(argv=None):
                          if servo else "-")
             med = lambda xs: np.nanmedian(xs) if any(np.isfinite(xs)) else np.nan
             hand_err = med([t.hand_error for t in ts])
+            cal_err = med([t.calibrated_hand_error for t in ts])
+            cal_s = [t.record.sim_seconds.get("calibrate", 0.0) for t in done]
+            cal_txt = f"{1000 * cal_err:.1f} ({np.mean(cal_s):.1f} s)" if np.isfinite(cal_err) else "-"
             grasp_err = med([t.grasp_error for t in ts])
-            print(f"| {name} | {c} | {ok}/{len(ts)} | {shake}/{len(ts)} | {1000 * hand_err:.1f} | {1000 * grasp_err:.1f} | {servo_txt} | "
+            print(f"| {name} | {c} | {ok}/{len(ts)} | {shake}/{len(ts)} | {1000 * hand_err:.1f} | {cal_txt} | "
+                  f"{1000 * grasp_err:.1f} | {servo_txt} | "
                   f"{len(servo)}/{len(ts)} | {sim_s:.1f} | {wall_s:.1f} | {sel_s:.1f} | {dict(reasons)} |", flush=True)
     print()
     print("| condition | success | success where a grasp was selected | shake ok | per object |")
@@ -112,7 +118,8 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    print("| object | condition | success | shake ok | calibration error mm (median) | hand off the grasp mm (median) | "
-          "servo error mm first -> last (median) | marker seen | sim s / attempt | wall s / attempt | select s | failures |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("| object | condition | success | shake ok | calibration error mm (median) | after self-calibration mm "
+          "(median; robot time) | hand off the grasp mm (median) | servo error mm first -> last (median) | marker seen | "
+          "sim s / attempt | wall s / attempt | select s | failures |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     main()

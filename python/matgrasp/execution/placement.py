@@ -80,6 +80,11 @@ class Placement:
 #: blocks most candidates (on the gnome 48 force-closure grasps of 388 with 64 seeds and a
 #: grasp for 7 of 10 placements; 159 of 1366 and 10 of 10 with 256).
 TABLE_MAX_SEEDS = 256
+#: ... and where that leaves fewer force-closure grasps than this, every seed sphere: the moon
+#: and the star upright on their tips got 5 and 43 of ~1,250 (the table blocks 70-85 % of the
+#: candidates; a grasp for 7 and 6 of 10 placements), with every seed 276 of 45,258 and 511 of
+#: 11,244 in 7-9 s.
+TABLE_MIN_FORCE_CLOSURE = 100
 
 
 #: ... and the hand is kept this far above the table (m): a hand planned to graze it ends a
@@ -94,7 +99,8 @@ def plan_for_placement(mesh, placement: Placement, hand="armar3_right", seed: in
                        **options):
     """``plan_grasps`` for the object standing as ``placement`` says: the table as support
     plane raised by ``clearance`` (m), top grasps of flat parts (plane_normal_approaches) and
-    TABLE_MAX_SEEDS seeds (keyword arguments override); with ``top``, only its ``top``
+    TABLE_MAX_SEEDS seeds, or every seed when those give fewer than TABLE_MIN_FORCE_CLOSURE
+    force-closure grasps (keyword arguments override); with ``top``, only its ``top``
     force-closure grasps of largest epsilon (None: all tried grasps; selection with
     max_selected tries them best first and stops early); robustness: rate each force-closure
     grasp's robustness to a 1 cm pose error (selection ranks by it first)."""
@@ -106,6 +112,8 @@ def plan_for_placement(mesh, placement: Placement, hand="armar3_right", seed: in
     kw = dict(support=support, plane_normal_approaches=True, max_seeds=TABLE_MAX_SEEDS)
     kw.update(options)
     gs = matgrasp.plan_grasps(mesh, hand=hand, seed=seed, **kw)
+    if "max_seeds" not in options and gs.force_closure.sum() < TABLE_MIN_FORCE_CLOSURE:
+        gs = matgrasp.plan_grasps(mesh, hand=hand, seed=seed, **dict(kw, max_seeds=None))
     if top is not None:
         gs = gs.subset(gs.best(top))
     return with_robustness(gs, mesh, hand) if robustness else gs
@@ -161,4 +169,4 @@ def placement_for(mesh, name: Optional[str] = None) -> Placement:
 
 
 __all__ = ["Placement", "default_placement", "upright_equivalent", "placement_for", "plan_for_placement", "bundled_placements",
-           "MIN_TIPPING_ANGLE", "TABLE_CLEARANCE", "TABLE_MAX_SEEDS"]
+           "MIN_TIPPING_ANGLE", "TABLE_CLEARANCE", "TABLE_MAX_SEEDS", "TABLE_MIN_FORCE_CLOSURE"]
