@@ -216,15 +216,14 @@ def _save_frames(path: Path, frames: dict) -> None:
 
 def _perceive(sim, database, name, truth, robot, scene, placement=None):
     """The object's pose as the head cameras see it (None when it is not recognised), and its
-    position and orientation errors against the simulator's truth. The robot first looks at
-    the table spot where objects are put (it knows the table, not the object's pose). Of a
+    position and orientation errors against the simulator's truth. The robot first moves its
+    arm out of view and looks at the table spot where objects are put (it knows the table, not
+    the object's pose). Of a
     symmetric object's look-alike poses the one standing as ``placement`` says is taken
     (``upright_equivalent``)."""
+    from matgrasp.execution.observe import look_at_table
     from matgrasp.execution.placement import upright_equivalent
-    from matgrasp.execution.gaze import gaze_angles
-    spot = scene.object_pose()[:3, 3] + [0.0, 0.0, 0.05]
-    sim.move_joints(gaze_angles(robot, sim.joint_state().as_dict(), spot), 1.0)
-    sim.wait(1.2)
+    look_at_table(sim, robot, scene)
     images = sim.stereo_images()
     upright = {name: placement.pose.normal} if placement is not None else None
     found = [d for d in database.recognize(images.left, images.right, images.camera, upright=upright)
