@@ -7,7 +7,8 @@ marker.
 
 Why: visual servoing on the marker corrects the hand's position only (the marker is one
 point); the orientation still comes from the kinematic model, and with 0.03 rad offsets per
-joint the hand is turned by ~5 deg, 1-1.5 cm at the fingertips. Offsets upstream of the wrist
+joint the hand is turned by 2-9 deg (1-1.5 cm at the fingertips); after calibrating, 0.0-0.3 mm
+and 0.02-0.5 deg on ten seeds of that error (docs/simulation.md). Offsets upstream of the wrist
 move the marker a lot and are observable; the two wrist offsets move it by ~2 mm (the marker
 sits 7 cm from the wrist axes) and stay close to the prior.
 
