@@ -26,8 +26,9 @@ def test_bottle_executed_on_its_perceived_pose(database):
     mesh = matgrasp.load_mesh(bundled_objects()["bottle"])
     # planned for the table it stands on, with its 1 cm clearance (plan_for_placement's)
     upright = placement_for(mesh, "bottle").pose
+    # all of its 124 force-closure grasps: of its best 20 none is within the arm's reach at
+    # these two placements (IK), and which of the next ones is depends on the perceived pose
     gs = matgrasp.plan_grasps(mesh, seed=0, support=(upright.normal, upright.offset + 0.01))
-    gs = gs.subset(gs.best(20))
     trials = run_trials(mesh, gs, name="bottle", trials=2, seed=0, conditions=("servo_error_perception",),
                         database=database, shake=False)
     assert len(trials) == 2
