@@ -23,8 +23,10 @@ from typing import Dict, List, Mapping, Optional, Sequence
 
 import numpy as np
 
+from matgrasp.execution.gaze import gaze_angles
 from matgrasp.execution.marker import MarkerThresholds, locate_marker
 from matgrasp.execution.servo import MARKER_FRAME, chain_q, move_chain
+from matgrasp.execution.sweep import HandSweep
 from matgrasp.robot.driver import ArmarDriver, JointState
 
 CHAIN = "torso_right_arm"
@@ -196,7 +198,6 @@ def calibrate_arm(driver: ArmarDriver, robot, *, scene=None, object_mesh=None, o
     skipped. With no
     marker seen the offsets are zero (and ``shown`` says 0). The arm ends at the last pose
     reached."""
-    from matgrasp.execution.gaze import gaze_angles
     from matgrasp.robot.scene import standard_scene
     scene = scene or standard_scene()
     chain = robot.chain(CHAIN)
@@ -206,7 +207,6 @@ def calibrate_arm(driver: ArmarDriver, robot, *, scene=None, object_mesh=None, o
         if with_object else scene.collision_checker(chain)
     sweep = None
     if with_object:
-        from matgrasp.execution.sweep import HandSweep
         sweep = HandSweep(chain, None, object_mesh, object_pose)
     t0 = driver.time()
     qs: List[np.ndarray] = []
