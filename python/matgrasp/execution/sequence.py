@@ -45,6 +45,9 @@ class ExecutionOptions:
     """Parameters of the sequence (metres, radians, seconds, N m)."""
 
     pregrasp_distance: float = 0.10
+    #: shorter pre-grasp distances (m), tried per grasp, when no grasp has its pre-grasp
+    #: within reach at ``pregrasp_distance`` (select_for_execution)
+    pregrasp_fallbacks: tuple = (0.07, 0.05)
     visual_servoing: bool = True
     #: with visual servoing: calibrate the arm's joint offsets first (calibrate_arm)
     self_calibration: bool = True
@@ -78,8 +81,25 @@ class ExecutionOptions:
         for name in ("pregrasp_distance", "squeeze", "lift", "hold_time", "servo_deadband"):
             if not (getattr(self, name) >= 0):
                 raise ValueError(f"ExecutionOptions.{name}: expected >= 0, got {getattr(self, name)!r}")
+        if not all(0 < d < self.pregrasp_distance for d in self.pregrasp_fallbacks):
+            raise ValueError(f"ExecutionOptions.pregrasp_fallbacks: expected distances in (0, pregrasp_distance), "
+                             f"got {self.pregrasp_fallbacks!r}")
         if self.max_grasps < 1 or self.path_samples < 2 or self.approach_waypoints < 1:
             raise ValueError("ExecutionOptions: max_grasps >= 1, path_samples >= 2, approach_waypoints >= 1")
+
+
+def select_for_execution(grasp_set, object_pose, robot, options: "ExecutionOptions", scene=None, object_mesh=None):
+    """select_grasps with the options' pre-grasp distance; when that leaves no grasp, again
+    with the shorter ``options.pregrasp_fallbacks`` (each grasp at the first of them whose
+    pre-grasp is reachable). Grasps with a reachable 10 cm pre-grasp keep it; the upright star
+    on its tips has none at some yaws, but grasps 5-7 cm back."""
+    from matgrasp.robot.selection import select_grasps
+    kw = dict(scene=scene, object_mesh=object_mesh, max_selected=options.max_grasps)
+    selection = select_grasps(grasp_set, object_pose, robot, pregrasp_distance=options.pregrasp_distance, **kw)
+    if len(selection) == 0 and options.pregrasp_fallbacks and \
+            selection.dropped().get("pregrasp_unreachable", 0) > 0:
+        selection = select_grasps(grasp_set, object_pose, robot, pregrasp_distance=options.pregrasp_fallbacks, **kw)
+    return selection
 
 
 class _Clock:
@@ -184,7 +204,6 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
     simulator's benchmark records ground truth and pictures there). Returns an AttemptRecord.
     """
     from matgrasp.robot.scene import standard_scene
-    from matgrasp.robot.selection import select_grasps
     T_obj = np.asarray(object_pose, dtype=float)
     if T_obj.shape != (4, 4) or not np.all(np.isfinite(T_obj)):
         raise ValueError(f"object_pose: expected a finite (4, 4) pose, got shape {T_obj.shape}")
@@ -198,8 +217,7 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
     notify = on_stage or (lambda stage: None)
 
     if selection is None:
-        selection = select_grasps(grasp_set, T_obj, robot, scene=scene, object_mesh=object_mesh,
-                                  pregrasp_distance=o.pregrasp_distance, max_selected=o.max_grasps)
+        selection = select_for_execution(grasp_set, T_obj, robot, o, scene=scene, object_mesh=object_mesh)
     if selection.joint_names != list(chain.joint_names):
         raise ValueError(f"selection: made for joints {selection.joint_names}, expected {list(chain.joint_names)}")
     clock.stage("select")
@@ -326,4 +344,4 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
     return record
 
 
-__all__ = ["ExecutionOptions", "execute_grasp", "CHAIN"]
+__all__ = ["ExecutionOptions", "execute_grasp", "select_for_execution", "CHAIN"]

@@ -21,7 +21,7 @@ from typing import Optional
 import numpy as np
 
 from matgrasp.execution.records import AttemptRecord
-from matgrasp.execution.sequence import ExecutionOptions, execute_grasp
+from matgrasp.execution.sequence import ExecutionOptions, execute_grasp, select_for_execution
 
 CONDITIONS = {
     "open_loop": dict(error=False, servo=False),
@@ -103,7 +103,7 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
     the paper's set-up for the bundled objects); the grasps should be planned for its table
     plane (a warning says when they were not)."""
     from matgrasp.execution.placement import placement_for
-    from matgrasp.robot import load_robot, select_grasps, standard_scene
+    from matgrasp.robot import load_robot, standard_scene
     from matgrasp.sim import sim_object
     from matgrasp.sim.armar import DEFAULT_JOINT_OFFSET_STD, SimulatedArmar
     from matgrasp.sim.monitor import HoldMonitor
@@ -135,9 +135,7 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
             if selection is None:
                 settled = sim.object_pose()
                 t = time.perf_counter()
-                selection = select_grasps(grasp_set, settled, robot, scene=scene, object_mesh=mesh,
-                                          pregrasp_distance=options.pregrasp_distance,
-                                          max_selected=options.max_grasps)
+                selection = select_for_execution(grasp_set, settled, robot, options, scene=scene, object_mesh=mesh)
                 select_s = time.perf_counter() - t
             monitor = HoldMonitor(sim)
             frames = {}
@@ -169,9 +167,7 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
                         progress(trial)
                     continue
                 t = time.perf_counter()
-                chosen = select_grasps(grasp_set, believed, robot, scene=scene, object_mesh=mesh,
-                                       pregrasp_distance=options.pregrasp_distance,
-                                       max_selected=options.max_grasps)
+                chosen = select_for_execution(grasp_set, believed, robot, options, scene=scene, object_mesh=mesh)
                 chosen_s = time.perf_counter() - t
             t = time.perf_counter()
             rec = execute_grasp(sim, grasp_set, believed, robot, scene=scene, object_mesh=mesh, selection=chosen,

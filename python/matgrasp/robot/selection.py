@@ -81,7 +81,9 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = T
     confirmed). scene: a Scene (default matgrasp.robot.scene.standard_scene()) for the
     table; object_mesh: the object's mesh for the arm-object collision check (None: the arm
     is checked against the table and itself only). pregrasp_distance (m): how far the
-    pre-grasp backs off along the approach.
+    pre-grasp backs off along the approach; a sequence: the first of them whose pre-grasp pose
+    is reachable, per grasp (the upright star: at some yaws none of 511 force-closure grasps
+    has its pre-grasp reachable 10 cm back, a few 5-7 cm back).
     ik_restarts: random restarts per IK (the budget that keeps the result deterministic);
     ik_timeout (s): a cap per IK besides, measured by ik_clock (default this thread's CPU
     time, so a busy machine does not turn reachable grasps into "ik_failed"); 20 restarts
@@ -94,8 +96,10 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = T
     T_obj = check_pose(object_pose, "object_pose")
     if T_obj.shape != (4, 4):
         raise ValueError(f"object_pose: expected one (4, 4) pose, got shape {T_obj.shape}")
-    if not (np.isfinite(pregrasp_distance) and pregrasp_distance >= 0):
-        raise ValueError(f"pregrasp_distance: expected a non-negative length, got {pregrasp_distance!r}")
+    distances = np.atleast_1d(np.asarray(pregrasp_distance, dtype=float))
+    if distances.ndim != 1 or len(distances) == 0 or not np.all(np.isfinite(distances) & (distances >= 0)):
+        raise ValueError(f"pregrasp_distance: expected a non-negative length or a sequence of them, "
+                         f"got {pregrasp_distance!r}")
     if max_selected is not None and (int(max_selected) != max_selected or max_selected < 1):
         raise ValueError(f"max_selected: expected a positive integer or None, got {max_selected!r}")
     if int(ik_restarts) != ik_restarts or ik_restarts < 0:
@@ -115,7 +119,7 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = T
     approach = np.asarray(grasp_set.approaches, dtype=float) @ T_obj[:3, :3].T
     approach /= np.maximum(np.linalg.norm(approach, axis=1, keepdims=True), 1e-12)
     pre = hand.copy()
-    pre[:, :3, 3] -= pregrasp_distance * approach
+    pre[:, :3, 3] -= distances[0] * approach
 
     open_ = np.ones(n, bool)
     if force_closure_only:
@@ -157,8 +161,12 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = T
                 reasons[g] = "collision" if r.reason == "collision" else "ik_failed"
                 open_[g] = False
                 continue
-            rp = solve_ik(kc, pre[g], frame="hand_base", q0=r.q, collision=checker, timeout=ik_timeout,
-                          max_restarts=ik_restarts, seed=seed + int(g), clock=ik_clock)
+            for d in distances:          # the first pre-grasp distance whose pose is reachable
+                pre[g, :3, 3] = hand[g, :3, 3] - d * approach[g]
+                rp = solve_ik(kc, pre[g], frame="hand_base", q0=r.q, collision=checker, timeout=ik_timeout,
+                              max_restarts=ik_restarts, seed=seed + int(g), clock=ik_clock)
+                if rp.success:
+                    break
             if not rp.success:
                 reasons[g] = "pregrasp_unreachable"
                 open_[g] = False
@@ -184,5 +192,5 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = T
         joint_limit_margin=margin[rows], manipulability=manip[rows], reasons=reasons.astype(str),
         chain=chain, joint_names=list(kc.joint_names),
         info={"seconds": time.perf_counter() - start, "ik_seconds": ik_seconds,
-              "pregrasp_distance": pregrasp_distance, "confirmed_by_ik": bool(ik),
+              "pregrasp_distance": distances.tolist(), "confirmed_by_ik": bool(ik),
               "map": None if reachability is None else repr(reachability)})

@@ -143,3 +143,36 @@ def test_folded_map_and_determinism(robot, constructed):
     a = select_grasps(gs, T_obj, robot, collision=False, ik_restarts=30)
     b = select_grasps(gs, T_obj, robot, collision=False, ik_restarts=30)
     assert np.array_equal(a.index, b.index) and np.array_equal(a.q, b.q) and list(a.reasons) == list(b.reasons)
+
+
+def test_shorter_pregrasp_where_the_first_is_out_of_reach(robot, constructed):
+    # 1.5 m back along the approach no pre-grasp is reachable; with 0.1 m offered next each
+    # selected grasp gets it, the first distance tried per grasp that is reachable
+    gs, T_obj, world, approach_world = constructed
+    arm = robot.chain("torso_right_arm")
+    none = select_grasps(gs, T_obj, robot, collision=False, ik_restarts=50, pregrasp_distance=1.5)
+    assert len(none) == 0 and none.dropped()["pregrasp_unreachable"] == 4
+    sel = select_grasps(gs, T_obj, robot, collision=False, ik_restarts=200, ik_timeout=1.0,
+                        pregrasp_distance=(1.5, 0.1))
+    assert sorted(sel.index.tolist()) == [0, 1, 2, 3]
+    for k, g in enumerate(sel.index):
+        back = sel.poses[k][:3, 3] - sel.pregrasp_poses[k][:3, 3]
+        np.testing.assert_allclose(back, 0.1 * approach_world[g], atol=1e-9)
+        np.testing.assert_allclose(arm.fk(sel.pregrasp_q[k], "hand_base")[:3, 3], sel.pregrasp_poses[k][:3, 3],
+                                   atol=1e-5)
+    with pytest.raises(ValueError, match="pregrasp_distance"):
+        select_grasps(gs, T_obj, robot, pregrasp_distance=(0.1, float("nan")))
+    with pytest.raises(ValueError, match="pregrasp_distance"):
+        select_grasps(gs, T_obj, robot, pregrasp_distance=())
+
+
+def test_execution_falls_back_to_a_shorter_pregrasp_only_without_a_grasp(robot, constructed):
+    from matgrasp.execution import ExecutionOptions
+    from matgrasp.execution.sequence import select_for_execution
+    gs, T_obj, _, _ = constructed
+    usual = select_for_execution(gs, T_obj, robot, ExecutionOptions())
+    assert len(usual) == 4 and usual.info["pregrasp_distance"] == [0.10]
+    far = select_for_execution(gs, T_obj, robot, ExecutionOptions(pregrasp_distance=1.5, pregrasp_fallbacks=(0.1,)))
+    assert sorted(far.index.tolist()) == [0, 1, 2, 3] and far.info["pregrasp_distance"] == [0.1]
+    with pytest.raises(ValueError, match="pregrasp_fallbacks"):
+        ExecutionOptions(pregrasp_fallbacks=(0.2,))
