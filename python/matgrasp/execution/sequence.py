@@ -200,7 +200,7 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
     an earlier select_grasps (else computed here); calibration: an ArmCalibration from an
     earlier calibrate_arm (else, with ``options.visual_servoing`` and
     ``options.self_calibration``, the arm is calibrated here once a grasp is selected);
-    on_stage(name) is called after "calibrate", "pregrasp", "servo", "approach", "close" and "hold" (a
+    on_stage(name) is called after "calibrate" (when calibrated), "pregrasp", "servo", "approach", "close" and "hold" (a
     simulator's benchmark records ground truth and pictures there). Returns an AttemptRecord.
     """
     from matgrasp.robot.scene import standard_scene
@@ -231,8 +231,8 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
         from matgrasp.execution.calibration import CalibratedDriver
         driver = CalibratedDriver(driver, calibration.offsets)
         record.calibration = calibration.as_dict()
-    clock.stage("calibrate")
-    notify("calibrate")
+        clock.stage("calibrate")
+        notify("calibrate")
 
     checker = scene.collision_checker(chain, object_mesh=object_mesh, object_pose=T_obj) if object_mesh is not None \
         else scene.collision_checker(chain)
