@@ -25,11 +25,10 @@ import numpy as np
 
 from matgrasp.execution.gaze import gaze_angles
 from matgrasp.execution.marker import MarkerThresholds, locate_marker
-from matgrasp.execution.servo import MARKER_FRAME, chain_q, move_chain
+from matgrasp.execution.servo import CHAIN, MARKER_FRAME, chain_q, move_chain
 from matgrasp.execution.sweep import HandSweep
 from matgrasp.robot.driver import ArmarDriver, JointState
 
-CHAIN = "torso_right_arm"
 #: Prior on each offset (rad, standard deviation): the regulariser that keeps offsets the
 #: marker hardly sees (the wrist) near zero. Twice the simulator's default error, so it
 #: does not pretend to know the error's size.

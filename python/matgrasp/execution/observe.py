@@ -15,10 +15,9 @@ from __future__ import annotations
 import numpy as np
 
 from matgrasp.execution.gaze import gaze_angles
-from matgrasp.execution.servo import move_chain
+from matgrasp.execution.servo import CHAIN, move_chain
 from matgrasp.robot.driver import ArmarDriver
 
-CHAIN = "torso_right_arm"
 #: The arm out of view, by joint name (the chain's other joints at 0).
 ARM_OUT_OF_VIEW = {"right_shoulder_2": 0.8, "right_upper_arm": -1.0, "right_elbow": -0.8}
 #: Above the table spot (m): the middle of a small object rather than its foot.

@@ -26,12 +26,11 @@ import numpy as np
 
 from matgrasp.execution.gaze import gaze_angles
 from matgrasp.execution.records import AttemptRecord
-from matgrasp.execution.servo import HAND_FRAME, chain_q, move_chain, servo_to
+from matgrasp.execution.servo import CHAIN, HAND_FRAME, chain_q, move_chain, servo_to
 from matgrasp.execution.sweep import HandSweep
 from matgrasp.planning.hand import SQUEEZE, closing_targets
 from matgrasp.robot.driver import ArmarDriver
 
-CHAIN = "torso_right_arm"
 #: The largest joint change (rad) between approach waypoints 2.5 cm apart that is still the
 #: same arm configuration (a restarted IK may find another one).
 MAX_APPROACH_JOINT_STEP = 0.3

@@ -18,6 +18,8 @@ from matgrasp.robot.driver import ArmarDriver
 
 MARKER_FRAME = "wrist_marker"
 HAND_FRAME = "hand_base"
+#: The chain execution moves: hip yaw and the right arm.
+CHAIN = "torso_right_arm"
 
 
 @dataclasses.dataclass
@@ -86,4 +88,4 @@ def servo_to(driver: ArmarDriver, chain, hand_target, *, threshold: float = 0.00
     return ServoResult(errors, offset, bool(errors) and errors[-1] < threshold, seen)
 
 
-__all__ = ["ServoResult", "servo_to", "move_chain", "chain_q", "marker_in_hand", "MARKER_FRAME", "HAND_FRAME"]
+__all__ = ["ServoResult", "servo_to", "move_chain", "chain_q", "marker_in_hand", "MARKER_FRAME", "HAND_FRAME", "CHAIN"]

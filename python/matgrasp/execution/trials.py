@@ -140,18 +140,16 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
             monitor = HoldMonitor(sim)
             frames = {}
             want_pictures = pictures is not None and p == 0 and (picture_conditions is None or c in picture_conditions)
-            hand_error = [float("nan")]
             at_grasp = {}
 
-            def on_stage(stage, sim=sim, monitor=monitor, frames=frames, want=want_pictures, he=hand_error,
-                         at=at_grasp):
+            def on_stage(stage, sim=sim, monitor=monitor, frames=frames, want=want_pictures, at=at_grasp):
                 if stage == "approach":
                     at["hand"], at["object"] = sim.hand_pose(), sim.object_pose()
                 if stage == "close":
                     monitor.grasped()
-                    q = np.array([sim.joint_state().position(n) for n in chain.joint_names])
-                    he[0] = float(np.linalg.norm(sim.hand_pose()[:3, 3] - chain.fk(q, "hand_base")[:3, 3]))
-                    at["q_close"], at["hand_close"] = q, sim.hand_pose()
+                    # the encoders and the true hand when closing: the calibration error there
+                    at["q_close"] = np.array([sim.joint_state().position(n) for n in chain.joint_names])
+                    at["hand_close"] = sim.hand_pose()
                 if want and stage in ("pregrasp", "close", "hold"):
                     frames[stage] = sim.picture()
 
@@ -174,12 +172,12 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
                                 options=dataclasses.replace(options, visual_servoing=cfg["servo"],
                                                             self_calibration=cfg.get("calibrate", True)),
                                 on_stage=on_stage)
-            trial = Trial(p, c, settled, rec, False, rec.reason or "incomplete", hand_error=hand_error[0],
+            trial = Trial(p, c, settled, rec, False, rec.reason or "incomplete",
                           select_seconds=chosen_s, pose_error=pose_error, rotation_error=rotation_error)
-            if rec.calibration and "q_close" in at_grasp:
-                qc = at_grasp["q_close"] + np.array([rec.calibration["offsets"][n] for n in chain.joint_names])
-                trial.calibrated_hand_error = float(np.linalg.norm(at_grasp["hand_close"][:3, 3]
-                                                                   - chain.fk(qc, "hand_base")[:3, 3]))
+            if "q_close" in at_grasp:
+                trial.hand_error = _model_error(chain, at_grasp, None)
+                if rec.calibration:
+                    trial.calibrated_hand_error = _model_error(chain, at_grasp, rec.calibration["offsets"])
             if at_grasp and rec.grasp >= 0:
                 wanted = at_grasp["object"] @ grasp_set.poses[rec.grasp]
                 trial.grasp_error = float(np.linalg.norm(at_grasp["hand"][:3, 3] - wanted[:3, 3]))
@@ -197,6 +195,15 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
             if progress:
                 progress(trial)
     return out
+
+
+def _model_error(chain, at_close: dict, offsets) -> float:
+    """Distance (m) between the true hand base when closing and where the model puts it for
+    the encoder angles then (plus the calibration's ``offsets`` {joint: rad} when given)."""
+    q = at_close["q_close"]
+    if offsets is not None:
+        q = q + np.array([offsets[n] for n in chain.joint_names])
+    return float(np.linalg.norm(at_close["hand_close"][:3, 3] - chain.fk(q, "hand_base")[:3, 3]))
 
 
 def _save_frames(path: Path, frames: dict) -> None:
