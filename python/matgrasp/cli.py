@@ -27,13 +27,31 @@ def _load(path, args, allow_open=None):
                               allow_open=args.allow_open if allow_open is None else allow_open)
 
 
+def _repair_line(r) -> str:
+    """What load_mesh's repair did, in one line ('' when nothing needed it)."""
+    if not r.repair_method:
+        return ""
+    how = {"hole_filling": f"{r.filled_holes} hole(s) filled",
+           "alpha_wrap": f"alpha wrapped (alpha {1000 * r.wrap_alpha:.2f} mm, offset {1000 * r.wrap_offset:.2f} mm)"}
+    return (f"{r.repair_reason}: {how.get(r.repair_method, r.repair_method)}; the repaired surface strays up to "
+            f"{1000 * r.repair_distance:.2f} mm from the loaded one")
+
+
 def cmd_info(args) -> int:
     import matgrasp
     from matgrasp import _core
-    # The report is printed for open meshes too: that is when it is most wanted.
-    mesh = _load(args.mesh, args, allow_open=True)
-    r = mesh.report
+    # The report of the mesh as it is (open meshes too: that is when it is most wanted), then
+    # what loading for planning makes of it.
+    raw = matgrasp.load_mesh(args.mesh, units=args.units, target_size=args.target_size, allow_open=True,
+                             repair="off")
+    r = raw.report
     size = r.bbox_max - r.bbox_min
+    solid, refused = raw, ""
+    if not args.allow_open:
+        try:
+            solid = _load(args.mesh, args)
+        except matgrasp.MeshError as e:
+            refused = str(e)
     rows = [
         ("file", str(args.mesh)),
         ("vertices / faces", f"{r.num_vertices} / {r.num_faces}"),
@@ -44,21 +62,25 @@ def cmd_info(args) -> int:
         ("volume (m^3) / area (m^2)", f"{r.volume:.6g} / {r.area:.6g}"),
         ("repair on load", f"{r.merged_vertices} vertices merged, {r.split_vertices} split, "
                            f"{r.removed_degenerate_faces} degenerate faces dropped, {r.flipped_faces} faces flipped"),
-        ("content hash", matgrasp.mesh_hash(mesh)),
+        ("made solid", refused or _repair_line(solid.report) or "not needed"),
+        ("content hash", matgrasp.mesh_hash(solid)),
     ]
     width = max(len(k) for k, _ in rows)
     for k, v in rows:
         print(f"{k:<{width}}  {v}")
     verdict = []
-    if not r.closed:
-        verdict.append("not a closed solid: planning refuses it (--allow-open loads it anyway, at your risk)")
-    scale = _core._scale_problem(r, _core.PlannerOptions())
+    if refused:
+        verdict.append("planning refuses it: no solid can be made of it")
+    elif not solid.report.closed:
+        verdict.append("not a closed solid (--allow-open keeps it as it is; planning needs a solid)")
+    scale = _core._scale_problem(solid.report, _core.PlannerOptions())
     if scale:
         verdict.append(scale)
     for v in verdict:
         print(f"warning: {v}")
     if not verdict:
-        print("ok: a closed solid of hand size, ready to plan")
+        print("ok: a closed solid of hand size, ready to plan" +
+              (" (after the repair above)" if solid.report.repair_method else ""))
     return EXIT_OK
 
 
@@ -105,6 +127,8 @@ def _legend():
 def cmd_plan(args) -> int:
     out = _output_path(args)  # before the work, not after
     mesh = _load(args.mesh, args)
+    if mesh.report.repair_method:
+        print(f"made solid: {_repair_line(mesh.report)}")
     _, gs = _plan(mesh, args, progress=not args.quiet)
     print(SUMMARY_HEADER)
     print(_summary(pathlib.Path(args.mesh).stem, gs))

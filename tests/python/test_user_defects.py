@@ -116,9 +116,19 @@ def test_4_info_reports_open_meshes_and_allow_open_exists(tmp_path):
         f.writelines(f"v {x} {y} {z}\n" for x, y, z in V)
         f.writelines(f"f {a + 1} {b + 1} {c + 1}\n" for a, b, c in F[:-5])
     r = cli("info", tmp_path / "open.obj")
-    assert r.returncode == 0 and "boundary / non-manifold edges" in r.stdout and "--allow-open" in r.stdout
+    raw = matgrasp.validate_mesh((V, F[:-5]))
+    assert r.returncode == 0 and "boundary / non-manifold edges" in r.stdout
+    assert f"made solid                              {raw.boundary_edges} boundary edges: " in r.stdout, r.stdout
+    assert "hole(s) filled" in r.stdout and "ok: a closed solid of hand size, ready to plan (after the repair" in r.stdout
     r = cli("plan", tmp_path / "open.obj", "--samples", "2000")
-    assert r.returncode == 3 and "--allow-open" in r.stderr
+    assert r.returncode == 0 and f"made solid: {raw.boundary_edges} boundary edges: " in r.stdout, r.stdout + r.stderr
+    # what no repair makes a solid of is refused with the reason, exit 3
+    with open(tmp_path / "sheet.obj", "w") as f:
+        f.write("v 0 0 0\nv 0.1 0 0\nv 0.1 0.1 0\nv 0 0.1 0\nf 1 2 3\nf 1 3 4\n")
+    r = cli("plan", tmp_path / "sheet.obj", "--samples", "2000")
+    assert r.returncode == 3 and "cannot be made a solid (4 boundary edges): it is a flat sheet" in r.stderr, r.stderr
+    r = cli("info", tmp_path / "sheet.obj")
+    assert r.returncode == 0 and "warning: planning refuses it: no solid can be made of it" in r.stdout
 
 
 # 5. plan keeps its result, checks the output first, and writes ordinary files.

@@ -29,12 +29,24 @@ void expose_mesh(py::module_& m) {
       .def_readonly("flipped_faces", &MeshReport::flipped_faces)
       .def_readonly("split_vertices", &MeshReport::split_vertices,
                     "vertex copies made to undo pinches of a weld (closed meshes exported as STL)")
+      .def_readonly("repair_reason", &MeshReport::repair_reason,
+                    "what made the surface no solid ('' when nothing needed repair)")
+      .def_readonly("repair_method", &MeshReport::repair_method, "'' (none), 'hole_filling' or 'alpha_wrap'")
+      .def_readonly("filled_holes", &MeshReport::filled_holes)
+      .def_readonly("repair_distance", &MeshReport::repair_distance,
+                    "how far the repaired surface strays from the loaded one (one-sided Hausdorff), metres")
+      .def_readonly("wrap_alpha", &MeshReport::wrap_alpha, "alpha of the alpha wrap, metres (0: not wrapped)")
+      .def_readonly("wrap_offset", &MeshReport::wrap_offset, "offset of the alpha wrap, metres")
       .def("__repr__", [](const MeshReport& r) {
         const Vec3 e = r.bbox_max - r.bbox_min;
         return "<MeshReport " + std::to_string(r.num_vertices) + " vertices, " + std::to_string(r.num_faces) +
                " faces, " + (r.closed ? "closed" : "open") + ", " + bind::fixed(100 * e.x(), 1) + " x " +
                bind::fixed(100 * e.y(), 1) + " x " + bind::fixed(100 * e.z(), 1) + " cm, volume " +
-               bind::fixed(r.volume * 1e6, 1) + " cm^3>";
+               bind::fixed(r.volume * 1e6, 1) + " cm^3" +
+               (r.repair_method.empty() ? std::string()
+                                        : ", repaired by " + r.repair_method + " (" + r.repair_reason + "; strays " +
+                                              bind::fixed(1000 * r.repair_distance, 2) + " mm)") +
+               ">";
       });
 
   py::class_<TriangleMesh>(m, "TriangleMesh", "A triangle mesh in metres, faces counter-clockwise from outside.")
@@ -55,13 +67,22 @@ void expose_mesh(py::module_& m) {
                std::to_string(t.faces.rows()) + " faces" + size + ">";
       });
 
+  py::enum_<MeshRepair>(m, "MeshRepair", "What load_mesh does with a surface that is not a closed solid.")
+      .value("off", MeshRepair::off)
+      .value("auto", MeshRepair::automatic)
+      .value("fill_holes", MeshRepair::fill_holes)
+      .value("alpha_wrap", MeshRepair::alpha_wrap);
+
   py::class_<MeshOptions>(m, "MeshOptions")
       .def(py::init<>())
       .def_readwrite("scale", &MeshOptions::scale, "multiplies every coordinate (0.001 for millimetres)")
       .def_readwrite("target_size", &MeshOptions::target_size, "if > 0, largest extent after scaling, metres")
       .def_readwrite("merge_tolerance", &MeshOptions::merge_tolerance, "vertex merge distance / bbox diagonal")
       .def_readwrite("allow_open", &MeshOptions::allow_open, "accept meshes with boundary edges")
-      .def_readwrite("fix_orientation", &MeshOptions::fix_orientation, "orient faces consistently and outward");
+      .def_readwrite("fix_orientation", &MeshOptions::fix_orientation, "orient faces consistently and outward")
+      .def_readwrite("repair", &MeshOptions::repair, "what to do with a surface that is not a solid")
+      .def_readwrite("wrap_alpha", &MeshOptions::wrap_alpha, "alpha wrapping's alpha / bbox diagonal")
+      .def_readwrite("wrap_offset", &MeshOptions::wrap_offset, "alpha wrapping's offset / bbox diagonal");
 
   m.def("_load_mesh_file", &load_mesh, py::arg("path"), py::arg("options"), py::call_guard<py::gil_scoped_release>());
   m.def("_make_mesh", &make_mesh, py::arg("vertices"), py::arg("faces"), py::arg("options"),

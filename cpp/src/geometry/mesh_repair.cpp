@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "matgrasp/geometry/mesh.hpp"
+#include "geometry/mesh_solidify.hpp"
 #include "geometry/mesh_topology.hpp"
 
 namespace matgrasp {
@@ -146,6 +147,70 @@ void index_faces(const Points& v, const LongFaces& faces, bool weld, double diag
   report.removed_degenerate_faces = static_cast<int>(faces.rows() - static_cast<Eigen::Index>(good.size()));
 }
 
+std::string plural(int n, const char* what) {
+  return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+}
+
+// Makes a closed solid of a surface that is not one (MeshOptions::repair), in place; the
+// report becomes the repaired mesh's, with what was wrong, what was done and how far it moved.
+// Throws MeshError when no solid comes out (a flat sheet, a single triangle).
+void solidify(TriangleMesh& m, MeshReport& report, const MeshOptions& o, const std::string& what) {
+  std::string reason;
+  if (report.boundary_edges) reason = plural(report.boundary_edges, "boundary edge");
+  if (report.non_manifold_edges)
+    reason += (reason.empty() ? "" : ", ") + plural(report.non_manifold_edges, "non-manifold edge");
+  if (reason.empty() && detail::self_intersects(m)) reason = "faces crossing each other (self-intersecting or overlapping parts)";
+  if (reason.empty() && o.repair != MeshRepair::alpha_wrap) return;
+  if (reason.empty()) reason = "nothing (alpha wrap asked for)";
+
+  const double diag = report.diagonal();
+  const double offset = o.wrap_offset * diag;
+  TriangleMesh solid;
+  MeshReport r;
+  int holes = 0;
+  const bool fillable = o.repair != MeshRepair::alpha_wrap && report.non_manifold_edges == 0 &&
+                        report.boundary_edges > 0;
+  if (fillable && detail::fill_holes(m, solid, holes)) {
+    r = validate_mesh(solid);
+    r.repair_method = "hole_filling";
+    r.filled_holes = holes;
+  } else if (o.repair == MeshRepair::fill_holes) {
+    throw MeshError(what + ": hole filling cannot make a solid of it (" + reason +
+                    "); repair='auto' alpha wraps such meshes");
+  } else {
+    solid = detail::alpha_wrap(m, o.wrap_alpha * diag, offset);
+    r = validate_mesh(solid);
+    r.repair_method = "alpha_wrap";
+    r.wrap_alpha = o.wrap_alpha * diag;
+    r.wrap_offset = offset;
+  }
+  if (r.volume < 0) {
+    for (Eigen::Index f = 0; f < solid.faces.rows(); ++f) flip_face(solid.faces, f);
+    r.volume = -r.volume;
+    r.outward = true;
+  }
+  // A flat sheet or a lone triangle wraps into a shell about 2 offsets thick, 3 V / A = 3
+  // offsets; any solid a hand can grasp is far thicker (a 1 mm card of 8 cm: 3 V / A = 1.5 mm
+  // against 4 offsets = 0.2 mm).
+  const double thickness = r.area > 0 ? 3 * r.volume / r.area : 0.0;
+  if (!r.closed || r.num_faces == 0 || thickness < 4 * offset) {
+    std::ostringstream s;
+    s << what << ": cannot be made a solid (" << reason << "): it is a flat sheet or a single surface, "
+      << "enclosing nothing (" << r.repair_method << " gives a shell " << 1000 * thickness
+      << " mm thick); the medial axis needs a closed solid";
+    throw MeshError(s.str());
+  }
+  r.repair_reason = reason;
+  r.repair_distance = detail::distance_from(solid, m);
+  r.merged_vertices = report.merged_vertices;
+  r.removed_degenerate_faces = report.removed_degenerate_faces;
+  r.flipped_faces = report.flipped_faces;
+  r.split_vertices = report.split_vertices;
+  m.vertices = std::move(solid.vertices);
+  m.faces = std::move(solid.faces);
+  report = r;
+}
+
 }  // namespace
 
 MeshReport validate_mesh(const TriangleMesh& mesh) {
@@ -198,6 +263,10 @@ TriangleMesh make_mesh(const Points& vertices, const LongFaces& faces, const Mes
         fail(s.str());
       }
   if (!(options.scale > 0) || !std::isfinite(options.scale)) fail("scale must be a positive number");
+  if (!(options.wrap_alpha > 0 && options.wrap_alpha <= 1))
+    fail("wrap_alpha must lie in (0, 1] (a fraction of the bounding-box diagonal)");
+  if (!(options.wrap_offset > 0 && options.wrap_offset <= options.wrap_alpha))
+    fail("wrap_offset must lie in (0, wrap_alpha] (a fraction of the bounding-box diagonal)");
   if (options.target_size < 0 || !std::isfinite(options.target_size))
     fail("target_size must be >= 0 (0 keeps the size)");
 
@@ -262,16 +331,17 @@ TriangleMesh make_mesh(const Points& vertices, const LongFaces& faces, const Mes
   checked.removed_degenerate_faces = report.removed_degenerate_faces;
   checked.flipped_faces = report.flipped_faces;
   checked.split_vertices = report.split_vertices;
+  if (options.repair != MeshRepair::off && !options.allow_open) solidify(m, checked, options, what);
 
   if (!checked.closed && !options.allow_open) {
     std::ostringstream s;
     s << "mesh is not closed: " << checked.boundary_edges << " boundary edge(s) and "
       << checked.non_manifold_edges
-      << " non-manifold edge(s); a solid is needed for the medial axis (allow_open=True, or "
-         "--allow-open on the command line, loads it anyway, at your own risk)";
+      << " non-manifold edge(s); a solid is needed for the medial axis (repair='auto', the default, "
+         "makes one; allow_open=True, or --allow-open on the command line, loads it as it is, at your own risk)";
     fail(s.str());
   }
-  if (std::abs(checked.volume) <= 1e-12 * diag * diag * diag)
+  if (checked.closed && std::abs(checked.volume) <= 1e-12 * diag * diag * diag)
     fail("mesh encloses zero volume (flat or self-cancelling surface)");
   m.report = checked;
   return m;

@@ -149,6 +149,23 @@ def default_placement(mesh) -> Placement:
                                      f"as modelled (z up) it {why}")
 
 
+def dropped_placements(mesh, n: int, seed: int = 0, min_probability: float = 0.02) -> list:
+    """n placements of an object put down as it falls: each a stable resting pose drawn with
+    its quasi-static probability (``resting_poses``; poses rarer than ``min_probability`` are
+    left out and the rest renormalised), seeded. Position and yaw on the table are drawn where
+    the poses are used (``trials.placements``)."""
+    if n < 1:
+        raise ValueError(f"dropped_placements: n must be >= 1, got {n}")
+    poses = [r for r in resting_poses(mesh) if r.probability >= min_probability] or resting_poses(mesh)[:1]
+    if not poses:
+        raise ValueError("dropped_placements: the object has no stable resting pose on a flat table")
+    p = np.array([r.probability for r in poses])
+    rng = np.random.default_rng([seed, 0x0D50])
+    drawn = rng.choice(len(poses), size=n, p=p / p.sum())
+    return [Placement(poses[i], note=f"dropped: resting pose {i} of {len(poses)} (p = {poses[i].probability:.2f})")
+            for i in drawn]
+
+
 def bundled_placements() -> dict:
     """{name: entry} of data/objects/placements.json (up axis, base thickness, note)."""
     from matgrasp.resources import data_dir
@@ -168,5 +185,5 @@ def placement_for(mesh, name: Optional[str] = None) -> Placement:
     return default_placement(mesh)
 
 
-__all__ = ["Placement", "default_placement", "upright_equivalent", "placement_for", "plan_for_placement", "bundled_placements",
+__all__ = ["Placement", "default_placement", "dropped_placements", "upright_equivalent", "placement_for", "plan_for_placement", "bundled_placements",
            "MIN_TIPPING_ANGLE", "TABLE_CLEARANCE", "TABLE_MAX_SEEDS", "TABLE_MIN_FORCE_CLOSURE"]

@@ -16,8 +16,16 @@ UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001}
 MeshLike = Union[str, os.PathLike, TriangleMesh, tuple, Any]
 
 
-def _options(units, target_size, merge_tolerance, allow_open, fix_orientation) -> _core.MeshOptions:
+#: load_mesh's ``repair`` values.
+REPAIRS = {"auto": _core.MeshRepair.auto, "off": _core.MeshRepair.off, "fill_holes": _core.MeshRepair.fill_holes,
+           "alpha_wrap": _core.MeshRepair.alpha_wrap}
+
+
+def _options(units, target_size, merge_tolerance, allow_open, fix_orientation, repair="auto") -> _core.MeshOptions:
     o = _core.MeshOptions()
+    if repair not in REPAIRS:
+        raise MeshError(f"repair must be one of {sorted(REPAIRS)}, got {repair!r}")
+    o.repair = REPAIRS[repair]
     if units is None:
         o.scale = 1.0
     elif isinstance(units, str) and units in UNITS:
@@ -61,6 +69,7 @@ def load_mesh(
     allow_open: bool = False,
     fix_orientation: bool = True,
     merge_tolerance: float = 1e-9,
+    repair: str = "auto",
 ) -> TriangleMesh:
     """Load, repair and validate a triangle mesh.
 
@@ -70,15 +79,24 @@ def load_mesh(
     units: what the coordinates are in: "m" (default), "cm", "mm", or a scale factor to metres.
         Never guessed.
     target_size: if given, rescale so the largest bounding-box extent is this many metres.
-    allow_open: accept a mesh with boundary edges (the medial axis needs a solid; at your risk).
+    allow_open: keep a mesh that is not a solid (boundary or non-manifold edges) as it is,
+        unrepaired (the medial axis needs a solid; at your risk).
     fix_orientation: orient faces consistently and outward (many scans face inward).
+    repair: what to do with a surface that is still no clean solid after the steps below
+        (scans: holes, non-manifold edges, overlapping parts): "auto" fills the holes of an
+        open manifold (CGAL hole filling) and alpha wraps what that does not close (CGAL
+        alpha wrapping); "fill_holes" only fills; "alpha_wrap" wraps every mesh; "off"
+        refuses it.
 
     Duplicate vertices are merged, degenerate faces dropped and vertices pinched by a weld
     (closed meshes exported as STL) split again. The result's ``report`` is a MeshReport
-    with what loading found and repaired; ``source`` names where it came from.
-    Raises MeshError (a ValueError) naming the source and the problem.
+    with what loading found and repaired (``repair_reason``, ``repair_method``,
+    ``repair_distance``: how far the repaired surface lies from the loaded one, m);
+    ``source`` names where it came from.
+    Raises MeshError (a ValueError) naming the source and the problem, also for a surface that
+    cannot be made a solid (a flat sheet, a single triangle).
     """
-    o = _options(units, target_size, merge_tolerance, allow_open, fix_orientation)
+    o = _options(units, target_size, merge_tolerance, allow_open, fix_orientation, repair)
     if isinstance(source, (str, os.PathLike)):
         path = os.fspath(source)
         return _core._load_mesh_file(path, o)
@@ -104,7 +122,7 @@ def validate_mesh(mesh: MeshLike) -> MeshReport:
     if isinstance(mesh, TriangleMesh):
         return _core._validate_mesh(mesh)
     if isinstance(mesh, (str, os.PathLike)):
-        return _core._validate_mesh(load_mesh(mesh, allow_open=True, fix_orientation=False))
+        return _core._validate_mesh(load_mesh(mesh, allow_open=True, fix_orientation=False, repair="off"))
     if isinstance(mesh, tuple) and len(mesh) == 2:
         vertices, faces = mesh
     elif hasattr(mesh, "vertices") and hasattr(mesh, "faces"):

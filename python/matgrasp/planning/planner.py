@@ -116,7 +116,8 @@ def grasp_set(plan: _core.Plan, mesh: _core.TriangleMesh, hand: _core.HandModel,
         dof_names=list(hand.dof_names),
         info={
             "object": {"source": mesh.source, "mesh_hash": mesh_hash(mesh),
-                       "extent": float(np.ptp(np.asarray(mesh.vertices), axis=0).max())},
+                       "extent": float(np.ptp(np.asarray(mesh.vertices), axis=0).max()),
+                       "repair": _repair_info(mesh)},
             "hand": {"name": hand.name, "source": hand.source},
             "software": {"matgrasp": matgrasp.__version__},
             "parameters": {"r_n": sym.r_n, "k": sym.k, "mu": o.trial.quality.mu, "seed": o.medial_axis.sampling.seed,
@@ -136,6 +137,16 @@ def grasp_set(plan: _core.Plan, mesh: _core.TriangleMesh, hand: _core.HandModel,
                         "test": plan.seconds.trials, "trials": plan.seconds.trials, "total": seconds},
         },
     )
+
+
+def _repair_info(mesh: _core.TriangleMesh):
+    """What loading did to make the mesh a solid (None: nothing was needed, or the mesh was
+    built field by field): the grasps belong to the repaired surface."""
+    r = mesh.report
+    if r is None or not r.repair_method:
+        return None
+    return {"reason": r.repair_reason, "method": r.repair_method, "distance": float(r.repair_distance),
+            "filled_holes": int(r.filled_holes), "wrap_alpha": float(r.wrap_alpha), "wrap_offset": float(r.wrap_offset)}
 
 
 def _support_info(trial: _core.GraspTrialOptions):

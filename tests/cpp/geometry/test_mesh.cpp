@@ -30,13 +30,15 @@ TEST(Mesh, InwardBoxIsFlipped) {
   EXPECT_NEAR(l.report->volume, 3.0, 1e-12);
 }
 
-TEST(Mesh, OpenMeshRefusedWithBoundaryCount) {
+TEST(Mesh, OpenMeshRefusedWithBoundaryCountWhenRepairIsOff) {
   Points v;
   LongFaces f;
   test::box_arrays(1, 0.75, 0.5, v, f);
   const LongFaces open = f.bottomRows(11);
+  MeshOptions off;
+  off.repair = MeshRepair::off;
   try {
-    make_mesh(v, open);
+    make_mesh(v, open, off);
     FAIL() << "an open mesh must be refused";
   } catch (const MeshError& e) {
     EXPECT_NE(std::string(e.what()).find("3 boundary edge"), std::string::npos) << e.what();
@@ -44,6 +46,66 @@ TEST(Mesh, OpenMeshRefusedWithBoundaryCount) {
   MeshOptions o;
   o.allow_open = true;
   EXPECT_EQ(make_mesh(v, open, o).report->boundary_edges, 3);
+}
+
+// The missing triangle of a box is a flat hole: filling it restores the box exactly.
+TEST(Mesh, HoleOfABoxIsFilledExactly) {
+  Points v;
+  LongFaces f;
+  test::box_arrays(1, 0.75, 0.5, v, f);
+  const TriangleMesh m = make_mesh(v, f.bottomRows(11));
+  ASSERT_TRUE(m.report->closed);
+  EXPECT_EQ(m.report->repair_method, "hole_filling");
+  EXPECT_EQ(m.report->filled_holes, 1);
+  EXPECT_EQ(m.report->repair_reason, "3 boundary edges");
+  EXPECT_NEAR(m.report->volume, 3.0, 1e-9);
+  // the patch is the missing triangle: its points lie at most its inradius from the rest of
+  // the box (its edges); the largest inradius of the box's half-faces is (2 + 1.5 - 2.5) / 2
+  EXPECT_GT(m.report->repair_distance, 0.0);
+  EXPECT_LE(m.report->repair_distance, 0.5);
+}
+
+// Two boxes overlapping (each closed, together self-intersecting) are wrapped into one solid
+// that encloses their union: wrap volume between the union's and the union grown by the
+// offset plus the alpha-sized facets' bulge, and no point of it farther than alpha + offset.
+TEST(Mesh, OverlappingComponentsAreAlphaWrapped) {
+  Points v1, v2;
+  LongFaces f1, f2;
+  test::box_arrays(0.05, 0.03, 0.02, v1, f1);
+  test::box_arrays(0.03, 0.05, 0.02, v2, f2);
+  v2.col(2).array() += 0.01;
+  Points v(v1.rows() + v2.rows(), 3);
+  v << v1, v2;
+  LongFaces f(f1.rows() + f2.rows(), 3);
+  f << f1, (f2.array() + v1.rows()).matrix();
+  const TriangleMesh m = make_mesh(v, f);
+  const MeshReport& r = *m.report;
+  ASSERT_TRUE(r.closed);
+  EXPECT_EQ(r.components, 1);
+  EXPECT_EQ(r.repair_method, "alpha_wrap");
+  EXPECT_NE(r.repair_reason.find("crossing"), std::string::npos) << r.repair_reason;
+  // union: 0.1 x 0.06 x 0.04 + 0.06 x 0.1 x 0.04 less the overlap, 0.06 x 0.06 x 0.03 (the
+  // second box spans z in [-0.01, 0.03], the first [-0.02, 0.02])
+  const double uni = 0.1 * 0.06 * 0.04 + 0.06 * 0.1 * 0.04 - 0.06 * 0.06 * 0.03;
+  EXPECT_GT(r.volume, uni);
+  EXPECT_LT(r.volume, uni + r.area * (r.wrap_offset + r.wrap_alpha));
+  EXPECT_LE(r.repair_distance, r.wrap_alpha + r.wrap_offset);
+  EXPECT_GE(r.repair_distance, 0.9 * r.wrap_offset);
+}
+
+TEST(Mesh, FlatSheetCannotBeMadeSolid) {
+  Points v(4, 3);
+  v << 0, 0, 0, 0.1, 0, 0, 0.1, 0.1, 0, 0, 0.1, 0;
+  LongFaces f(2, 3);
+  f << 0, 1, 2, 0, 2, 3;
+  try {
+    make_mesh(v, f, {}, "sheet");
+    FAIL() << "a flat sheet must be refused";
+  } catch (const MeshError& e) {
+    EXPECT_NE(std::string(e.what()).find("sheet: cannot be made a solid (4 boundary edges): it is a flat sheet"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Mesh, NonFiniteAndBadIndicesRaise) {

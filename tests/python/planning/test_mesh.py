@@ -223,7 +223,7 @@ def test_zero_volume():
 def test_open_mesh_boundary_edges_counted():
     V, F = shapes.box()
     with pytest.raises(matgrasp.MeshError, match=r"not closed: 3 boundary edge\(s\)"):
-        matgrasp.load_mesh((V, F[1:]))
+        matgrasp.load_mesh((V, F[1:]), repair="off")
     m = matgrasp.load_mesh((V, F[1:]), allow_open=True)
     r = matgrasp.validate_mesh(m)
     assert not r.closed and r.boundary_edges == 3

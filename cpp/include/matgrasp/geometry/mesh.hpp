@@ -31,6 +31,15 @@ struct MeshReport {
   int removed_degenerate_faces = 0;
   int flipped_faces = 0;
   int split_vertices = 0;  // copies made to undo pinches of a weld (closed STL exports)
+  // Making a solid of it (MeshOptions::repair): what was wrong ("" when nothing needed it),
+  // what was done ("" none, "hole_filling", "alpha_wrap"), how many holes were closed, and
+  // how far the repaired surface strays from the loaded one (metres, one-sided Hausdorff: an
+  // alpha wrap's offset and the gaps it bridges; how far hole patches reach from the scan).
+  std::string repair_reason;
+  std::string repair_method;
+  int filled_holes = 0;
+  double repair_distance = 0.0;
+  double wrap_alpha = 0.0, wrap_offset = 0.0;  // metres, when alpha wrapped
 
   double diagonal() const { return (bbox_max - bbox_min).norm(); }
 };
@@ -44,6 +53,15 @@ struct TriangleMesh {
 };
 
 
+// What to do with a surface that is not a clean solid (boundary edges, non-manifold edges,
+// faces crossing each other), after the merge, pinch and orientation repairs.
+enum class MeshRepair : std::int8_t {
+  off = 0,         // refuse it (or, with allow_open, load it as it is)
+  automatic = 1,   // fill the holes of an open manifold; alpha wrap what that does not close
+  fill_holes = 2,  // fill holes only; refuse what that does not close
+  alpha_wrap = 3,  // alpha wrap every mesh, even a clean solid (to measure the wrap)
+};
+
 struct MeshOptions {
   // Multiplies every coordinate (e.g. 0.001 for a file in millimetres). Applied before
   // target_size. Never guessed: 1.0 means "the file is in metres".
@@ -52,10 +70,17 @@ struct MeshOptions {
   double target_size = 0.0;
   // Vertices closer than this fraction of the bounding-box diagonal are merged.
   double merge_tolerance = 1e-9;
-  // A mesh with boundary edges is refused unless this is set (the MAT assumes a solid).
+  // Keep an open (or otherwise broken) surface as it is instead of repairing it: the MAT
+  // assumes a solid, so this is for inspection (validate_mesh) or at the caller's risk.
   bool allow_open = false;
   // Flip components whose signed volume is negative (inward-facing scans).
   bool fix_orientation = true;
+  MeshRepair repair = MeshRepair::automatic;
+  // Alpha wrapping's alpha (the narrowest gap it leaves open) and offset (how far outside the
+  // input it passes), as fractions of the bounding-box diagonal (docs/mesh-repair.md: the
+  // measurements behind them).
+  double wrap_alpha = 1.0 / 60;
+  double wrap_offset = 1.0 / 2000;
 };
 
 
