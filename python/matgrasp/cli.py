@@ -134,7 +134,11 @@ def cmd_plan(args) -> int:
     print(_summary(pathlib.Path(args.mesh).stem, gs))
     _legend()
     print(f"saved {gs.save(out)}")
-    return EXIT_OK
+    from matgrasp.planning.diagnosis import why_no_grasp
+    why = why_no_grasp(gs, mesh)
+    for line in why:
+        print(f"failed: {line}" if line is why[0] else f"  {line}")
+    return EXIT_FAILED if why else EXIT_OK
 
 
 def cmd_show(args) -> int:

@@ -1,4 +1,5 @@
 // Closing the fingers: every DoF in turn, a coarse step then bisection to first touch.
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -35,7 +36,58 @@ bool blocked(const TrialScene& scene, int k, const LinkPoses& links, const Eigen
   return false;
 }
 
+// Whether shape s crosses the support plane.
+bool crosses(const TrialScene& scene, int s, const LinkPoses& links, const Eigen::Isometry3d& pose) {
+  return scene.support_clearance({s}, links, pose) < 0;
+}
+
 }  // namespace
+
+bool curl_off_support(const TrialScene& scene, Vector& q, const Eigen::Isometry3d& pose, TrialWorkspace& w) {
+  const HandCollision& setup = scene.setup;
+  const int nd = static_cast<int>(q.size());
+  std::vector<bool> spent(nd, false);
+  for (int k = 0; k < nd; ++k)
+    spent[k] = setup.closed[k] == q[k] || setup.dof_shapes[k].empty() || !(setup.lever[k] > 0);
+  LinkPoses links = scene.hand.link_poses(q);
+  for (;;) {
+    int shape = -1;
+    for (int s : setup.all_shapes)
+      if (crosses(scene, s, links, pose)) {
+        shape = s;
+        break;
+      }
+    if (shape < 0) return true;
+    // The most distal DoF still free that moves this shape.
+    int k = -1;
+    for (int j = 0; j < nd; ++j) {
+      if (spent[j]) continue;
+      const auto& ids = setup.dof_shapes[j];
+      if (std::find(ids.begin(), ids.end(), shape) == ids.end()) continue;
+      if (k < 0 || ids.size() < setup.dof_shapes[k].size()) k = j;
+    }
+    if (k < 0) return false;
+    const double target = setup.closed[k];
+    const double step = scene.options.retract_step / setup.lever[k];
+    const double dir = target > q[k] ? 1.0 : -1.0;
+    while (true) {
+      Vector trial = q;
+      trial[k] = dir > 0 ? std::min(target, q[k] + step) : std::max(target, q[k] - step);
+      const LinkPoses moved = scene.hand.link_poses(trial);
+      if (scene.collides_object(setup.dof_shapes[k], moved, pose, w)) {
+        spent[k] = true;  // it would touch the object: it stays where it was
+        break;
+      }
+      q = trial;
+      links = moved;
+      if (!crosses(scene, shape, links, pose)) break;
+      if (q[k] == target) {
+        spent[k] = true;
+        break;
+      }
+    }
+  }
+}
 
 // Every DoF steps from open toward closed in turn (interleaved, one step each per round) and
 // stops, bisected to gap_tolerance, when a shape it moves touches the object (or another

@@ -39,7 +39,14 @@ TrialScene make_trial_scene(const PreparedObject& object, const HandModel& hand,
     scene.has_support = true;
     scene.support_normal = options.support_normal.normalized();
     scene.support_offset = options.support_offset / options.support_normal.norm();
+    scene.object_top = (object.mesh().vertices * scene.support_normal).maxCoeff() - scene.support_offset;
   }
+  std::vector<char> moved(scene.setup.shapes.size(), 0);
+  for (const auto& ids : scene.setup.dof_shapes)
+    for (int s : ids) moved[s] = 1;
+  for (int s : scene.setup.all_shapes)
+    if (!moved[s]) scene.palm_shapes.push_back(s);
+  if (scene.palm_shapes.empty()) scene.palm_shapes = scene.setup.all_shapes;
   return scene;
 }
 
@@ -81,7 +88,11 @@ double TrialScene::support_clearance(const std::vector<int>& ids, const LinkPose
 
 bool TrialScene::collides(const std::vector<int>& ids, const LinkPoses& links, const Eigen::Isometry3d& pose,
                           TrialWorkspace& w) const {
-  if (support_clearance(ids, links, pose) < 0) return true;
+  return support_clearance(ids, links, pose) < 0 || collides_object(ids, links, pose, w);
+}
+
+bool TrialScene::collides_object(const std::vector<int>& ids, const LinkPoses& links, const Eigen::Isometry3d& pose,
+                                 TrialWorkspace& w) const {
   const fcl::AABBd& box = w.object->getAABB();
   for (int s : ids) {
     Eigen::Isometry3d t;
@@ -127,36 +138,66 @@ Trial run_trial(const detail::TrialScene& scene, const Candidates& c, Eigen::Ind
 
   Vector q = setup.open;
   detail::LinkPoses links = scene.hand.link_poses(q);
-  // Retract: coarse steps out of the object, then bisect back to the first touch.
-  double d = 0, prev = 0;  // prev: the last distance found colliding
-  bool failed = false;
-  // Backing out along -approach raises the hand off the support only if the approach points
-  // down into it; otherwise a hand that crosses the support now always will.
-  const bool retract_clears_support = scene.support_normal.dot(a) < 0;
+  // With a support (a table), the hand at retract distance d is also lifted along the table's
+  // normal just enough for its palm to clear it: a side approach to an object lower than the
+  // palm is wide becomes a grasp at table height instead of a collision. Fingers that cross
+  // the table are curled off it after the retract (curl_off_support).
+  const Vec3 n = scene.support_normal;
+  const double target_height = scene.has_support ? n.dot(gcp.translation()) - scene.support_offset : 0.0;
+  const double max_lift = std::max(0.0, scene.object_top - target_height);
   bool support_blocked = false;
-  while (scene.collides(setup.all_shapes, links, retracted(d), w)) {
-    if (scene.support_clearance(setup.all_shapes, links, retracted(d)) < 0 &&
-        (!retract_clears_support || d >= o.max_retract)) {
-      support_blocked = true;
+  auto placed = [&](double d) {
+    Eigen::Isometry3d t = retracted(d);
+    if (!scene.has_support) return t;
+    const double lift = std::max(0.0, -scene.support_clearance(scene.palm_shapes, links, t));
+    if (lift > max_lift + 1e-12) support_blocked = true;
+    t.translation() += lift * n;
+    return t;
+  };
+  // A hand cannot come from under the table: approaches pointing up out of it more steeply
+  // than kMaxUpApproach are support collisions wherever they start.
+  constexpr double kMaxUpApproach = 0.5;  // cos 60 deg
+  bool failed = scene.has_support && n.dot(a) > kMaxUpApproach &&
+                scene.support_clearance(setup.all_shapes, links, retracted(0)) < scene.object_top;
+  support_blocked = failed;
+  // Retract: coarse steps out of the object, then bisect back to the first touch. With a
+  // support, "out" also means its fingers can be curled off it without touching the object.
+  Vector curled = q;
+  bool by_support = false;  // the last blocked() was the support's doing
+  auto blocked = [&](double d) {
+    const Eigen::Isometry3d t = placed(d);
+    by_support = false;
+    if (scene.collides_object(setup.all_shapes, links, t, w)) return true;
+    if (!scene.has_support) return false;
+    curled = q;
+    by_support = !detail::curl_off_support(scene, curled, t, w);
+    return by_support;
+  };
+  double d = 0, prev = 0;  // prev: the last distance found colliding
+  while (!failed && blocked(d)) {
+    if (support_blocked || d >= o.max_retract) {
       failed = true;
-      break;
-    }
-    if (d >= o.max_retract) {
-      failed = true;
+      support_blocked = support_blocked || by_support;
       break;
     }
     prev = d;
     d = std::min(d + o.retract_step, o.max_retract);
   }
+  if (!failed && support_blocked) failed = true;
   if (!failed && d > 0) {
     double lo = prev, hi = d;  // lo collides, hi is free
     while (hi - lo > o.gap_tolerance) {
       const double mid = 0.5 * (lo + hi);
-      (scene.collides(setup.all_shapes, links, retracted(mid), w) ? lo : hi) = mid;
+      (blocked(mid) ? lo : hi) = mid;
     }
     d = hi;
   }
-  const Eigen::Isometry3d pose = retracted(d);
+  const Eigen::Isometry3d pose = placed(d);
+  if (!failed && scene.has_support) {
+    blocked(d);  // the curl at the chosen distance
+    q = curled;
+    links = scene.hand.link_poses(q);
+  }
   res.pose = pose.matrix();
   res.retract = d;
   res.dofs = q;

@@ -44,10 +44,25 @@ struct TrialScene {
   // blind spot: a shape wholly inside a mesh does not collide with it) with its centre inside it.
   bool collides(const std::vector<int>& ids, const LinkPoses& links, const Eigen::Isometry3d& pose,
                 TrialWorkspace& w) const;
+  // The same against the object only.
+  bool collides_object(const std::vector<int>& ids, const LinkPoses& links, const Eigen::Isometry3d& pose,
+                       TrialWorkspace& w) const;
+  // The shapes on links no DoF moves (palm and base): what the retract keeps off the support;
+  // fingers that cross it are curled off it instead (trial.cpp).
+  std::vector<int> palm_shapes = {};
+  // The object's highest point above the support, metres (0 without one): a hand lifted off
+  // the support keeps its grasp centre below it.
+  double object_top = 0.0;
 };
 
 // The scene of one try_grasps call: the support normal normalised.
 TrialScene make_trial_scene(const PreparedObject& object, const HandModel& hand, const GraspTrialOptions& options);
+
+// Curls the fingers that cross the support off it, before closing (closing.cpp): while a
+// shape crosses, the DoF that moves it with the fewest other shapes (the most distal joint
+// first) steps toward closed, until the shape clears; a DoF stops early where it would touch
+// the object. False when some shape still crosses with every DoF that moves it spent.
+bool curl_off_support(const TrialScene& scene, Vector& q, const Eigen::Isometry3d& pose, TrialWorkspace& w);
 
 // Closes every DoF from q toward the closed preshape until it touches (closing.cpp).
 void close_fingers(const TrialScene& scene, Vector& q, const Eigen::Isometry3d& pose, TrialWorkspace& w);

@@ -1,9 +1,11 @@
-"""``matgrasp execute MESH [--trials N] [--seed S] [--output DIR]``: place a mesh on the
-simulated ARMAR-IIIb's table N times (seeded; standing as the bundled objects' placements say,
-any other mesh as modelled if that stands, else in its most probable resting pose), plan grasps
-for that table, execute with visual servoing and the calibration error, print one line per
-attempt and end with ``success K/N``. MESH ``bundled`` runs every bundled object and prints a
-table per object before that line.
+"""``matgrasp execute MESH [--trials N] [--seed S] [--placement dropped|paper] [--grasps FILE]
+[--output DIR]``: put a mesh on the simulated ARMAR-IIIb's table N times (seeded; by default as
+it falls: each time one of its stable resting poses drawn with its probability, at a random
+spot and yaw; ``--placement paper``: standing as the bundled objects' placements say, any other
+mesh as modelled if that stands, else in its most probable resting pose), plan grasps for that
+table (or take a saved grasp set), execute with visual servoing and the calibration error,
+print one line per attempt, the failures by stage and reason, and end with ``success K/N``.
+MESH ``bundled`` runs every bundled object and prints a table per object before that line.
 
 cli.py wires it with ``add_execute_command(subparsers)``; ``run_execute(args)`` is what runs.
 """
@@ -13,6 +15,8 @@ from __future__ import annotations
 import argparse
 import json
 from pathlib import Path
+
+import numpy as np
 
 
 def add_execute_command(subparsers) -> argparse.ArgumentParser:
@@ -36,6 +40,13 @@ def add_execute_command(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--top", type=int, default=None,
                    help="consider only the N force-closure grasps of largest epsilon (faster planning and "
                         "selection; fewer placements find a reachable one)")
+    p.add_argument("--placement", default="dropped", choices=["dropped", "paper"],
+                   help="dropped: each attempt puts the object down in one of its stable resting poses, drawn with "
+                        "their probabilities (default); paper: the paper's set-up (bundled objects upright on "
+                        "pedestals or plates, any other mesh as modelled if it stands)")
+    p.add_argument("--grasps", default=None,
+                   help="execute this saved grasp set (matgrasp plan -o ...) instead of planning: it must belong to "
+                        "the mesh, and the object is put down on the table it was planned for")
     p.add_argument("--output", default=None, help="folder for the attempt records (JSON) and frames (PNG)")
     p.set_defaults(func=run_execute)
     return p
@@ -44,8 +55,9 @@ def add_execute_command(subparsers) -> argparse.ArgumentParser:
 def run_execute(args, out=print) -> int:
     """Run the trials of ``args`` (see add_execute_command); returns the exit code (0 when the
     command ran, whatever the success rate)."""
+    import collections
+
     import matgrasp
-    from matgrasp.execution.placement import placement_for, plan_for_placement
     from matgrasp.execution.trials import run_trials, trial_line
     from matgrasp.resources import bundled_objects
     if args.trials < 1:
@@ -61,42 +73,103 @@ def run_execute(args, out=print) -> int:
         if not Path(path).is_file():
             raise ValueError(f"mesh: {args.mesh!r} is neither a file nor a bundled object ({', '.join(bundled)})")
         paths = [path]
+    saved = _saved_grasps(args, paths)
     output = Path(args.output) if args.output else None
     condition = "servo_error_perception" if getattr(args, "perception", False) else args.condition
     target_size = getattr(args, "target_size", None)
     database = (_perception_database(paths, args.units, out, target_size) if condition.endswith("perception")
                 else None)
-    rows, ok_all, n_all = [], 0, 0
+    rows, all_trials = [], []
     for path in paths:
         name = Path(path).stem
         mesh = matgrasp.load_mesh(str(path), units=args.units, target_size=target_size)
-        placement = placement_for(mesh, name)
-        gs = plan_for_placement(mesh, placement, seed=args.seed, top=top)
-        out(f"{name}: placed {placement.note}; {len(gs)} grasps planned for that table, "
-            f"{int(gs.force_closure.sum())} force closure; {args.trials} placements, condition {condition}")
-        trials = run_trials(mesh, gs, name=name, trials=args.trials, seed=args.seed, conditions=(condition,),
-                            pictures=output, progress=lambda t: out(trial_line(t)), database=database,
-                            placement=placement)
+        trials = []
+        for placement, count, seed, gs in _plans(mesh, name, args, top, saved, out):
+            if not gs.force_closure.any():
+                from matgrasp.execution.trials import Trial
+                from matgrasp.execution.records import AttemptRecord
+                from matgrasp.planning.diagnosis import why_no_grasp
+                for line in why_no_grasp(gs, mesh):
+                    out(f"  {line}")
+                trials += [Trial(len(trials) + i, condition, np.eye(4), AttemptRecord(), False, "no_force_closure_grasp")
+                           for i in range(count)]
+                continue
+            got = run_trials(mesh, gs, name=name, trials=count, seed=seed, conditions=(condition,),
+                             pictures=output, progress=lambda t: out(trial_line(t)), database=database,
+                             placement=placement, first=len(trials))
+            trials += got
         if output is not None:
-            output.mkdir(parents=True, exist_ok=True)
-            records = [dict(placement=t.placement, condition=t.condition, success=t.success, reason=t.reason,
-                            rise=t.rise, slip=t.slip, contacts=list(t.contacts), shake_held=t.shake_held,
-                            hand_error=t.hand_error, calibrated_hand_error=t.calibrated_hand_error,
-                            grasp_error=t.grasp_error, object_pose=t.object_pose.tolist(),
-                            pose_error=t.pose_error, rotation_error=t.rotation_error,
-                            record=t.record.as_dict())
-                       for t in trials]
-            (output / f"execution_{name}.json").write_text(json.dumps(records, indent=1, default=float))
+            _write_records(output / f"execution_{name}.json", trials)
         ok = sum(t.success for t in trials)
         rows.append((name, ok, len(trials), sum(bool(t.shake_held) for t in trials)))
-        ok_all, n_all = ok_all + ok, n_all + len(trials)
+        all_trials += trials
     if len(rows) > 1:
         out("| object | success | shake ok |")
         out("|---|---|---|")
         for name, ok, n, shake in rows:
             out(f"| {name} | {ok}/{n} | {shake}/{n} |")
-    out(f"success {ok_all}/{n_all}")
+    failures = collections.Counter((t.record.stage, t.reason) for t in all_trials if not t.success)
+    if failures:
+        out("failures by stage and reason: " + ", ".join(f"{stage}/{reason} {n}" for (stage, reason), n in
+                                                        failures.most_common()))
+    out(f"success {sum(t.success for t in all_trials)}/{len(all_trials)}")
     return 0
+
+
+def _saved_grasps(args, paths):
+    """The grasp set of --grasps (None without it), checked to belong to the one mesh given."""
+    import matgrasp
+    from matgrasp.planning.graspset import GraspSet
+    if not getattr(args, "grasps", None):
+        return None
+    if len(paths) != 1:
+        raise ValueError("--grasps: give one mesh, the one the grasp set was planned for")
+    gs = GraspSet.load(args.grasps)
+    mesh = matgrasp.load_mesh(str(paths[0]), units=args.units, target_size=getattr(args, "target_size", None))
+    gs.check_matches(mesh=mesh)
+    if (gs.info.get("parameters") or {}).get("support") is None:
+        raise ValueError(f"--grasps {args.grasps}: planned without a table (no support); execution puts the object "
+                         "on one: plan with plan_for_placement or plan_grasps(support=...)")
+    return gs
+
+
+def _plans(mesh, name, args, top, saved, out):
+    """(placement, attempts, seed, grasp set) for each table the object is put on: one per
+    resting pose drawn (--placement dropped), the paper's placement, or the saved set's table."""
+    from matgrasp.execution.placement import Placement, dropped_placements, placement_for, plan_for_placement
+    from matgrasp.planning.resting import RestingPose, pose_with_up
+    if saved is not None:
+        support = saved.info["parameters"]["support"]
+        pose = pose_with_up(mesh, support[:3])
+        out(f"{name}: {len(saved)} saved grasps ({int(saved.force_closure.sum())} force closure) for the table "
+            f"{[round(x, 4) for x in support]}; {args.trials} placements")
+        yield Placement(pose, note="the table of the saved grasps"), args.trials, args.seed, saved
+        return
+    if args.placement == "paper":
+        drawn = [placement_for(mesh, name)] * args.trials
+    else:
+        drawn = dropped_placements(mesh, args.trials, seed=args.seed)
+    groups = {}
+    for p in drawn:
+        groups.setdefault(p.note, []).append(p)
+    for g, (note, same) in enumerate(groups.items()):
+        placement = same[0]
+        gs = plan_for_placement(mesh, placement, seed=args.seed, top=top)
+        out(f"{name}: placed {note}; {len(gs)} grasps planned for that table, {int(gs.force_closure.sum())} force "
+            f"closure; {len(same)} placement(s), condition {args.condition}")
+        yield placement, len(same), args.seed * 1000 + g, gs
+
+
+def _write_records(path: Path, trials) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    records = [dict(placement=t.placement, condition=t.condition, success=t.success, reason=t.reason,
+                    rise=t.rise, slip=t.slip, contacts=list(t.contacts), shake_held=t.shake_held,
+                    hand_error=t.hand_error, calibrated_hand_error=t.calibrated_hand_error,
+                    grasp_error=t.grasp_error, object_pose=t.object_pose.tolist(),
+                    pose_error=t.pose_error, rotation_error=t.rotation_error,
+                    record=t.record.as_dict())
+               for t in trials]
+    path.write_text(json.dumps(records, indent=1, default=float))
 
 
 def _perception_database(paths, units, out, target_size=None):

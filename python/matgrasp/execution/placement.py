@@ -149,10 +149,11 @@ def default_placement(mesh) -> Placement:
                                      f"as modelled (z up) it {why}")
 
 
-def dropped_placements(mesh, n: int, seed: int = 0, min_probability: float = 0.02) -> list:
+def dropped_placements(mesh, n: int, seed: int = 0, min_probability: float = 0.0) -> list:
     """n placements of an object put down as it falls: each a stable resting pose drawn with
     its quasi-static probability (``resting_poses``; poses rarer than ``min_probability`` are
-    left out and the rest renormalised), seeded. Position and yaw on the table are drawn where
+    left out and the rest renormalised), seeded. Keep min_probability at 0 for round objects:
+    a lying bottle's probability is spread over dozens of facets of its hull, 1 % each. Position and yaw on the table are drawn where
     the poses are used (``trials.placements``)."""
     if n < 1:
         raise ValueError(f"dropped_placements: n must be >= 1, got {n}")

@@ -92,7 +92,7 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
                conditions=("servo_error",), robot=None, scene=None, joint_offset_std: Optional[float] = None,
                options: ExecutionOptions = ExecutionOptions(), shake: bool = True,
                pictures: Optional[Path] = None, picture_conditions=None, progress=None, database=None,
-               placement=None):
+               placement=None, first: int = 0):
     """Run ``trials`` seeded placements x ``conditions``; returns a list of Trial. Pictures
     (external camera at pre-grasp, grasp and lift) of the first placement of each condition
     go to ``pictures`` (a folder) when given, for ``picture_conditions`` (default all).
@@ -101,7 +101,8 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
     ``name``), select and execute with that estimate; ground truth only judges the outcome.
     ``placement``: how the object stands on the table (default ``placement_for(mesh, name)``:
     the paper's set-up for the bundled objects); the grasps should be planned for its table
-    plane (a warning says when they were not)."""
+    plane (a warning says when they were not). ``first``: the number of the first placement
+    (attempts of one object over several resting poses are numbered on)."""
     from matgrasp.execution.placement import placement_for
     from matgrasp.robot import load_robot, standard_scene
     from matgrasp.sim import sim_object
@@ -122,7 +123,7 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
     obj = sim_object(mesh, name, rgba=OBJECT_RGBA, base=placement.base_box())
     chain = robot.chain("torso_right_arm")
     out = []
-    for p, pose in enumerate(placements(scene, trials, seed, placement=placement)):
+    for p, pose in enumerate(placements(scene, trials, seed, placement=placement), start=first):
         # the object as it comes to rest where it was put (some bundled objects fall over)
         probe = SimulatedArmar(obj, pose, scene=scene, settle=0.0)
         rest = probe.settle_object()
@@ -249,6 +250,9 @@ def _perceive(sim, database, name, truth, robot, scene, placement=None):
 
 def trial_line(t: Trial) -> str:
     r = t.record
+    if r.grasp < 0 and r.stage == "select":  # nothing moved: no measurements to print
+        return (f"placement {t.placement} {t.condition}: FAIL ({t.reason}) before any motion: no grasp selected"
+                + (f" ({len(r.tried)} passed over)" if r.tried else ""))
     servo = (f" servo {1000 * r.servo_errors[0]:.1f}->{1000 * r.servo_errors[-1]:.1f} mm" if r.servo_errors else
              " servo: marker not seen" if t.condition.startswith("servo") else "")
     return (f"placement {t.placement} {t.condition}: {'success' if t.success else 'FAIL'} ({t.reason}) grasp {r.grasp} "

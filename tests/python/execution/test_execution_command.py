@@ -35,7 +35,7 @@ def test_parser_defaults_and_options():
 def test_one_attempt_on_the_bottle(tmp_path):
     lines = []
     args = parser().parse_args(["execute", "bottle", "--trials", "1", "--condition", "open_loop", "--top", "100",
-                                "--output", str(tmp_path)])
+                                "--placement", "paper", "--output", str(tmp_path)])
     assert run_execute(args, out=lines.append) == 0
     assert re.fullmatch(r"success 1/1", lines[-1]), lines
     assert lines[1].startswith("placement 0 open_loop: success (held)")
