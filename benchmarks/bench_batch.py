@@ -151,7 +151,10 @@ def main(argv=None) -> int:
     ap.add_argument("--overhead-probe", action="store_true",
                     help="also measure the fixed and per-object cost of plan_many with tiny objects")
     ap.add_argument("--inner", default=None, help=argparse.SUPPRESS)  # one run, in the child interpreter
+    ap.add_argument("--quick", action="store_true", help="tiny inputs (seconds): a smoke test that the benchmark still runs, no figure")
     args = ap.parse_args(argv)
+    if args.quick:
+        args.objects, args.samples, args.max_seeds, args.runs = 2, 2000, 4, "serial"
     params = dict(samples=args.samples, max_seeds=args.max_seeds)
     work = pathlib.Path(args.work_dir or tempfile.mkdtemp(prefix="bench-batch-"))
     objects = work / "objects"

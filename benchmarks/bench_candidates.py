@@ -25,7 +25,10 @@ def main():
     p.add_argument("--mesh", default=str(shared if shared.exists() else ROOT / "data" / "objects" / "bottle.obj"))
     p.add_argument("--spheres", type=int, default=100_000)
     p.add_argument("--repeat", type=int, default=5)
+    p.add_argument("--quick", action="store_true", help="tiny inputs (seconds): a smoke test that the benchmark still runs, no figure")
     a = p.parse_args()
+    if a.quick:
+        a.spheres, a.repeat = 2000, 1
     mesh = matgrasp.load_mesh(a.mesh)
     ma = matgrasp.medial_axis(mesh, samples=a.spheres)
     print(f"# candidates on {pathlib.Path(a.mesh).name}: {len(ma):,} spheres, median of {a.repeat}\n")

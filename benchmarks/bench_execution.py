@@ -49,7 +49,10 @@ def main(argv=None):
                     help="plan without the table and put every object down as modelled (z up), as before the "
                          "placements: the baseline")
     ap.add_argument("--conditions", nargs="*", default=list(CONDITIONS), choices=list(CONDITIONS))
+    ap.add_argument("--quick", action="store_true", help="tiny inputs (seconds): a smoke test that the benchmark still runs, no figure")
     args = ap.parse_args(argv)
+    if args.quick:
+        args.objects, args.trials, args.conditions = ["bottle"], 1, ["open_loop"]
     objects = bundled_objects()
     names = args.objects or list(objects)
     from matgrasp.robot import load_robot

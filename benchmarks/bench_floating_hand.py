@@ -57,7 +57,10 @@ def main(argv=None):
     ap.add_argument("--close", choices=("planned", "full"), default="planned")
     ap.add_argument("--meshes", nargs="*", default=None)
     ap.add_argument("--decomposition", default="auto")
+    ap.add_argument("--quick", action="store_true", help="tiny inputs (seconds): a smoke test that the benchmark still runs, no figure")
     args = ap.parse_args(argv)
+    if args.quick:
+        args.objects, args.per_object, args.non_fc = ["bottle"], 2, 1
     objects = dict(bundled_objects())
     if args.meshes:
         objects = {pathlib.Path(m).stem: pathlib.Path(m) for m in args.meshes}

@@ -38,7 +38,10 @@ def main():
     ap.add_argument("--frame", default="gcp")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--clock", nargs="+", choices=["wall", "cpu"], default=["wall", "cpu"])
+    ap.add_argument("--quick", action="store_true", help="tiny inputs (seconds): a smoke test that the benchmark still runs, no figure")
     args = ap.parse_args()
+    if args.quick:
+        args.poses = 50
     chain = load_robot().chain(args.chain)
     targets = chain.batch_fk(chain.random_q(args.poses, seed=args.seed), args.frame)
     print(f"chain {args.chain} ({chain.num_dofs} DoF), frame {args.frame}, {args.poses} poses, tol 1e-5, budget 5 ms")

@@ -59,7 +59,10 @@ def main():
     p.add_argument("--shape-samples", type=int, default=100_000)
     p.add_argument("--repeat", type=int, default=3)
     p.add_argument("--threads", type=int, default=0)
+    p.add_argument("--quick", action="store_true", help="tiny inputs (seconds): a smoke test that the benchmark still runs, no figure")
     a = p.parse_args()
+    if a.quick:
+        a.sizes, a.shape_samples, a.repeat = [2000], 2000, 1
 
     print(f"# medial axis, {os.cpu_count()} cores, threads={a.threads or 'all'}, median of {a.repeat}")
     print(f"\n## {pathlib.Path(a.mesh).name}: cost against sample count\n")

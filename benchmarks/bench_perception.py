@@ -135,7 +135,10 @@ def main(argv=None):
     ap.add_argument("--output", default=str(ROOT / "benchmarks" / "figures"))
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--json", default="", help="also write every frame's numbers to this JSON file")
+    ap.add_argument("--quick", action="store_true", help="tiny inputs (seconds): a smoke test that the benchmark still runs, no figure")
     args = ap.parse_args(argv)
+    if args.quick:
+        args.placements, args.multi, args.baseline_placements = 1, 1, 0
     out_dir = pathlib.Path(args.output)
     out_dir.mkdir(parents=True, exist_ok=True)
 

@@ -23,8 +23,12 @@ def main():
     p.add_argument("--meshes", default=str(ROOT.parent / "shared" / "meshes"))
     p.add_argument("--hand", default="armar3_right")
     p.add_argument("--size", type=float, default=0.12)
+    p.add_argument("--quick", action="store_true", help="tiny inputs (seconds): a smoke test that the benchmark still runs, no figure")
     a = p.parse_args()
-    files = sorted(q for q in pathlib.Path(a.meshes).glob("*") if q.suffix in (".obj", ".off"))
+    files_limit = 1 if a.quick else None
+    files = sorted(q for q in pathlib.Path(a.meshes).glob("*") if q.suffix in (".obj", ".off"))[:files_limit]
+    if not files and a.quick:
+        files = [ROOT / "data" / "objects" / "bottle.obj"]
     if not files:
         raise SystemExit(f"no meshes in {a.meshes}")
     hand = matgrasp.load_hand(a.hand)

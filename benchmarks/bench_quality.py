@@ -5,7 +5,10 @@ expanding polytope and with qhull, and scipy.spatial.ConvexHull plus the facet s
 Python caller would otherwise write). Each grasp is timed `--repeats` times per method, the
 methods interleaved call by call; the figure is the median over all grasps and repeats. Also checks that the three epsilons agree to 1e-9.
 
-    PYTHONPATH=python python3 benchmarks/bench_quality.py [--grasps 100] [--repeats 5]
+    PYTHONPATH=python python3 benchmarks/bench_quality.py [--grasps 100] [--repeats 5] [--quick]
+
+scipy is timed twice: with its default qhull options ("Qbb Qc Qz Qx" in 6-D) and with "Q0",
+the options matgrasp's own qhull call tries first: the second is the like-for-like figure.
 """
 
 from __future__ import annotations
@@ -18,12 +21,21 @@ import numpy as np
 from scipy.spatial import ConvexHull
 
 import matgrasp
-from matgrasp.quality import contact_wrenches
+from matgrasp.planning.quality import contact_wrenches
 
 
-def scipy_epsilon(w: np.ndarray) -> float:
-    offsets = ConvexHull(w).equations[:, -1]
-    return float(-offsets.max()) if (offsets < 0).all() else 0.0
+def scipy_epsilon(w: np.ndarray, options=None) -> float:
+    """scipy's qhull: its default options (None: "Qbb Qc Qz Qx" in 6-D), or the options string
+    given, falling back as the project's own call does (cpp/src/grasp/quality.cpp: "Q0", then
+    "Qt", "Qt Qs", "QJ")."""
+    from scipy.spatial import QhullError
+    for opts in ([options] if options is None else [options, "Qt", "Qt Qs", "QJ"]):
+        try:
+            offsets = ConvexHull(w, qhull_options=opts).equations[:, -1]
+            return float(-offsets.max()) if (offsets < 0).all() else 0.0
+        except QhullError:
+            continue
+    raise SystemExit("scipy's qhull failed with every option set")
 
 
 def random_grasp(rng, contacts):
@@ -42,7 +54,10 @@ def main():
     ap.add_argument("--edges", type=int, default=8)
     ap.add_argument("--mu", type=float, default=0.5)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--quick", action="store_true", help="5 grasps, one repeat (seconds): a smoke test")
     a = ap.parse_args()
+    if a.quick:
+        a.grasps, a.repeats = 5, 1
 
     rng = np.random.default_rng(a.seed)
     inputs = []
@@ -64,6 +79,8 @@ def main():
         ("matgrasp expanding", lambda w: matgrasp.epsilon_from_wrenches(w, method="expanding").epsilon),
         ("matgrasp qhull", lambda w: matgrasp.epsilon_from_wrenches(w, method="hull").epsilon),
         ("scipy ConvexHull", scipy_epsilon),
+        # like for like: the same qhull options as matgrasp's own qhull call
+        ("scipy ConvexHull Q0", lambda w: scipy_epsilon(w, "Q0")),
     ]
     # Interleaved call by call, so machine load (these are shared machines) hits all alike.
     samples = {name: [] for name, _ in rows}
@@ -80,10 +97,11 @@ def main():
     print(f"{a.grasps} grasps x {a.contacts} contacts x {a.edges} edges ({a.contacts * a.edges} wrenches), "
           f"mu {a.mu}; {closures} force closure; max |epsilon - scipy| = {worst:.2g}")
     base = median["scipy ConvexHull"]
-    print(f"{'method':22s} {'median per call':>16s} {'scipy / method':>15s}")
+    like = median["scipy ConvexHull Q0"]
+    print(f"{'method':22s} {'median per call':>16s} {'scipy / method':>15s} {'scipy Q0 / method':>18s}")
     for name, _ in rows:
         t = median[name]
-        print(f"{name:22s} {t * 1e3:13.3f} ms {base / t:14.1f}x")
+        print(f"{name:22s} {t * 1e3:13.3f} ms {base / t:14.1f}x {like / t:17.1f}x")
 
 
 if __name__ == "__main__":

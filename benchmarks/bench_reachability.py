@@ -83,7 +83,10 @@ def main():
     ap.add_argument("--maps", default=None, help="folder to save the maps in")
     ap.add_argument("--load-figure", default=None)
     ap.add_argument("--folded", action="store_true", help="FoldedReachabilityMap (folded over the hip yaw)")
+    ap.add_argument("--quick", action="store_true", help="tiny inputs (seconds): a smoke test that the benchmark still runs, no figure")
     args = ap.parse_args()
+    if args.quick:
+        args.samples, args.poses = [2e4], 50
     if args.load_figure:
         slice_figure(ReachabilityMap.load(args.load_figure), args.figure, standard_scene().table_top_height + 0.10)
         return

@@ -41,3 +41,33 @@ def _ctrl_c_reaches_python():
     previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     yield
     signal.signal(signal.SIGINT, previous)
+
+
+
+# With MATGRASP_REQUIRE_EXTRAS=1 (scripts/test, which installs every extra) a test or module
+# skipped because an import failed fails the run: an extra that is installed but does not
+# import, or an import error inside matgrasp that a skip would hide.
+_IMPORT_SKIPS = []
+
+
+def _import_skip(report) -> None:
+    if report.skipped and os.environ.get("MATGRASP_REQUIRE_EXTRAS"):
+        why = str(report.longrepr)
+        if "could not import" in why or "not installed" in why:
+            _IMPORT_SKIPS.append(f"{report.nodeid}: {why}")
+
+
+def pytest_collectreport(report):
+    _import_skip(report)
+
+
+def pytest_runtest_logreport(report):
+    _import_skip(report)
+
+
+def pytest_sessionfinish(session, exitstatus):
+    if _IMPORT_SKIPS:
+        print("\nskipped on an import although every extra is installed (MATGRASP_REQUIRE_EXTRAS):")
+        for line in _IMPORT_SKIPS:
+            print("  " + line)
+        session.exitstatus = 1

@@ -31,7 +31,7 @@ void expose_mesh(py::module_& m) {
                     "vertex copies made to undo pinches of a weld (closed meshes exported as STL)")
       .def_readonly("repair_reason", &MeshReport::repair_reason,
                     "what made the surface no solid ('' when nothing needed repair)")
-      .def_readonly("repair_method", &MeshReport::repair_method, "'' (none), 'hole_filling' or 'alpha_wrap'")
+      .def_readonly("repair_method", &MeshReport::repair_method, "'' (none), 'hole_filling', 'alpha_wrap' or 'hole_filling+alpha_wrap' (a patch crossed the surface)")
       .def_readonly("filled_holes", &MeshReport::filled_holes)
       .def_readonly("repair_distance", &MeshReport::repair_distance,
                     "how far the repaired surface strays from the loaded one (one-sided Hausdorff), metres")

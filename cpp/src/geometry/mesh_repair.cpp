@@ -170,18 +170,43 @@ void solidify(TriangleMesh& m, MeshReport& report, const MeshOptions& o, const s
   int holes = 0;
   const bool fillable = o.repair != MeshRepair::alpha_wrap && report.non_manifold_edges == 0 &&
                         report.boundary_edges > 0;
-  if (fillable && detail::fill_holes(m, solid, holes)) {
+  bool patch_crosses = false;
+  if (fillable && detail::fill_holes(m, solid, holes, patch_crosses) && !patch_crosses) {
     r = validate_mesh(solid);
     r.repair_method = "hole_filling";
     r.filled_holes = holes;
+  } else if (fillable && patch_crosses && o.repair == MeshRepair::automatic) {
+    // Closed but a patch crosses the surface: wrapping the filled surface (no hole left for
+    // the wrap to enter) mends the crossing at the default alpha.
+    const TriangleMesh filled = solid;
+    solid = detail::alpha_wrap(filled, o.wrap_alpha * diag, offset);
+    r = validate_mesh(solid);
+    r.repair_method = "hole_filling+alpha_wrap";
+    r.filled_holes = holes;
+    r.wrap_alpha = o.wrap_alpha * diag;
+    r.wrap_offset = offset;
   } else if (o.repair == MeshRepair::fill_holes) {
     throw MeshError(what + ": hole filling cannot make a solid of it (" + reason +
                     "); repair='auto' alpha wraps such meshes");
   } else {
-    solid = detail::alpha_wrap(m, o.wrap_alpha * diag, offset);
-    r = validate_mesh(solid);
+    // A wrap narrower than a hole goes in through it and wraps the inside too: a hollow shell
+    // about two offsets thick (measured: the bundled clown with three holes of 8 % of its
+    // size kept 4 % of its volume at alpha = diagonal / 60). Such a shell is thinner than a
+    // solid can be, and encloses far less than the surface's own signed volume (close to the
+    // solid's when the holes are small): then alpha grows 4x, up to kWrapTries times.
+    constexpr int kWrapTries = 3;
+    const double loaded_volume = std::abs(report.volume);
+    double alpha = o.wrap_alpha * diag;
+    for (int attempt = 1;; ++attempt) {
+      solid = detail::alpha_wrap(m, alpha, offset);
+      r = validate_mesh(solid);
+      const double thickness = r.area > 0 ? 3 * std::abs(r.volume) / r.area : 0.0;
+      const bool hollow = thickness < 4 * offset || std::abs(r.volume) < 0.5 * loaded_volume;
+      if (!hollow || attempt == kWrapTries || alpha * 4 > diag) break;
+      alpha *= 4;
+    }
     r.repair_method = "alpha_wrap";
-    r.wrap_alpha = o.wrap_alpha * diag;
+    r.wrap_alpha = alpha;
     r.wrap_offset = offset;
   }
   if (r.volume < 0) {

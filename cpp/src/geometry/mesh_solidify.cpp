@@ -8,6 +8,8 @@
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
@@ -144,9 +146,21 @@ bool self_intersects(const TriangleMesh& mesh) {
   return std::any_of(pairs.begin(), pairs.end(), [&](const auto& p) { return !touching(p.first, p.second); });
 }
 
-bool fill_holes(const TriangleMesh& mesh, TriangleMesh& out, int& holes_filled) {
+bool fill_holes(const TriangleMesh& mesh, TriangleMesh& out, int& holes_filled, bool& intersecting) {
   SurfaceMesh sm;
-  if (!to_surface_mesh(mesh, sm)) return false;
+  if (!to_surface_mesh(mesh, sm)) {
+    // Holes that touch at a vertex make it non-manifold (a bowtie): CGAL's soup orientation
+    // gives each fan its own copy, after which each hole is one boundary cycle.
+    auto points = cgal_points(mesh);
+    auto faces = cgal_faces(mesh);
+    PMP::orient_polygon_soup(points, faces);
+    if (!PMP::is_polygon_soup_a_polygon_mesh(faces)) return false;
+    PMP::polygon_soup_to_polygon_mesh(points, faces, sm);
+  }
+  // Loose fragments a hole cut off (or a scanner left floating) cannot be closed into
+  // anything graspable: components of fewer than 1 % of the faces are dropped.
+  PMP::keep_large_connected_components(sm, std::max<std::size_t>(4, sm.number_of_faces() / 100));
+  sm.collect_garbage();
   std::vector<SurfaceMesh::Halfedge_index> holes;
   PMP::extract_boundary_cycles(sm, std::back_inserter(holes));
   for (auto h : holes) {
@@ -155,7 +169,8 @@ bool fill_holes(const TriangleMesh& mesh, TriangleMesh& out, int& holes_filled) 
     PMP::triangulate_and_refine_hole(sm, h, std::back_inserter(patch), std::back_inserter(added));
     if (patch.empty()) return false;
   }
-  if (!CGAL::is_closed(sm) || PMP::does_self_intersect(sm)) return false;
+  if (!CGAL::is_closed(sm)) return false;
+  intersecting = PMP::does_self_intersect(sm);
   out = from_surface_mesh(sm, mesh.source);
   holes_filled = static_cast<int>(holes.size());
   return true;

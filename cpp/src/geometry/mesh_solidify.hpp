@@ -11,10 +11,12 @@ namespace matgrasp::detail {
 // (overlapping components, folded scans). CGAL's Polygon Mesh Processing.
 bool self_intersects(const TriangleMesh& mesh);
 
-// Closes every hole of an open, edge-manifold mesh with CGAL's triangulate_and_refine_hole.
-// Returns false (out untouched) when the mesh is not a polygon mesh CGAL can hold (non-manifold
-// edges or vertices) or the filled surface is not closed or intersects itself.
-bool fill_holes(const TriangleMesh& mesh, TriangleMesh& out, int& holes_filled);
+// Closes every hole of an open, edge-manifold mesh with CGAL's triangulate_and_refine_hole
+// (vertices where holes touch are split first; fragments under 1 % of the faces dropped).
+// Returns false (out untouched) when the mesh is no polygon mesh even then (non-manifold
+// edges) or the filled surface is not closed; `intersecting` says whether a patch crosses the
+// surface (a non-planar hole around a thin part), which an alpha wrap then mends.
+bool fill_holes(const TriangleMesh& mesh, TriangleMesh& out, int& holes_filled, bool& intersecting);
 
 // CGAL's alpha wrapping (Portaneri et al., SIGGRAPH 2022) of the triangle soup: a watertight,
 // orientable 2-manifold at about `offset` outside the input that does not enter cavities

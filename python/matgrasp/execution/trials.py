@@ -92,7 +92,7 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
                conditions=("servo_error",), robot=None, scene=None, joint_offset_std: Optional[float] = None,
                options: ExecutionOptions = ExecutionOptions(), shake: bool = True,
                pictures: Optional[Path] = None, picture_conditions=None, progress=None, database=None,
-               placement=None, first: int = 0):
+               placement=None, first: int = 0, mass: Optional[float] = None, friction: Optional[float] = None):
     """Run ``trials`` seeded placements x ``conditions``; returns a list of Trial. Pictures
     (external camera at pre-grasp, grasp and lift) of the first placement of each condition
     go to ``pictures`` (a folder) when given, for ``picture_conditions`` (default all).
@@ -102,7 +102,9 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
     ``placement``: how the object stands on the table (default ``placement_for(mesh, name)``:
     the paper's set-up for the bundled objects); the grasps should be planned for its table
     plane (a warning says when they were not). ``first``: the number of the first placement
-    (attempts of one object over several resting poses are numbered on)."""
+    (attempts of one object over several resting poses are numbered on). ``mass`` (kg) and
+    ``friction`` (against the fingers): the simulated object's, when given (default: density
+    200 kg/m^3 and friction 1.0, sim_object's)."""
     from matgrasp.execution.placement import placement_for
     from matgrasp.robot import load_robot, standard_scene
     from matgrasp.sim import sim_object
@@ -120,7 +122,13 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
     std = DEFAULT_JOINT_OFFSET_STD if joint_offset_std is None else joint_offset_std
     placement = placement_for(mesh, name) if placement is None else placement
     check_support(grasp_set, placement)
-    obj = sim_object(mesh, name, rgba=OBJECT_RGBA, base=placement.base_box())
+    physics = {}
+    if mass is not None:
+        from matgrasp.planning.mesh import as_mesh, validate_mesh
+        physics["density"] = float(mass) / validate_mesh(as_mesh(mesh)).volume
+    if friction is not None:
+        physics["friction"] = float(friction)
+    obj = sim_object(mesh, name, rgba=OBJECT_RGBA, base=placement.base_box(), **physics)
     chain = robot.chain("torso_right_arm")
     out = []
     for p, pose in enumerate(placements(scene, trials, seed, placement=placement), start=first):

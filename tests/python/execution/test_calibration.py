@@ -136,7 +136,8 @@ def test_calibrated_driver_shifts_states_and_commands():
 
 
 def test_calibration_in_the_simulator_corrects_the_hand():
-    pytest.importorskip("matgrasp.sim")
+    pytest.importorskip("mujoco", reason="the sim extra (mujoco) is not installed")
+    import matgrasp.sim  # noqa: F401
     pytest.importorskip("cv2")
     from matgrasp.execution.calibration import calibrate_arm
     from matgrasp.sim.armar import DEFAULT_JOINT_OFFSET_STD, SimulatedArmar
@@ -164,7 +165,8 @@ def test_marker_located_to_a_fraction_of_a_millimetre_at_the_calibration_poses()
     # the rendered ball, whole in both images, is found within 0.3 mm of the exact model's
     # marker (what data/generate_calibration_poses.py selected the poses by); without the
     # perspective correction of the ball's image centre it came out ~0.7 mm too near the head
-    pytest.importorskip("matgrasp.sim")
+    pytest.importorskip("mujoco", reason="the sim extra (mujoco) is not installed")
+    import matgrasp.sim  # noqa: F401
     pytest.importorskip("cv2")
     from matgrasp.execution.gaze import gaze_angles
     from matgrasp.execution.marker import locate_marker, sphere_image_centre

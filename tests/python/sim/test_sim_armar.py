@@ -5,7 +5,8 @@ hand is force-limited, the head cameras see what the camera model predicts."""
 import numpy as np
 import pytest
 
-pytest.importorskip("matgrasp.sim")  # sets MUJOCO_GL (headless) before mujoco loads
+pytest.importorskip("mujoco", reason="the sim extra (mujoco) is not installed")
+import matgrasp.sim  # noqa: E402,F401  the project's own module: imported plainly, never skipped
 pytest.importorskip("pinocchio")
 
 import matgrasp

@@ -4,7 +4,8 @@ bundled objects, mass from volume, and a mug that is open at the top."""
 import numpy as np
 import pytest
 
-pytest.importorskip("matgrasp.sim")  # sets MUJOCO_GL (headless) before mujoco loads
+pytest.importorskip("mujoco", reason="the sim extra (mujoco) is not installed")
+import matgrasp.sim  # noqa: E402,F401  the project's own module: imported plainly, never skipped
 
 import matgrasp
 from matgrasp.resources import bundled_objects

@@ -32,7 +32,8 @@ struct MeshReport {
   int flipped_faces = 0;
   int split_vertices = 0;  // copies made to undo pinches of a weld (closed STL exports)
   // Making a solid of it (MeshOptions::repair): what was wrong ("" when nothing needed it),
-  // what was done ("" none, "hole_filling", "alpha_wrap"), how many holes were closed, and
+  // what was done ("" none, "hole_filling", "alpha_wrap", "hole_filling+alpha_wrap": a patch
+  // crossed the surface and the filled surface was wrapped), how many holes were closed, and
   // how far the repaired surface strays from the loaded one (metres, one-sided Hausdorff: an
   // alpha wrap's offset and the gaps it bridges; how far hole patches reach from the scan).
   std::string repair_reason;

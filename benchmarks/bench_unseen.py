@@ -1,0 +1,126 @@
+"""The whole chain on objects it was never tuned on, put down as they fall: load (repairing the
+mesh), draw stable resting poses with their probabilities, plan for each table, place at a
+random spot and yaw, execute on the simulated ARMAR-IIIb, judge by the simulator's ground truth.
+
+Splits and sources: benchmarks/unseen_objects.py (dev: random 000-499, odd shared meshes;
+test: random 500-999, even shared meshes; the bundled objects, tuned on, reported apart with
+``--split dev --sources bundled``). Per object, friction against the fingers is drawn in
+[0.5, 1.0] and mass in [0.05, 0.5] kg (seeded).
+
+    PYTHONPATH=python .venv/bin/python benchmarks/bench_unseen.py --split test [--per-source 20]
+        [--drops 2] [--top 150] [--condition servo_error] [--quick]
+
+Prints one row per object, then per source and in all: success with its 95 % Wilson interval,
+failures by stage and reason, objects with force-closure grasps, time per attempt; the header
+names the commit, the machine's load and the split.
+"""
+
+from __future__ import annotations
+
+import argparse
+import collections
+import pathlib
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).parent))
+import unseen_objects  # noqa: E402
+
+import matgrasp  # noqa: E402
+from matgrasp.execution.placement import dropped_placements, plan_for_placement  # noqa: E402
+from matgrasp.execution.trials import CONDITIONS, run_trials  # noqa: E402
+
+
+def run_object(obj, drops: int, seed: int, condition: str, robot, log, top=None):
+    """Trials of one object (list of Trial), force-closure counts per drawn pose, the repair."""
+    t0 = time.perf_counter()
+    try:
+        mesh = matgrasp.load_mesh(obj.path, units=obj.units, target_size=obj.target_size)
+    except matgrasp.MeshError as e:  # counted as failed attempts: a user's object that never got a grasp
+        from matgrasp.execution.records import AttemptRecord
+        from matgrasp.execution.trials import Trial
+        return ([Trial(i, condition, np.eye(4), AttemptRecord(), False, "mesh_refused") for i in range(drops)], [],
+                f"refused: {e}", time.perf_counter() - t0)
+    rng = np.random.default_rng([seed, 7])
+    friction, mass = float(rng.uniform(0.5, 1.0)), float(rng.uniform(0.05, 0.5))
+    groups = collections.OrderedDict()
+    for p in dropped_placements(mesh, drops, seed=seed):
+        groups.setdefault(p.note, []).append(p)
+    trials, fc = [], []
+    for g, (note, same) in enumerate(groups.items()):
+        gs = plan_for_placement(mesh, same[0], seed=0, top=top)
+        fc.append(int(gs.force_closure.sum()))
+        if not gs.force_closure.any():
+            from matgrasp.execution.records import AttemptRecord
+            from matgrasp.execution.trials import Trial
+            trials += [Trial(len(trials) + i, condition, np.eye(4), AttemptRecord(), False, "no_force_closure_grasp")
+                       for i in range(len(same))]
+            continue
+        trials += run_trials(mesh, gs, name=obj.name, trials=len(same), seed=seed * 100 + g, conditions=(condition,),
+                             robot=robot, placement=same[0], first=len(trials), mass=mass, friction=friction,
+                             progress=(lambda t: log(f"    {t.placement}: {'ok' if t.success else t.reason}")))
+    repair = mesh.report.repair_method or "-"
+    return trials, fc, repair, time.perf_counter() - t0
+
+
+def summary(label, rows):
+    trials = [t for r in rows for t in r["trials"]]
+    n, k = len(trials), sum(t.success for t in trials)
+    lo, hi = unseen_objects.wilson(k, n)
+    with_fc = sum(1 for r in rows if any(r["fc"]))
+    refused = sum(1 for r in rows if str(r["repair"]).startswith("refused"))
+    fails = collections.Counter((t.record.stage, t.reason) for t in trials if not t.success)
+    secs = sum(r["seconds"] for r in rows) / max(1, n)
+    fail_txt = ", ".join(f"{s}/{why} {c}" for (s, why), c in fails.most_common())
+    return (f"| {label} | {len(rows)} | {refused} | {with_fc}/{len(rows)} | {k}/{n} "
+            f"({100 * k / max(1, n):.0f} %, 95 % CI {100 * lo:.0f}-{100 * hi:.0f} %) | {secs:.0f} | {fail_txt or '-'} |")
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--split", default="test", choices=unseen_objects.SPLITS)
+    ap.add_argument("--sources", nargs="*", default=["random", "shared"], choices=["random", "shared", "bundled"])
+    ap.add_argument("--per-source", type=int, default=20, help="objects drawn from each source (seeded)")
+    ap.add_argument("--drops", type=int, default=2, help="placements per object, each a resting pose drawn")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--top", type=int, default=150,
+                    help="execute from the N force-closure grasps of largest epsilon per table (selection runs IK on "
+                         "each until one is reachable: thousands of unreachable grasps cost minutes)")
+    ap.add_argument("--condition", default="servo_error", choices=[c for c in CONDITIONS if "perception" not in c])
+    ap.add_argument("--quick", action="store_true", help="one bundled object, one drop, open loop (seconds): a smoke test")
+    args = ap.parse_args(argv)
+    if args.quick:
+        args.split, args.sources, args.per_source, args.drops, args.condition = "dev", ["bundled"], 1, 1, "open_loop"
+    objs = unseen_objects.objects(args.split, args.sources, per_source=args.per_source, seed=args.seed)
+    missing = [s for s in args.sources if s not in {o.source for o in objs}]
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
+                            cwd=pathlib.Path(__file__).parent).stdout.strip() or "?"
+    print(f"commit {commit}; load average {open('/proc/loadavg').read().split()[0]}; split {args.split} "
+          f"({'tuned on' if args.split == 'dev' else 'never tuned on'}); sources {', '.join(args.sources)}"
+          + (f" (absent here: {', '.join(missing)})" if missing else "")
+          + f"; {len(objs)} objects x {args.drops} drops; condition {args.condition}; top {args.top}; seed {args.seed}",
+          flush=True)
+    from matgrasp.robot import load_robot
+    robot = load_robot()
+    print("| object | source | repair | force closure per drawn pose | success | s |")
+    print("|---|---|---|---|---|---|")
+    rows = []
+    for i, obj in enumerate(objs):
+        trials, fc, repair, secs = run_object(obj, args.drops, args.seed * 1000 + i, args.condition, robot,
+                                              log=lambda s: print(s, flush=True), top=args.top)
+        rows.append(dict(obj=obj, trials=trials, fc=fc, repair=repair, seconds=secs))
+        ok = sum(t.success for t in trials)
+        print(f"| {obj.name} | {obj.source} | {repair[:70]} | {fc} | {ok}/{len(trials)} | {secs:.0f} |", flush=True)
+    print()
+    print("| set | objects | refused | with force-closure grasps | lifted | s / attempt | failures (stage/reason) |")
+    print("|---|---|---|---|---|---|---|")
+    for source in dict.fromkeys(o.source for o in objs):
+        print(summary(f"{args.split}: {source}", [r for r in rows if r["obj"].source == source]))
+    print(summary(f"{args.split}: all", rows))
+
+
+if __name__ == "__main__":
+    main()
