@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['CandidateOptions', 'Candidates', 'CollisionShape', 'EpsilonMethod', 'GraspStatus', 'GraspTrialOptions', 'GraspTrials', 'HandJoint', 'HandLink', 'HandModel', 'JointType', 'LocalSymmetry', 'LocalSymmetryOptions', 'MAX_SAMPLES', 'MedialAxis', 'MedialAxisOptions', 'MedialAxisStats', 'MeshError', 'MeshOptions', 'MeshReport', 'Plan', 'PlanTimings', 'PlannerOptions', 'PreparedObject', 'QualityOptions', 'QualityResult', 'SamplingOptions', 'ShapeType', 'SphereFilterOptions', 'SphereGrid', 'SurfaceSamples', 'SymmetryClass', 'TriangleMesh']
+__all__: list[str] = ['CandidateOptions', 'Candidates', 'CollisionShape', 'EpsilonMethod', 'GraspStatus', 'GraspTrialOptions', 'GraspTrials', 'HandJoint', 'HandLink', 'HandModel', 'JointType', 'LocalSymmetry', 'LocalSymmetryOptions', 'MAX_SAMPLES', 'MedialAxis', 'MedialAxisOptions', 'MedialAxisStats', 'MeshError', 'MeshOptions', 'MeshRepair', 'MeshReport', 'Plan', 'PlanTimings', 'PlannerOptions', 'PreparedObject', 'QualityOptions', 'QualityResult', 'SamplingOptions', 'ShapeType', 'SphereFilterOptions', 'SphereGrid', 'SurfaceSamples', 'SymmetryClass', 'TriangleMesh']
 class MeshError(ValueError):
     pass
 class MeshReport:
@@ -49,6 +49,9 @@ class MeshReport:
         largest bounding-box extent, metres
         """
     @property
+    def filled_holes(self) -> int:
+        ...
+    @property
     def flipped_faces(self) -> int:
         ...
     @property
@@ -79,6 +82,21 @@ class MeshReport:
     def removed_degenerate_faces(self) -> int:
         ...
     @property
+    def repair_distance(self) -> float:
+        """
+        how far the repaired surface strays from the loaded one (one-sided Hausdorff), metres
+        """
+    @property
+    def repair_method(self) -> str:
+        """
+        '' (none), 'hole_filling', 'alpha_wrap' or 'hole_filling+alpha_wrap' (a patch crossed the surface)
+        """
+    @property
+    def repair_reason(self) -> str:
+        """
+        what made the surface no solid ('' when nothing needed repair)
+        """
+    @property
     def split_vertices(self) -> int:
         """
         vertex copies made to undo pinches of a weld (closed meshes exported as STL)
@@ -87,6 +105,16 @@ class MeshReport:
     def volume(self) -> float:
         """
         signed volume, m^3
+        """
+    @property
+    def wrap_alpha(self) -> float:
+        """
+        alpha of the alpha wrap, metres (0: not wrapped)
+        """
+    @property
+    def wrap_offset(self) -> float:
+        """
+        offset of the alpha wrap, metres
         """
 class TriangleMesh:
     """
@@ -125,6 +153,59 @@ class TriangleMesh:
     @vertices.setter
     def vertices(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 3]"]) -> None:
         ...
+class MeshRepair:
+    """
+    What load_mesh does with a surface that is not a closed solid.
+    
+    Members:
+    
+      off
+    
+      auto
+    
+      fill_holes
+    
+      alpha_wrap
+    """
+    __members__: typing.ClassVar[dict[str, MeshRepair]]
+    alpha_wrap: typing.ClassVar[MeshRepair]
+    auto: typing.ClassVar[MeshRepair]
+    fill_holes: typing.ClassVar[MeshRepair]
+    off: typing.ClassVar[MeshRepair]
+    @typing.overload
+    def __eq__(self, other: MeshRepair) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: MeshRepair) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class MeshOptions:
     def __init__(self) -> None:
         ...
@@ -153,6 +234,14 @@ class MeshOptions:
     def merge_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def repair(self) -> MeshRepair:
+        """
+        what to do with a surface that is not a solid
+        """
+    @repair.setter
+    def repair(self, arg0: MeshRepair) -> None:
+        ...
+    @property
     def scale(self) -> float:
         """
         multiplies every coordinate (0.001 for millimetres)
@@ -167,6 +256,22 @@ class MeshOptions:
         """
     @target_size.setter
     def target_size(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wrap_alpha(self) -> float:
+        """
+        alpha wrapping's alpha / bbox diagonal
+        """
+    @wrap_alpha.setter
+    def wrap_alpha(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wrap_offset(self) -> float:
+        """
+        alpha wrapping's offset / bbox diagonal
+        """
+    @wrap_offset.setter
+    def wrap_offset(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class SurfaceSamples:
     """
