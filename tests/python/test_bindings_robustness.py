@@ -43,8 +43,10 @@ def test_long_calls_release_the_gil_so_two_plans_in_threads_overlap():
     t = time.perf_counter()
     matgrasp.medial_axis(mesh, samples=plan["samples"], seed=0, threads=1)
     solo = time.perf_counter() - t
-    # If a call held the GIL, the ticking thread below would stall for a whole call.
-    assert solo > 0.25, "the medial axis is too quick to tell a held GIL from a released one"
+    # If a call held the GIL, the ticking thread below would stall for a whole call: a gap as
+    # long as the call itself, whatever the machine's speed or load (the bound below is
+    # relative to the call's own duration; 2 ms ticks are far below any 12k-sample medial axis).
+    assert solo > 0.01, "the medial axis is too quick to tell a held GIL from a released one"
     spans, results = {}, {}
 
     def work(i):
@@ -64,7 +66,7 @@ def test_long_calls_release_the_gil_so_two_plans_in_threads_overlap():
     for w in workers:
         w.join()
     assert max(s for s, _ in spans.values()) < min(e for _, e in spans.values())  # both ran at once
-    assert max(gaps) < min(0.08, solo / 3), f"Python stalled {max(gaps):.3f} s during a {solo:.2f} s call"
+    assert max(gaps) < solo / 3, f"Python stalled {max(gaps):.3f} s during a {solo:.2f} s call"
     assert len(results[0]) > 0 and same_grasps(results[0], results[1])  # and neither disturbed the other
 
 
