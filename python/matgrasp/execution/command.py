@@ -174,8 +174,9 @@ def _write_records(path: Path, trials) -> None:
 
 def _perception_database(paths, units, out, target_size=None):
     """The object database perception identifies the objects with: every bundled object plus
-    the meshes given, trained once and cached by their content hashes (training takes tens of
-    seconds; a cached database loads in a fraction of one)."""
+    the meshes given, trained once and cached by their content hashes, the training options and
+    the package version (training takes tens of seconds; a cached database loads in a fraction
+    of one)."""
     import hashlib
     import os
 
@@ -185,7 +186,15 @@ def _perception_database(paths, units, out, target_size=None):
     meshes = {name: matgrasp.load_mesh(str(p)) for name, p in bundled_objects().items()}
     for p in paths:
         meshes.setdefault(Path(p).stem, matgrasp.load_mesh(str(p), units=units, target_size=target_size))
-    key = hashlib.sha256(";".join(f"{n}={matgrasp.mesh_hash(m)}" for n, m in sorted(meshes.items())).encode())
+    # Keyed on what the database depends on: the meshes, the training options and the code that
+    # trained it (a database of older code or other options is never loaded).
+    import dataclasses
+    import matgrasp.perception as perception
+    from matgrasp.perception.database import TrainOptions
+    code = hashlib.sha256(b"".join(f.read_bytes() for f in sorted(Path(perception.__file__).parent.glob("*.py"))))
+    key = hashlib.sha256(";".join([f"{n}={matgrasp.mesh_hash(m)}" for n, m in sorted(meshes.items())] +
+                                  [repr(dataclasses.asdict(TrainOptions())), matgrasp.__version__,
+                                   code.hexdigest()]).encode())
     base = os.environ.get("MATGRASP_CACHE") or os.path.join(os.environ.get("XDG_CACHE_HOME") or
                                                               os.path.expanduser("~/.cache"), "matgrasp")
     cached = Path(base) / "perception" / f"objects-{key.hexdigest()[:16]}.npz"

@@ -54,11 +54,64 @@ class GraspSet:
     robustness: Any = None
 
     def __post_init__(self):
+        g = len(self.poses)  # the grasp count every other field is checked against
         if self.robustness is None:
-            self.robustness = np.full(len(self.epsilon), np.nan)
+            self.robustness = np.full(g, np.nan)
         self.robustness = np.asarray(self.robustness, dtype=float)
-        if self.robustness.shape != (len(self.epsilon),):
-            raise ValueError(f"GraspSet: robustness has shape {self.robustness.shape} for {len(self.epsilon)} grasps")
+        if self.robustness.shape != (g,):
+            raise ValueError(f"robustness: expected shape ({g},) for {g} grasps, got {self.robustness.shape}")
+
+    def _check(self) -> "GraspSet":
+        """Raises ValueError naming the field and the problem: shapes that disagree, values that
+        are not finite, poses that are not rigid transforms, contact offsets out of order (what
+        a hand-edited file gets wrong; ``load`` checks every set it reads). Returns self."""
+        g = len(np.atleast_1d(self.poses)) if np.ndim(self.poses) else 0
+        self.poses = np.asarray(self.poses, dtype=float)
+        if self.poses.shape != (g, 4, 4):
+            raise ValueError(f"poses: expected shape (G, 4, 4), got {self.poses.shape}")
+        shapes = {"epsilon": (g,), "volume": (g,), "force_closure": (g,), "status": (g,), "candidate": (g,),
+                  "robustness": (g,), "targets": (g, 3), "approaches": (g, 3), "orientations": (g, 3),
+                  "contact_offsets": (g + 1,)}
+        for name, shape in shapes.items():
+            a = np.asarray(getattr(self, name))
+            if a.shape != shape:
+                raise ValueError(f"{name}: expected shape {shape} for {g} grasps, got {a.shape}")
+        self.robustness = np.asarray(self.robustness, dtype=float)
+        jv = np.asarray(self.joint_values, dtype=float)
+        if jv.ndim != 2 or jv.shape[0] != g or jv.shape[1] != len(self.dof_names):
+            raise ValueError(f"joint_values: expected shape ({g}, {len(self.dof_names)}) (grasps x dof_names), "
+                             f"got {jv.shape}")
+        if not all(isinstance(n, str) and n for n in self.dof_names):
+            raise ValueError("dof_names: expected non-empty strings")
+        for name in ("poses", "joint_values", "epsilon", "targets", "approaches", "orientations", "contact_points",
+                     "contact_normals"):
+            a = np.asarray(getattr(self, name), dtype=float)
+            if not np.all(np.isfinite(a)):
+                bad = np.argwhere(~np.isfinite(a))[0].tolist()
+                raise ValueError(f"{name}: not finite at {bad}")
+        if np.any(np.asarray(self.epsilon, dtype=float) < 0):
+            raise ValueError("epsilon: expected values >= 0")
+        if g:
+            R = self.poses[:, :3, :3]
+            err = np.abs(R @ np.transpose(R, (0, 2, 1)) - np.eye(3)).max(axis=(1, 2))
+            bottom = np.abs(self.poses[:, 3] - [0, 0, 0, 1]).max(axis=1)
+            bad = np.flatnonzero((err > 1e-6) | (np.linalg.det(R) < 0) | (bottom > 1e-12))
+            if len(bad):
+                raise ValueError(f"poses: grasp {bad[0]} is not a rigid transform (rotation off by "
+                                 f"{err[bad[0]]:.3g}, last row {self.poses[bad[0], 3].tolist()})")
+            extent = float((self.info.get("object") or {}).get("extent") or 1.0)
+            far = np.abs(self.poses[:, :3, 3]).max(axis=1) > 100 * max(extent, 0.01)
+            if far.any():
+                raise ValueError(f"poses: grasp {np.flatnonzero(far)[0]} lies {np.abs(self.poses[far][0, :3, 3]).max():.3g}"
+                                 f" m from the object, over 100 times its size")
+        off = np.asarray(self.contact_offsets)
+        points = np.asarray(self.contact_points)
+        if off[0] != 0 or np.any(np.diff(off) < 0) or off[-1] != len(points) or points.shape != (len(points), 3) \
+                or np.asarray(self.contact_normals).shape != points.shape:
+            raise ValueError(f"contact_offsets: expected 0, ..., {len(points)} non-decreasing over (C, 3) "
+                             f"contact_points and contact_normals, got offsets ending {off[-1]} for "
+                             f"{points.shape} points")
+        return self
 
     def __len__(self) -> int:
         return len(self.epsilon)
@@ -151,22 +204,33 @@ class GraspSet:
 
     @classmethod
     def load(cls, path) -> "GraspSet":
+        """The set saved at ``path`` (.json or .npz), every field checked. Raises ValueError
+        naming the file, the field and the problem (also for a file that does not parse)."""
         path = os.fspath(path)
         kind = os.path.splitext(path)[1].lower()
-        if kind == ".json":
-            with open(path) as f:
-                d = json.load(f)
-            if d.get("format") != FORMAT:
-                raise ValueError(f"{path}: not a {FORMAT} file")
-            return cls._from_json(d)
-        if kind == ".npz":
+        if kind not in (".json", ".npz"):
+            raise ValueError(f"GraspSet.load: use a .json or .npz path, got {path!r}")
+        try:
+            if kind == ".json":
+                with open(path) as f:
+                    d = json.load(f)
+                if not isinstance(d, dict) or d.get("format") != FORMAT:
+                    raise ValueError(f"not a {FORMAT} file")
+                return cls._from_json(d)._check()
             with np.load(path, allow_pickle=False) as z:
-                if str(z["format"]) != FORMAT:
-                    raise ValueError(f"{path}: not a {FORMAT} file")
+                if "format" not in z.files or str(z["format"]) != FORMAT:
+                    raise ValueError(f"not a {FORMAT} file")
+                missing = [k for k in ("status", "dof_names", "info", *_ARRAYS) if k not in z.files and k not in _OPTIONAL]
+                if missing:
+                    raise ValueError(f"missing field {missing[0]!r}")
                 return cls(status=z["status"].astype(str), dof_names=[str(s) for s in z["dof_names"]],
                            info=json.loads(str(z["info"])),
-                           **{k: z[k] for k in _ARRAYS if k in z.files or k not in _OPTIONAL})
-        raise ValueError(f"GraspSet.load: use a .json or .npz path, got {path!r}")
+                           **{k: z[k] for k in _ARRAYS if k in z.files})._check()
+        except json.JSONDecodeError as e:
+            raise ValueError(f"{path}: not valid JSON (line {e.lineno}, column {e.colno}: {e.msg})") from None
+        except (ValueError, TypeError, KeyError) as e:
+            what = f"missing field {e.args[0]!r}" if isinstance(e, KeyError) else str(e)
+            raise ValueError(f"{path}: {what}") from None
 
     def _to_json(self) -> dict:
         d = {"format": FORMAT, "dof_names": list(self.dof_names), "info": self.info,
@@ -178,8 +242,19 @@ class GraspSet:
 
     @classmethod
     def _from_json(cls, d) -> "GraspSet":
-        arrays = {k: np.array(d[k]["data"], dtype=d[k]["dtype"]).reshape(d[k]["shape"]) for k in _ARRAYS
-                  if k in d or k not in _OPTIONAL}
+        arrays = {}
+        for k in _ARRAYS:
+            if k not in d and k in _OPTIONAL:
+                continue
+            field = d[k]
+            if not isinstance(field, dict) or not {"data", "dtype", "shape"} <= set(field):
+                raise ValueError(f"{k}: expected {{dtype, shape, data}}, got {type(field).__name__}")
+            try:
+                arrays[k] = np.array(field["data"], dtype=field["dtype"]).reshape(field["shape"])
+            except (ValueError, TypeError) as e:
+                raise ValueError(f"{k}: {e}") from None
+        if not isinstance(d["info"], dict):
+            raise ValueError(f"info: expected an object, got {type(d['info']).__name__}")
         return cls(status=np.array(d["status"], dtype=str), dof_names=list(d["dof_names"]), info=d["info"], **arrays)
 
     def __eq__(self, other) -> bool:

@@ -2,11 +2,14 @@
 
 import json
 import os
+import re
 
 import numpy as np
 import pytest
 
+import matgrasp
 from matgrasp.planning.graspset import GraspSet
+from matgrasp.resources import bundled_objects
 
 
 def random_set(g=7, d=8, seed=0):
@@ -18,7 +21,13 @@ def random_set(g=7, d=8, seed=0):
     eps[1] = 0.0
     vol = rng.random(g)
     vol[2] = np.nan  # the fast epsilon method gives no volume
-    return GraspSet(poses=rng.normal(size=(g, 4, 4)), joint_values=rng.random((g, d)), epsilon=eps,
+    poses = np.tile(np.eye(4), (g, 1, 1))  # rigid: GraspSet.load refuses anything else
+    for k in range(g):
+        q, r = np.linalg.qr(rng.normal(size=(3, 3)))
+        q *= np.sign(np.diag(r))
+        poses[k, :3, :3] = q if np.linalg.det(q) > 0 else -q
+        poses[k, :3, 3] = rng.normal(size=3) * 0.1
+    return GraspSet(poses=poses, joint_values=rng.random((g, d)), epsilon=eps,
                     volume=vol, force_closure=eps > 0, status=np.array(["force_closure", "not_force_closure"] + ["no_contact"] * (g - 2)),
                     candidate=rng.integers(0, 100, g), targets=rng.normal(size=(g, 3)),
                     approaches=rng.normal(size=(g, 3)), orientations=rng.normal(size=(g, 3)),
@@ -89,3 +98,39 @@ def test_subset_keeps_rows_and_their_contacts():
             assert np.array_equal(a, b)
     assert len(gs.subset(gs.force_closure)) == int(gs.force_closure.sum())
     assert sub.info["object"] == gs.info["object"]
+
+
+def _saved(tmp_path):
+    import json as _json
+    mesh = matgrasp.load_mesh(bundled_objects()["box"])
+    gs = matgrasp.plan_grasps(mesh, seed=0, samples=4000, max_seeds=4)
+    path = tmp_path / "g.json"
+    gs.save(path)
+    return path, _json.loads(path.read_text())
+
+
+@pytest.mark.parametrize("edit,message", [
+    (lambda d: d["poses"].update(data=[2.0] * len(d["poses"]["data"])), r"poses: grasp 0 is not a rigid transform"),
+    (lambda d: d["poses"]["data"].__setitem__(3, 1e9), r"poses: grasp 0 lies 1e\+09 m from the object"),
+    (lambda d: d["poses"]["data"].__setitem__(0, float("nan")), r"poses: not finite at \[0, 0, 0\]"),
+    (lambda d: d["epsilon"].update(data=d["epsilon"]["data"][:-1], shape=[len(d["epsilon"]["data"]) - 1]),
+     r"epsilon: expected shape \(\d+,\) for \d+ grasps, got \(\d+,\)"),
+    (lambda d: d.pop("joint_values"), r"missing field 'joint_values'"),
+])
+def test_hand_edited_grasp_sets_are_refused_naming_file_and_field(tmp_path, edit, message):
+    import json as _json
+    path, d = _saved(tmp_path)
+    edit(d)
+    path.write_text(_json.dumps(d))
+    with pytest.raises(ValueError, match=f"^{re.escape(str(path))}: {message}"):
+        GraspSet.load(path)
+
+
+def test_grasp_set_files_that_are_not_grasp_sets_are_refused(tmp_path):
+    p = tmp_path / "list.json"
+    p.write_text("[1, 2]")
+    with pytest.raises(ValueError, match=f"^{re.escape(str(p))}: not a matgrasp.GraspSet/1 file"):
+        GraspSet.load(p)
+    p.write_text('{"format": ')
+    with pytest.raises(ValueError, match=f"^{re.escape(str(p))}: not valid JSON \\(line 1"):
+        GraspSet.load(p)
