@@ -69,15 +69,16 @@ def client():
 
 @pytest.fixture
 def objects(tmp_path):
-    """Three good objects, a file that is no mesh, an open mesh and a mug in millimetres
-    read as metres (a unit mistake)."""
+    """Three good objects, a file that is no mesh, an open mesh no repair makes a solid of and a
+    mug in millimetres read as metres (a unit mistake)."""
     d = tmp_path / "objects"
     d.mkdir()
     for name in ("box", "bottle", "star"):
         shutil.copy(bundled_objects()[name], d / f"{name}.obj")
     (d / "broken.obj").write_text("this is not a mesh\nv 1 2\nf 1 2 3 4 5\n")
-    V, F = mesh_arrays("box")
-    write_obj(d / "open.obj", V, F[:-3])
+    # open and beyond repair (a box with holes is made solid on load): a flat sheet
+    write_obj(d / "open.obj", np.array([[0, 0, 0], [0.1, 0, 0], [0.1, 0.1, 0], [0, 0.1, 0]], float),
+              np.array([[0, 1, 2], [0, 2, 3]]))
     V, F = mesh_arrays("mug")
     write_obj(d / "mug_in_mm.obj", V * 1000.0, F)
     return d
