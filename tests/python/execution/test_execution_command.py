@@ -67,3 +67,18 @@ def test_wrong_units_message_names_options_execute_has():
     mesh = matgrasp.load_mesh(args.mesh, units="mm", target_size=0.2)
     assert np.ptp(np.asarray(mesh.vertices), axis=0).max() == pytest.approx(0.2, rel=1e-9)
     assert "0.0002" in str(e.value)
+
+
+def test_dropped_bottle_success_floor():
+    # The bundled bottle put down as it falls (seed 1: three lying placements, resting poses
+    # 86, 114 and 79 of 223), planned for each table, executed with the calibration error,
+    # self-calibration and servoing: 2 of 3 lifted when measured (the third finds no reachable
+    # grasp). Before the trial modelled the table, a lying bottle got no force-closure grasp,
+    # so none of them could start: a floor of 2 fails if either comes back.
+    lines = []
+    args = parser().parse_args(["execute", "bottle", "--trials", "3", "--seed", "1"])
+    assert args.placement == "dropped"
+    assert run_execute(args, out=lines.append) == 0
+    assert all("dropped: resting pose" in line for line in lines if line.startswith("bottle: placed")), lines
+    ok, n = map(int, re.fullmatch(r"success (\d+)/(\d+)", lines[-1]).groups())
+    assert n == 3 and ok >= 2, lines
