@@ -62,6 +62,7 @@ def fc(mesh, samples: int, max_seeds: int) -> int:
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true", help="two meshes, small plans (seconds): a smoke test")
+    ap.add_argument("--holes-only", action="store_true", help="only the second table (broken meshes)")
     args = ap.parse_args(argv)
     samples, seeds = (4000, 8) if args.quick else (20000, 64)
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
@@ -69,6 +70,8 @@ def main(argv=None):
     print(f"commit {commit}; load average {open('/proc/loadavg').read().split()[0]}; "
           f"planner: ARMAR-IIIb hand, seed 0, {samples} samples, max_seeds {seeds}")
     print()
+    if args.holes_only:
+        return holes(args, samples, seeds)
     print("| mesh | split | wrap s | strays mm | wrap volume / volume | force closure as loaded | after wrap |")
     print("|---|---|---|---|---|---|---|")
     rows = []
@@ -86,14 +89,19 @@ def main(argv=None):
         b = sum(r[3] for r in rows if r[1] == split)
         print(f"| all, {split} | | | | | {a} | {b} |")
     print()
-    print("| mesh | split | holes: boundary edges | fill: strays mm, volume error %, force closure | "
-          "wrap: strays mm, volume error %, force closure |")
-    print("|---|---|---|---|---|")
+    holes(args, samples, seeds)
+
+
+def holes(args, samples, seeds):
+    """The second table: the meshes broken (3 punched holes), each repair."""
+    print("| mesh | split | holes: boundary edges | fill only: strays mm, volume error %, force closure | "
+          "wrap only | auto (the default): what it did, strays, volume error, force closure |")
+    print("|---|---|---|---|---|---|")
     for name, path, size, split in objects(args.quick):
         m = matgrasp.load_mesh(path, target_size=size, repair="off")
         V, F = punch(m, seed=1, radius=0.08 * m.report.extent)
         cells = []
-        for how in ("fill_holes", "alpha_wrap"):
+        for how in ("fill_holes", "alpha_wrap", "auto"):
             try:
                 r = matgrasp.load_mesh((V, F), repair=how)
             except matgrasp.MeshError as e:
@@ -101,9 +109,10 @@ def main(argv=None):
                 continue
             err = 100 * (r.report.volume / m.report.volume - 1)
             n, tried = fc(r, samples, seeds)
-            cells.append(f"{1000 * r.report.repair_distance:.1f}, {err:+.1f}, {n}/{tried}")
+            did = f"{r.report.repair_method}, " if how == "auto" else ""
+            cells.append(f"{did}{1000 * r.report.repair_distance:.1f}, {err:+.1f}, {n}/{tried}")
         raw = matgrasp.validate_mesh((V, F))
-        print(f"| {name} | {split} | {raw.boundary_edges} | {cells[0]} | {cells[1]} |", flush=True)
+        print(f"| {name} | {split} | {raw.boundary_edges} | {cells[0]} | {cells[1]} | {cells[2]} |", flush=True)
 
 
 if __name__ == "__main__":
