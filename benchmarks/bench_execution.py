@@ -66,7 +66,7 @@ def main(argv=None):
         database = _perception_database([objects[n] for n in names], None, print)
     for name in names:
         mesh = matgrasp.load_mesh(objects[name])
-        if args.paper_planner:  # the session-2 protocol: no table in planning, objects as modelled
+        if args.paper_planner:  # the baseline protocol: no table in planning, objects as modelled
             placement = _as_modelled(mesh)
             gs = matgrasp.plan_grasps(mesh, hand="armar3_right", seed=args.seed)
         else:

@@ -2,7 +2,7 @@
 hand, stay put in it, touch two hand parts; does it survive a shake. Simulator only (it reads
 the true object and hand poses), used by tests and benchmarks, never by execution code.
 
-Criteria (the project's issue 10, after robosuite's lift test and DexGraspBench's perturbation
+Criteria (after robosuite's lift test and DexGraspBench's perturbation
 test): rose >= 0.08 m, moved < 2 cm relative to the hand during the hold, at least two hand
 parts (fingers or palm) in contact; shake: a force of m g along +-x, +-y, +-z, 0.5 s each,
 the object stays within 2 cm of where it sat in the hand.
