@@ -82,3 +82,24 @@ def test_dropped_bottle_success_floor():
     assert all("dropped: resting pose" in line for line in lines if line.startswith("bottle: placed")), lines
     ok, n = map(int, re.fullmatch(r"success (\d+)/(\d+)", lines[-1]).groups())
     assert n == 3 and ok >= 2, lines
+
+
+def test_saved_grasp_set_is_executed_on_its_own_table_and_checked(tmp_path):
+    from matgrasp.execution.placement import placement_for, plan_for_placement
+    mesh = matgrasp.load_mesh(bundled_objects()["bottle"])
+    gs = plan_for_placement(mesh, placement_for(mesh, "bottle"), top=100)
+    gs.save(tmp_path / "bottle.json")
+    lines = []
+    args = parser().parse_args(["execute", "bottle", "--trials", "1", "--condition", "open_loop",
+                                "--grasps", str(tmp_path / "bottle.json")])
+    assert run_execute(args, out=lines.append) == 0
+    assert lines[0].startswith("bottle: 100 saved grasps (100 force closure) for the table"), lines
+    assert re.fullmatch(r"success 1/1", lines[-1]), lines
+    # a set of another object, or one planned without a table, is refused before any motion
+    with pytest.raises(ValueError, match="planned for another object"):
+        run_execute(parser().parse_args(["execute", "mug", "--grasps", str(tmp_path / "bottle.json")]),
+                    out=lambda s: None)
+    matgrasp.plan_grasps(mesh, max_seeds=2, samples=2000).save(tmp_path / "no_table.json")
+    with pytest.raises(ValueError, match="planned without a table"):
+        run_execute(parser().parse_args(["execute", "bottle", "--grasps", str(tmp_path / "no_table.json")]),
+                    out=lambda s: None)
