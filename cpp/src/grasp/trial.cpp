@@ -141,7 +141,7 @@ Trial run_trial(const detail::TrialScene& scene, const Candidates& c, Eigen::Ind
   // With a support (a table), the hand at retract distance d is also lifted along the table's
   // normal just enough for its palm to clear it: a side approach to an object lower than the
   // palm is wide becomes a grasp at table height instead of a collision. Fingers that cross
-  // the table are curled off it after the retract (curl_off_support).
+  // the table are curled off it (curl_off_support), as part of the retract's test below.
   const Vec3 n = scene.support_normal;
   const double target_height = scene.has_support ? n.dot(gcp.translation()) - scene.support_offset : 0.0;
   const double max_lift = std::max(0.0, scene.object_top - target_height);
