@@ -30,8 +30,8 @@ sys.path.insert(0, str(pathlib.Path(__file__).parent))
 import unseen_objects  # noqa: E402
 
 import matgrasp  # noqa: E402
-from matgrasp.execution.placement import dropped_placements, plan_for_placement  # noqa: E402
-from matgrasp.execution.trials import CONDITIONS, run_trials  # noqa: E402
+from matgrasp.execution.placement import by_resting_pose, dropped_placements, plan_for_placement  # noqa: E402
+from matgrasp.execution.trials import CONDITIONS, run_trials, unstarted  # noqa: E402
 
 
 def run_object(obj, drops: int, seed: int, condition: str, robot, log, top=None):
@@ -40,27 +40,18 @@ def run_object(obj, drops: int, seed: int, condition: str, robot, log, top=None)
     try:
         mesh = matgrasp.load_mesh(obj.path, units=obj.units, target_size=obj.target_size)
     except matgrasp.MeshError as e:  # counted as failed attempts: a user's object that never got a grasp
-        from matgrasp.execution.records import AttemptRecord
-        from matgrasp.execution.trials import Trial
-        return ([Trial(i, condition, np.eye(4), AttemptRecord(), False, "mesh_refused") for i in range(drops)], [],
-                f"refused: {e}", time.perf_counter() - t0)
+        return unstarted(condition, drops, reason="mesh_refused"), [], f"refused: {e}", time.perf_counter() - t0
     rng = np.random.default_rng([seed, 7])
     friction, mass = float(rng.uniform(0.5, 1.0)), float(rng.uniform(0.05, 0.5))
-    groups = collections.OrderedDict()
-    for p in dropped_placements(mesh, drops, seed=seed):
-        groups.setdefault(p.note, []).append(p)
     trials, fc = [], []
-    for g, (note, same) in enumerate(groups.items()):
-        gs = plan_for_placement(mesh, same[0], seed=0, top=top)
+    for g, (placement, count) in enumerate(by_resting_pose(dropped_placements(mesh, drops, seed=seed))):
+        gs = plan_for_placement(mesh, placement, seed=0, top=top)
         fc.append(int(gs.force_closure.sum()))
         if not gs.force_closure.any():
-            from matgrasp.execution.records import AttemptRecord
-            from matgrasp.execution.trials import Trial
-            trials += [Trial(len(trials) + i, condition, np.eye(4), AttemptRecord(), False, "no_force_closure_grasp")
-                       for i in range(len(same))]
+            trials += unstarted(condition, count, first=len(trials))
             continue
-        trials += run_trials(mesh, gs, name=obj.name, trials=len(same), seed=seed * 100 + g, conditions=(condition,),
-                             robot=robot, placement=same[0], first=len(trials), mass=mass, friction=friction,
+        trials += run_trials(mesh, gs, name=obj.name, trials=count, seed=seed * 100 + g, conditions=(condition,),
+                             robot=robot, placement=placement, first=len(trials), mass=mass, friction=friction,
                              progress=(lambda t: log(f"    {t.placement}: {'ok' if t.success else t.reason}")))
     repair = mesh.report.repair_method or "-"
     return trials, fc, repair, time.perf_counter() - t0

@@ -16,7 +16,6 @@ import argparse
 import json
 from pathlib import Path
 
-import numpy as np
 
 
 def add_execute_command(subparsers) -> argparse.ArgumentParser:
@@ -86,13 +85,11 @@ def run_execute(args, out=print) -> int:
         trials = []
         for placement, count, seed, gs in _plans(mesh, name, args, top, saved, out):
             if not gs.force_closure.any():
-                from matgrasp.execution.trials import Trial
-                from matgrasp.execution.records import AttemptRecord
+                from matgrasp.execution.trials import unstarted
                 from matgrasp.planning.diagnosis import why_no_grasp
                 for line in why_no_grasp(gs, mesh):
                     out(f"  {line}")
-                trials += [Trial(len(trials) + i, condition, np.eye(4), AttemptRecord(), False, "no_force_closure_grasp")
-                           for i in range(count)]
+                trials += unstarted(condition, count, first=len(trials))
                 continue
             got = run_trials(mesh, gs, name=name, trials=count, seed=seed, conditions=(condition,),
                              pictures=output, progress=lambda t: out(trial_line(t)), database=database,
@@ -136,8 +133,9 @@ def _saved_grasps(args, paths):
 def _plans(mesh, name, args, top, saved, out):
     """(placement, attempts, seed, grasp set) for each table the object is put on: one per
     resting pose drawn (--placement dropped), the paper's placement, or the saved set's table."""
-    from matgrasp.execution.placement import Placement, dropped_placements, placement_for, plan_for_placement
-    from matgrasp.planning.resting import RestingPose, pose_with_up
+    from matgrasp.execution.placement import (Placement, by_resting_pose, dropped_placements, placement_for,
+                                              plan_for_placement)
+    from matgrasp.planning.resting import pose_with_up
     if saved is not None:
         support = saved.info["parameters"]["support"]
         pose = pose_with_up(mesh, support[:3])
@@ -149,15 +147,11 @@ def _plans(mesh, name, args, top, saved, out):
         drawn = [placement_for(mesh, name)] * args.trials
     else:
         drawn = dropped_placements(mesh, args.trials, seed=args.seed)
-    groups = {}
-    for p in drawn:
-        groups.setdefault(p.note, []).append(p)
-    for g, (note, same) in enumerate(groups.items()):
-        placement = same[0]
+    for g, (placement, count) in enumerate(by_resting_pose(drawn)):
         gs = plan_for_placement(mesh, placement, seed=args.seed, top=top)
-        out(f"{name}: placed {note}; {len(gs)} grasps planned for that table, {int(gs.force_closure.sum())} force "
-            f"closure; {len(same)} placement(s), condition {args.condition}")
-        yield placement, len(same), args.seed * 1000 + g, gs
+        out(f"{name}: placed {placement.note}; {len(gs)} grasps planned for that table, "
+            f"{int(gs.force_closure.sum())} force closure; {count} placement(s), condition {args.condition}")
+        yield placement, count, args.seed * 1000 + g, gs
 
 
 def _write_records(path: Path, trials) -> None:

@@ -167,6 +167,16 @@ def dropped_placements(mesh, n: int, seed: int = 0, min_probability: float = 0.0
             for i in drawn]
 
 
+def by_resting_pose(drawn) -> list:
+    """[(placement, times drawn)] of a list of placements, one entry per resting pose in the
+    order first drawn: what to plan once and execute that many times."""
+    counts = {}
+    for p in drawn:
+        first, n = counts.get(p.note, (p, 0))
+        counts[p.note] = (first, n + 1)
+    return list(counts.values())
+
+
 def bundled_placements() -> dict:
     """{name: entry} of data/objects/placements.json (up axis, base thickness, note)."""
     from matgrasp.resources import data_dir
@@ -186,5 +196,5 @@ def placement_for(mesh, name: Optional[str] = None) -> Placement:
     return default_placement(mesh)
 
 
-__all__ = ["Placement", "default_placement", "dropped_placements", "upright_equivalent", "placement_for", "plan_for_placement", "bundled_placements",
+__all__ = ["Placement", "by_resting_pose", "default_placement", "dropped_placements", "upright_equivalent", "placement_for", "plan_for_placement", "bundled_placements",
            "MIN_TIPPING_ANGLE", "TABLE_CLEARANCE", "TABLE_MAX_SEEDS", "TABLE_MIN_FORCE_CLOSURE"]

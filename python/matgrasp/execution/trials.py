@@ -58,6 +58,12 @@ class Trial:
     rotation_error: float = float("nan")  # perception: the same for orientation (rad, modulo symmetry)
 
 
+def unstarted(condition: str, count: int, first: int = 0, reason: str = "no_force_closure_grasp"):
+    """``count`` attempts that never started (nothing to execute: no force-closure grasp, a
+    mesh refused), numbered from ``first``: failures like any other, with ``reason``."""
+    return [Trial(first + i, condition, np.eye(4), AttemptRecord(), False, reason) for i in range(count)]
+
+
 def placements(scene, n: int, seed: int, jitter: float = 0.05, placement=None):
     """n object poses on the scene's table: the scene's spot +- ``jitter`` m in x and y,
     a uniform random yaw; seeded; resting as ``placement`` says (a
@@ -274,4 +280,4 @@ def trial_line(t: Trial) -> str:
                if np.isfinite(t.pose_error) else ""))
 
 
-__all__ = ["CONDITIONS", "Trial", "check_support", "placements", "run_trials", "trial_line"]
+__all__ = ["CONDITIONS", "Trial", "check_support", "placements", "run_trials", "trial_line", "unstarted"]
