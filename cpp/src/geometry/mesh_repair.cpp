@@ -178,8 +178,7 @@ void solidify(TriangleMesh& m, MeshReport& report, const MeshOptions& o, const s
   } else if (fillable && patch_crosses && o.repair == MeshRepair::automatic) {
     // Closed but a patch crosses the surface: wrapping the filled surface (no hole left for
     // the wrap to enter) mends the crossing at the default alpha.
-    const TriangleMesh filled = solid;
-    solid = detail::alpha_wrap(filled, o.wrap_alpha * diag, offset);
+    solid = detail::alpha_wrap(solid, o.wrap_alpha * diag, offset);
     r = validate_mesh(solid);
     r.repair_method = "hole_filling+alpha_wrap";
     r.filled_holes = holes;

@@ -23,7 +23,6 @@
 #include <random>
 #include <vector>
 
-
 namespace matgrasp::detail {
 
 namespace {
