@@ -3,7 +3,9 @@
     python notebooks/make_notebooks.py
 
 Outputs are not stored; the test suite executes both notebooks (tests/python/test_notebooks.py)
-with MATGRASP_NOTEBOOK_QUICK=1 for small settings.
+with MATGRASP_NOTEBOOK_QUICK=1 for small settings, as `jupyter execute` would (the kernel in this
+folder, no source checkout on the path). Files the notebooks write go to $MATGRASP_NOTEBOOK_OUT,
+by default out/ beside them (gitignored).
 """
 
 import pathlib
@@ -24,7 +26,7 @@ analysis and the candidate generation, which take milliseconds.
 Set `MATGRASP_NOTEBOOK_QUICK=1` for a fast run with fewer samples and objects (the test suite
 does)."""),
     new_code_cell("""%matplotlib inline
-import json, os, time
+import json, os, pathlib, time
 import numpy as np
 import matplotlib.pyplot as plt
 import matgrasp
@@ -32,6 +34,8 @@ from matgrasp.resources import bundled_objects
 from matgrasp.viz import parameter_grid_figure
 
 QUICK = os.environ.get("MATGRASP_NOTEBOOK_QUICK") == "1"
+OUT = pathlib.Path(os.environ.get("MATGRASP_NOTEBOOK_OUT", "out"))  # what this notebook writes (notebooks/out/ is gitignored)
+OUT.mkdir(parents=True, exist_ok=True)
 SAMPLES = 5000 if QUICK else 20000
 OBJECTS = ["clown", "mug", "star"] if QUICK else list(bundled_objects())
 R_N = [0.01, 0.03]
@@ -67,7 +71,7 @@ print(f"{'object':<8}{'r_N':>6}{'k':>5}{'passed':>8}{'axis':>6}{'rim':>6}{'cands
 for r in rows:
     print(f"{r['object']:<8}{r['r_n']:>6}{r['k']:>5}{r['passed']:>8}{r['axis']:>6}{r['rim']:>6}"
           f"{r['candidates']:>7}{r['tested']:>7}{r['closure']:>8}{r['best']:>8.3f}{r['median']:>8.3f}{r['seconds']:>6.2f}")
-with open("parameter_sweep.json", "w") as f:  # read back by the test suite
+with open(OUT / "parameter_sweep.json", "w") as f:  # read back by the test suite
     json.dump(rows, f)"""),
     new_code_cell("""fig, axes = plt.subplots(2, len(R_N), figsize=(5 * len(R_N), 6.5), sharex=True)
 for col, r_n in enumerate(R_N):
@@ -112,13 +116,15 @@ QUICKSTART = [
 
 Load an object, compute its medial axis, look at it, generate candidate grasps and save them."""),
     new_code_cell("""%matplotlib inline
-import os
+import os, pathlib
 import numpy as np
 import matgrasp
 from matgrasp.resources import bundled_objects
 from matgrasp.viz import medial_axis_figure, candidates_figure, grasp_figure, interactive_view
 
 QUICK = os.environ.get("MATGRASP_NOTEBOOK_QUICK") == "1"
+OUT = pathlib.Path(os.environ.get("MATGRASP_NOTEBOOK_OUT", "out"))  # what this notebook writes (notebooks/out/ is gitignored)
+OUT.mkdir(parents=True, exist_ok=True)
 mesh = matgrasp.load_mesh(bundled_objects()["dog"])      # or any OBJ/STL/PLY/... path, units="mm"
 report = matgrasp.validate_mesh(mesh)
 print(f"closed {report.closed}, volume {report.volume * 1e6:.1f} cm^3, size {report.bbox_max - report.bbox_min} m")"""),
@@ -136,15 +142,17 @@ draw any of them; then turn the object, its skeleton and the best grasps around 
 print(gs)
 grasp_figure(mesh, matgrasp.load_hand("armar3_right"), gs, indices=gs.best(4), columns=2)"""),
     new_code_cell("""interactive_view(mesh, ma, cands, gs, matgrasp.load_hand("armar3_right"), title="dog")"""),
-    new_code_cell("""np.savez("dog_candidates.npz", targets=cands.targets, approaches=cands.approaches,
+    new_code_cell("""np.savez(OUT / "dog_candidates.npz", targets=cands.targets, approaches=cands.approaches,
          orientations=cands.orientations, classes=cands.classes, sphere_index=cands.sphere_index)
-back = np.load("dog_candidates.npz")
+back = np.load(OUT / "dog_candidates.npz")
 assert np.array_equal(back["targets"], cands.targets)
 back["targets"].shape"""),
 ]
 
 
 def write(name, cells):
+    for k, cell in enumerate(cells):  # stable ids: regenerating changes only what was edited
+        cell.id = f"{pathlib.Path(name).stem}-{k}"
     nb = new_notebook(cells=cells, metadata={"kernelspec": {"name": "python3", "display_name": "Python 3",
                                                             "language": "python"}})
     nbformat.write(nb, HERE / name)

@@ -3,7 +3,8 @@
     python notebooks/make_perception_notebook.py
 
 Outputs are not stored; tests/python/perception/test_perception_notebook.py executes the notebook with
-MATGRASP_NOTEBOOK_QUICK=1 (fewer objects and views).
+MATGRASP_NOTEBOOK_QUICK=1 (fewer objects and views), as `jupyter execute` would. Files it writes go
+to $MATGRASP_NOTEBOOK_OUT, by default out/ beside it (gitignored).
 """
 
 import pathlib
@@ -26,18 +27,17 @@ for identity and rotation, and the pose refined against both images.
 This notebook renders a stereo pair of ARMAR-IIIb's head cameras over a table (MuJoCo), then
 shows each stage: the segmentation, the matched view, and the model projected at the estimated
 pose. Set `MATGRASP_NOTEBOOK_QUICK=1` for a fast run (the test suite does)."""),
-    new_code_cell("""import io, json, os, sys, time
+    new_code_cell("""import io, json, os, pathlib, time
 import numpy as np
 from matplotlib.figure import Figure
 from IPython.display import Image, display
 import matgrasp
-from matgrasp.resources import bundled_objects, data_dir
+from matgrasp.resources import bundled_objects
+from matgrasp.perception import tabletop  # the rendered table scene (MuJoCo)
 
 QUICK = os.environ.get("MATGRASP_NOTEBOOK_QUICK") == "1"
-# the rendered test scene lives with the tests of a source checkout
-root = os.environ.get("MATGRASP_SOURCE_ROOT") or str(data_dir().parent)
-sys.path.insert(0, os.path.join(root, "tests", "python", "perception"))
-import perception_frames as pf
+OUT = pathlib.Path(os.environ.get("MATGRASP_NOTEBOOK_OUT", "out"))  # what this notebook writes (notebooks/out/ is gitignored)
+OUT.mkdir(parents=True, exist_ok=True)
 from matgrasp.perception import ObjectDatabase, segment, pair_regions
 from matgrasp.perception import metrics
 from matgrasp.perception.views import normalise, render_direction_contours
@@ -63,11 +63,11 @@ for o in db.objects:
 
 Three objects rest on the table 0.5-0.8 m in front of the robot; colours are drawn at random,
 so the colour says where an object is, never which one it is."""),
-    new_code_cell("""renderer = pf.FrameRenderer(meshes)
+    new_code_cell("""renderer = tabletop.FrameRenderer(meshes)
 stereo = renderer.stereo
-scene = [("mug", pf.table_pose(-0.10, 0.62, 0.9), pf.PALETTE["red"]),
-         ("bottle", pf.table_pose(0.04, 0.74, 0.0), pf.PALETTE["blue"]),
-         ("box", pf.table_pose(0.12, 0.58, -0.5), pf.PALETTE["yellow"])]
+scene = [("mug", tabletop.table_pose(-0.10, 0.62, 0.9), tabletop.PALETTE["red"]),
+         ("bottle", tabletop.table_pose(0.04, 0.74, 0.0), tabletop.PALETTE["blue"]),
+         ("box", tabletop.table_pose(0.12, 0.58, -0.5), tabletop.PALETTE["yellow"])]
 left, right = renderer.render(scene)
 fig = Figure(figsize=(11, 4))
 for ax, img, title in zip(fig.subplots(1, 2), (left, right), ("left eye", "right eye")):
@@ -150,12 +150,15 @@ for d in detections:
         trans = 1000 * metrics.centroid_error(d.pose, truth[d.name], obj.silhouette.centroid)
         rows.append(dict(name=d.name, score=d.score, rot_deg=rot, trans_mm=trans))
         print(f"{d.name:7s} score {d.score:.3f}  rotation error {rot:.2f} deg  translation error {trans:.2f} mm")
-json.dump(rows, open("perception_notebook.json", "w"))
+with open(OUT / "perception_notebook.json", "w") as f:  # read back by the test suite
+    json.dump(rows, f)
 show(fig)"""),
 ]
 
 
 def main():
+    for k, cell in enumerate(CELLS):  # stable ids: regenerating changes only what was edited
+        cell.id = f"perception-{k}"
     nb = new_notebook(cells=CELLS, metadata={"kernelspec": {"name": "python3", "display_name": "Python 3",
                                                             "language": "python"}})
     nbformat.write(nb, HERE / "perception.ipynb")

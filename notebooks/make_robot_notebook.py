@@ -3,7 +3,8 @@
     python notebooks/make_robot_notebook.py
 
 Outputs are not stored; tests/python/robot/test_robot_notebook.py executes it with
-MATGRASP_NOTEBOOK_QUICK=1 (a smaller reachability map and fewer grasps).
+MATGRASP_NOTEBOOK_QUICK=1 (a smaller reachability map and fewer grasps), as `jupyter execute` would.
+Files it writes go to $MATGRASP_NOTEBOOK_OUT, by default out/ beside it (gitignored).
 """
 
 import pathlib
@@ -24,13 +25,15 @@ against the table, the object and the robot itself, ranked by epsilon.
 
 Robot frame: the platform origin on the floor, x = the robot's right, y = forward, z = up.
 Set `MATGRASP_NOTEBOOK_QUICK=1` for a fast run (the test suite does)."""),
-    new_code_cell("""import json, os, time
+    new_code_cell("""import json, os, pathlib, time
 import numpy as np
 import matplotlib.pyplot as plt
 import matgrasp
 from matgrasp.robot import load_robot, standard_scene, ReachabilityMap, FoldedReachabilityMap, select_grasps
 
 QUICK = os.environ.get("MATGRASP_NOTEBOOK_QUICK") == "1"
+OUT = pathlib.Path(os.environ.get("MATGRASP_NOTEBOOK_OUT", "out"))  # what this notebook writes (notebooks/out/ is gitignored)
+OUT.mkdir(parents=True, exist_ok=True)
 SAMPLES = 100_000 if QUICK else 10_000_000   # reachability samples
 robot = load_robot("armar3b")
 arm = robot.chain("torso_right_arm")
@@ -72,7 +75,7 @@ ax.set_xlim(min(xs[0], cx - w / 2) - 0.05, max(xs[-1], cx + w / 2) + 0.05)
 ax.set_ylim(ys[0] - r / 2, max(ys[-1], cy + d / 2) + 0.05)
 ax.set_xlabel("x (m, robot's right)"); ax.set_ylabel("y (m, forward)")
 ax.set_title(f"GCP reachability at z = {z:.2f} m \\n(table: orange dashes, hip: red dot, object: star)")
-fig.savefig("robot_reachability_slice.png", dpi=100, bbox_inches="tight")"""),
+fig.savefig(OUT / "robot_reachability_slice.png", dpi=100, bbox_inches="tight")"""),
     new_markdown_cell("""## Grasps of the bottle on the table
 
 Plan the bottle's grasps (object frame), stand it on the table at the scene's spot, and select:
@@ -100,7 +103,7 @@ print("IK only:     ", sel)
 for k in range(min(5, len(sel))):
     print(f"grasp {sel.index[k]:4d}  epsilon {sel.epsilon[k]:.4f}  joint-limit margin {sel.joint_limit_margin[k]:.3f}"
           f"  q (deg) {np.round(np.degrees(sel.q[k]), 1).tolist()}")
-with open("robot_notebook.json", "w") as f:  # read back by the test suite
+with open(OUT / "robot_notebook.json", "w") as f:  # read back by the test suite
     json.dump({"grasps": len(gs), "selected": len(sel), "selected_with_map": len(sel_map),
                "dropped": sel.dropped(), "dropped_with_map": sel_map.dropped(),
                "best_epsilon": float(sel.epsilon[0]) if len(sel) else None}, f)"""),
@@ -125,12 +128,16 @@ top.add_patch(plt.Rectangle((cx - w / 2, cy - d / 2), w, d, fill=False, ls="--")
 side.add_patch(plt.Rectangle((cy - d / 2, scene.table_top_height - th), d, th, color="0.6"))
 top.set_title("top view: selected grasps (x: pre-grasp hand base)")
 side.set_title("side view")
-side.legend(loc="lower left", fontsize=8)
-fig.savefig("robot_selected_grasps.png", dpi=100, bbox_inches="tight")"""),
+handles, labels = side.get_legend_handles_labels()  # drawn worst first, listed best first
+side.legend(handles[::-1], labels[::-1], loc="upper left", bbox_to_anchor=(0.0, -0.2), fontsize=8,
+            title="selected grasps, best first", title_fontsize=8)  # below the side view, not over it
+fig.savefig(OUT / "robot_selected_grasps.png", dpi=100, bbox_inches="tight")"""),
 ]
 
 
 def main():
+    for k, cell in enumerate(CELLS):  # stable ids: regenerating changes only what was edited
+        cell.id = f"robot-{k}"
     nb = new_notebook(cells=CELLS, metadata={"kernelspec": {"name": "python3", "display_name": "Python 3",
                                                             "language": "python"}})
     nbformat.write(nb, HERE / "robot.ipynb")

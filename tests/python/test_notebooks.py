@@ -1,26 +1,19 @@
-"""The notebooks run top to bottom (small settings) and show what their text claims."""
+"""The notebooks run top to bottom (small settings) as a user runs them (notebook_run: the kernel
+in notebooks/, a plain install's environment, no files left behind) and show what their text
+claims."""
 
 import json
-import os
-import pathlib
 
 import pytest
 
-nbformat = pytest.importorskip("nbformat")
-nbclient = pytest.importorskip("nbclient")
+from notebook_run import run_notebook
 
-NOTEBOOKS = pathlib.Path(__file__).resolve().parents[2] / "notebooks"
+pytest.importorskip("nbformat")
+pytest.importorskip("nbclient")
 
 
-def run(name, tmp_path):
-    nb = nbformat.read(NOTEBOOKS / name, as_version=4)
-    os.environ["MATGRASP_NOTEBOOK_QUICK"] = "1"
-    # No MPLBACKEND here: the kernel must use its inline backend, as a user's does.
-    os.environ.pop("MPLBACKEND", None)
-    client = nbclient.NotebookClient(nb, timeout=600, kernel_name="python3",
-                                     resources={"metadata": {"path": str(tmp_path)}})
-    client.execute()  # raises CellExecutionError on the first failing cell
-    return nb
+def run(name, tmp_path, monkeypatch):
+    return run_notebook(name, tmp_path, monkeypatch)
 
 
 def figure_cells(nb, call):
@@ -31,8 +24,8 @@ def has_image(cell):
     return any("image/png" in o.get("data", {}) for o in cell.get("outputs", []))
 
 
-def test_quickstart(tmp_path):
-    nb = run("quickstart.ipynb", tmp_path)
+def test_quickstart(tmp_path, monkeypatch):
+    nb = run("quickstart.ipynb", tmp_path, monkeypatch)
     assert (tmp_path / "dog_candidates.npz").exists()
     # Every figure cell shows its figure inline (a backend switch would leave them empty).
     for call in ("medial_axis_figure(", "candidates_figure(", "grasp_figure("):
@@ -44,8 +37,8 @@ def test_quickstart(tmp_path):
                for o in view.outputs)
 
 
-def test_parameter_sweep_shows_the_radius_filter_effect(tmp_path):
-    nb = run("parameter_sweep.ipynb", tmp_path)
+def test_parameter_sweep_shows_the_radius_filter_effect(tmp_path, monkeypatch):
+    nb = run("parameter_sweep.ipynb", tmp_path, monkeypatch)
     for call in ("parameter_grid_figure(mats", "plt.subplots("):
         cells = figure_cells(nb, call)
         assert cells and all(has_image(c) for c in cells), call
@@ -62,3 +55,28 @@ def test_parameter_sweep_shows_the_radius_filter_effect(tmp_path):
     assert by[("clown", 0.01, 0.0)]["closure"] > 0
     assert all(0 <= r["closure"] <= r["tested"] <= r["candidates"] for r in rows)
     assert all((r["best"] > 0) == (r["closure"] > 0) and r["median"] <= r["best"] for r in rows)
+
+
+GENERATED = [("make_notebooks.py", "SWEEP", "parameter_sweep.ipynb"),
+             ("make_notebooks.py", "QUICKSTART", "quickstart.ipynb"),
+             ("make_robot_notebook.py", "CELLS", "robot.ipynb"),
+             ("make_perception_notebook.py", "CELLS", "perception.ipynb")]
+
+
+@pytest.mark.parametrize("generator, cells, name", GENERATED)
+def test_notebooks_are_their_generators_output_and_need_no_checkout(generator, cells, name):
+    import importlib.util
+
+    import nbformat
+    from notebook_run import NOTEBOOKS
+    spec = importlib.util.spec_from_file_location(f"_gen_{generator[:-3]}", NOTEBOOKS / generator)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    stored = nbformat.read(NOTEBOOKS / name, as_version=4)
+    want = [(c.cell_type, c.source) for c in getattr(module, cells)]
+    assert [(c.cell_type, c.source) for c in stored.cells] == want, f"regenerate {name}: python notebooks/{generator}"
+    assert not any(c.get("outputs") for c in stored.cells), f"{name} stores outputs"
+    # A plain install has no tests/ folder: nothing may reach into the source checkout.
+    code = "\n".join(c.source for c in stored.cells if c.cell_type == "code")
+    for word in ("MATGRASP_SOURCE_ROOT", "sys.path", "perception_frames", "data_dir().parent", "tests/"):
+        assert word not in code, (name, word)

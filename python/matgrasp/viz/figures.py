@@ -49,8 +49,16 @@ def _finish(fig, title, path):
     return fig
 
 
+def cm_label(v, _pos=None) -> str:
+    """Tick label of a length v in metres, in centimetres with as many decimals as it needs:
+    0.025 -> "2.5", -0.03 -> "-3", 0.0125 -> "1.25" (never rounded to a value the tick is not
+    at; float noise below 1e-6 cm dropped, no "-0")."""
+    text = f"{round(100.0 * float(v), 6):.12g}"
+    return "0" if text == "-0" else text
+
+
 def _equal_axes(ax, pts):
-    """Equal scales on the three axes around the points, ticks in centimetres."""
+    """Equal scales on the three axes around the points, ticks labelled in centimetres."""
     from matplotlib.ticker import FuncFormatter, MaxNLocator
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     mid, half = (lo + hi) / 2, (hi - lo).max() / 2 or 1.0
@@ -59,7 +67,7 @@ def _equal_axes(ax, pts):
     ax.set_zlim(mid[2] - half, mid[2] + half)
     ax.set_box_aspect((1, 1, 1))
     ax.view_init(**VIEW)
-    cm = FuncFormatter(lambda v, _: f"{100 * v:.0f}")
+    cm = FuncFormatter(cm_label)
     for axis, name in ((ax.xaxis, "x"), (ax.yaxis, "y"), (ax.zaxis, "z")):
         axis.set_major_locator(MaxNLocator(4))
         axis.set_major_formatter(cm)
