@@ -90,14 +90,24 @@ def _output_path(args) -> pathlib.Path:
         pathlib.Path(args.mesh).stem + ".grasps.json")
     if out.suffix.lower() not in (".json", ".npz"):
         raise ValueError(f"output {out}: use a .json or .npz file name")
-    folder = out.parent if str(out.parent) else pathlib.Path(".")
-    if not folder.is_dir():
-        raise ValueError(f"output {out}: the folder {folder} does not exist")
-    if not os.access(folder, os.W_OK):
-        raise ValueError(f"output {out}: the folder {folder} is not writable")
     if out.is_dir():
         raise ValueError(f"output {out}: is a folder; give a file name ending in .json or .npz")
+    _check_folder(out)
     return out
+
+
+def _check_folder(out: pathlib.Path) -> None:
+    """Refuses, before any work, an output whose folder cannot be made or written: a missing
+    folder is fine (made when the file is saved, as `show --output` does) if its nearest
+    existing ancestor is a writable folder."""
+    folder = out.parent if str(out.parent) else pathlib.Path(".")
+    existing = folder
+    while not existing.exists() and existing != existing.parent:
+        existing = existing.parent
+    if not existing.is_dir():
+        raise ValueError(f"output {out}: {existing} is not a folder")
+    if not os.access(existing, os.W_OK | os.X_OK):
+        raise ValueError(f"output {out}: the folder {existing} is not writable")
 
 
 def _plan(mesh, args, progress, ma=None):
@@ -133,6 +143,7 @@ def cmd_plan(args) -> int:
     print(SUMMARY_HEADER)
     print(_summary(pathlib.Path(args.mesh).stem, gs))
     _legend()
+    out.parent.mkdir(parents=True, exist_ok=True)  # checked writable before the work
     print(f"saved {gs.save(out)}")
     from matgrasp.planning.diagnosis import why_no_grasp
     why = why_no_grasp(gs, mesh)
@@ -171,6 +182,39 @@ def cmd_show(args) -> int:
         written.append(pathlib.Path(export_html(fig, out / f"{stem}.html")))
     for w in written:
         print(f"wrote {w}")
+    return EXIT_OK
+
+
+def cmd_export(args) -> int:
+    from matgrasp.planning.export import export_grasps, export_order
+    from matgrasp.planning.graspset import GraspSet
+    gs = GraspSet.load(args.grasps)
+    out = pathlib.Path(args.output)
+    single = args.format == "graspit" and out.suffix.lower() == ".xml"
+    if args.grasp is not None and not single:
+        raise ValueError("--grasp chooses the grasp of one GraspIt world: use it with --format graspit -o FILE.xml")
+    if args.frame != "object" and args.format != "moveit":
+        raise ValueError("--frame names the object's frame in MoveIt messages (--format moveit); CSV rows and "
+                         "GraspIt worlds are in the object frame itself")
+    options = {}
+    if args.format != "csv" and args.hand:
+        options["hand"] = args.hand
+    if args.format == "moveit":
+        options.update(frame=args.frame, ros=args.ros)
+    if args.format == "graspit":
+        options.update(robot_file=args.graspit_robot, object_file=args.graspit_object)
+        if single:
+            options["grasp"] = args.grasp
+    # Every file is made before any is written (or any folder made): a failure leaves nothing.
+    written = export_grasps(gs, out, args.format, all=args.all, make_folders=True, **options)
+    which = "all" if args.all else "force closure, best epsilon first"
+    if single:
+        g = export_order(gs, args.all)[0] if args.grasp is None else args.grasp
+        print(f"wrote grasp {g} ({gs.status[g]}, epsilon {gs.epsilon[g]:.4f}) as a GraspIt world to {out}")
+    elif args.format == "graspit":
+        print(f"wrote {len(written)} of {len(gs)} grasps ({which}) as GraspIt worlds to {out}/")
+    else:
+        print(f"wrote {len(export_order(gs, args.all))} of {len(gs)} grasps ({which}) as {args.format} to {out}")
     return EXIT_OK
 
 
@@ -225,6 +269,7 @@ def build_parser() -> argparse.ArgumentParser:
                     f"Bundled hands: {hands}.",
         epilog="Examples:\n  matgrasp info mug.obj --units mm\n  matgrasp plan mug.obj --units mm -o mug.json\n"
                "  matgrasp show mug.obj --units mm --grasps mug.json --grasp 0 4 --output figures/\n"
+               "  matgrasp export mug.json --format moveit -o mug_grasps.yaml\n"
                "  matgrasp demo --output out/",
         formatter_class=_Formatter)
     p.add_argument("--version", action="version", version=f"matgrasp {matgrasp.__version__}")
@@ -277,6 +322,36 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--output", default=".", help="folder for the figures")
     sp.set_defaults(run=cmd_show)
 
+    sp = sub.add_parser("export", parents=[common], formatter_class=_Formatter,
+                        help="write a saved GraspSet as CSV, MoveIt Grasp messages (YAML) or GraspIt worlds (XML)",
+                        description="Export the grasps of a saved GraspSet: the hand base frame in the object "
+                                    "frame (docs/frames.md). By default the force-closure grasps, best epsilon "
+                                    "first; --all writes every grasp.",
+                        epilog="Examples:\n  matgrasp export mug.json --format csv -o mug.csv\n"
+                               "  matgrasp export mug.json --format moveit -o mug_grasps.yaml --frame mug\n"
+                               "  matgrasp export mug.json --format graspit -o graspit_worlds/\n"
+                               "  matgrasp export mug.json --format graspit --grasp 4 -o mug_4.xml")
+    sp.add_argument("grasps", metavar="GRASPS", help="a saved GraspSet (.json / .npz, from `matgrasp plan`)")
+    sp.add_argument("--format", required=True, choices=["csv", "moveit", "graspit"],
+                    help="csv: one row per grasp; moveit: a YAML list of moveit_msgs/Grasp; graspit: GraspIt "
+                         "world files, one grasp each (mm)")
+    sp.add_argument("-o", "--output", required=True, metavar="FILE",
+                    help="the file (.csv; .yaml / .yml; .xml for one GraspIt world) or, for graspit, a folder "
+                         "for one world per grasp (made if missing)")
+    sp.add_argument("--all", action="store_true", help="every grasp, not only the force-closure ones")
+    sp.add_argument("--frame", default="object", metavar="NAME",
+                    help="moveit: the object's frame in the planning scene (grasp_pose's header.frame_id)")
+    sp.add_argument("--ros", type=int, choices=[1, 2], default=2, help="moveit: durations as ROS 1 or ROS 2 write them")
+    sp.add_argument("--grasp", type=int, default=None, metavar="N",
+                    help="graspit with a .xml output: the index of the grasp to write (none: the best)")
+    sp.add_argument("--hand", default=None,
+                    help="moveit / graspit: the hand (bundled name or URDF) when the set's recorded one does not load")
+    sp.add_argument("--graspit-robot", default=None, metavar="PATH",
+                    help="graspit: the robot file relative to $GRASPIT (none: models/robots/HAND/HAND.xml)")
+    sp.add_argument("--graspit-object", default=None, metavar="PATH",
+                    help="graspit: the object file relative to $GRASPIT (none: models/objects/MESH.xml)")
+    sp.set_defaults(run=cmd_export)
+
     sp = sub.add_parser("demo", parents=[common], formatter_class=_Formatter,
                         help="plan grasps of the bundled objects, write grasp sets and figures")
     plan_options(sp)
@@ -285,11 +360,12 @@ def build_parser() -> argparse.ArgumentParser:
     sp.set_defaults(run=cmd_demo)
 
     for add in _optional_commands():
-        # Subcommands that take the shared options (--verbose) and formatter get them.
-        if len(inspect.signature(add).parameters) >= 3:
-            add(sub, [common], _Formatter)
-        else:
-            add(sub)
+        # Subcommands that take the shared options (--verbose) and the formatter get them.
+        params = inspect.signature(add).parameters
+        shared = {"parents": [common]} if "parents" in params else {}
+        if "formatter_class" in params:
+            shared["formatter_class"] = _Formatter
+        add(sub, **shared)
     return p
 
 

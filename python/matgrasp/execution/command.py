@@ -18,9 +18,9 @@ from pathlib import Path
 
 
 
-def add_execute_command(subparsers) -> argparse.ArgumentParser:
+def add_execute_command(subparsers, parents=()) -> argparse.ArgumentParser:
     p = subparsers.add_parser("execute", help="execute planned grasps on the simulated ARMAR-IIIb",
-                              description=__doc__.split("\n\n")[0])
+                              description=__doc__.split("\n\n")[0], parents=list(parents))
     p.add_argument("mesh", help="mesh file (any format load_mesh reads), a bundled object's name, or "
                                 "'bundled' for all of them")
     p.add_argument("--units", default="m", help="units of the mesh file (default m)")
