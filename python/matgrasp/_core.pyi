@@ -1345,6 +1345,11 @@ class GraspTrials:
         (C, 3) contact points and (C, 3) inward normals of trial g
         """
     @property
+    def approach_joint_values(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (G, D) DoF values to approach with: open, fingers that would cross the support curled off it
+        """
+    @property
     def contact_normals(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:
         """
         (C, 3) unit inward object normals

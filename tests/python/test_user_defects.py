@@ -147,8 +147,9 @@ def test_5_plan_saves_beside_the_mesh_by_default_with_usual_permissions(tmp_path
 
 
 def test_5_bad_output_is_refused_before_planning(tmp_path):
-    r = cli("plan", bundled_objects()["box"], "-o", tmp_path / "no" / "such" / "dir" / "g.json")
-    assert r.returncode == 3 and "does not exist" in r.stderr
+    (tmp_path / "a_file").write_text("in the way")
+    r = cli("plan", bundled_objects()["box"], "-o", tmp_path / "a_file" / "g.json")
+    assert r.returncode == 3 and "a_file" in r.stderr
     assert "medial axis" not in r.stdout  # refused before any work
     r = cli("plan", bundled_objects()["box"], "-o", tmp_path / "g.txt")
     assert r.returncode == 3 and ".json or .npz" in r.stderr and ".graspset-" not in r.stderr

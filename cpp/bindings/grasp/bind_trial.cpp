@@ -44,6 +44,8 @@ void expose_trial(py::module_& m) {
   py::class_<GraspTrials>(m, "GraspTrials", "Grasp trials, one row per candidate (G rows, D hand DoFs).")
       .def_property_readonly("poses", &poses_of, "(G, 4, 4) hand base in the object frame after the retract")
       .def_readonly("joint_values", &GraspTrials::joint_values, "(G, D) closed DoF values")
+      .def_readonly("approach_joint_values", &GraspTrials::approach_joint_values,
+                    "(G, D) DoF values to approach with: open, fingers that would cross the support curled off it")
       .def_readonly("epsilon", &GraspTrials::epsilon, "(G,) 0 unless force closure")
       .def_readonly("volume", &GraspTrials::volume, "(G,) GWS volume (NaN unless quality.method is hull)")
       .def_readonly("retract", &GraspTrials::retract, "(G,) metres backed out along -approach")

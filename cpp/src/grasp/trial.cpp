@@ -111,7 +111,7 @@ namespace {
 
 struct Trial {
   Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
-  Vector dofs;
+  Vector dofs, approach_dofs;
   Points contacts, normals;
   double epsilon = 0, volume = 0, retract = 0;
   GraspStatus status = GraspStatus::no_contact;
@@ -201,6 +201,7 @@ Trial run_trial(const detail::TrialScene& scene, const Candidates& c, Eigen::Ind
   res.pose = pose.matrix();
   res.retract = d;
   res.dofs = q;
+  res.approach_dofs = q;
   if (failed) {
     res.status = support_blocked ? GraspStatus::support_collision : GraspStatus::collision_after_retract;
     return res;
@@ -230,6 +231,7 @@ GraspTrials assemble(const std::vector<Trial>& trials, int num_dofs) {
   GraspTrials out;
   out.poses.resize(g, 16);
   out.joint_values.resize(g, num_dofs);
+  out.approach_joint_values.resize(g, num_dofs);
   out.epsilon.resize(g);
   out.volume.resize(g);
   out.retract.resize(g);
@@ -245,6 +247,7 @@ GraspTrials assemble(const std::vector<Trial>& trials, int num_dofs) {
     for (int r = 0; r < 4; ++r)
       for (int k = 0; k < 4; ++k) out.poses(i, 4 * r + k) = t.pose(r, k);
     out.joint_values.row(i) = t.dofs.transpose();
+    out.approach_joint_values.row(i) = t.approach_dofs.transpose();
     out.epsilon[i] = t.epsilon;
     out.volume[i] = t.volume;
     out.retract[i] = t.retract;

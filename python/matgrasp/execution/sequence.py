@@ -244,12 +244,11 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
     # arm's reach, the next one is tried from where the hand is (it has touched nothing yet).
     k, waypoints, offset, at_pregrasp = None, None, np.zeros(3), 0
     for i in range(min(len(selection), o.max_grasps)):
-        sweep = None
-        if object_mesh is not None:
-            open_hand = np.zeros(len(selection.hand_q[i]))
-            if "palm_flexion" in names:
-                open_hand[names.index("palm_flexion")] = selection.hand_q[i][names.index("palm_flexion")]
-            sweep = HandSweep(chain, open_hand, object_mesh, T_obj)
+        # the hand approaches in the grasp's approach posture: open, fingers that would cross
+        # the table curled off it (the planner's trial)
+        approach_hand = np.asarray(selection.approach_hand_q[i], dtype=float)
+        checker.set_hand({d: float(v) for d, v in zip(names, approach_hand) if d in robot.joint_names})
+        sweep = HandSweep(chain, approach_hand, object_mesh, T_obj) if object_mesh is not None else None
         if _approach_waypoints(chain, selection.pregrasp_poses[i], selection.poses[i], selection.pregrasp_q[i],
                                np.zeros(3), o.approach_waypoints) is None:
             record.tried.append((int(selection.index[i]), "approach_unreachable"))
@@ -262,7 +261,7 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
         record.grasp = int(selection.index[i])
         planned = np.asarray(selection.hand_q[i], dtype=float)
         hand_q = np.array([planned[names.index(d)] for d in dofs])   # in the driver's order
-        open_q = {d: (hand_q[j] if d == "palm_flexion" else 0.0) for j, d in enumerate(dofs)}
+        open_q = {d: float(approach_hand[names.index(d)]) for d in dofs}
         driver.command_hand(open_q, o.hand_effort)
         # the head follows the torso's yaw to keep the grasp point (where the marker will be) in view
         look = (selection.pregrasp_poses[i][:3, 3] + selection.poses[i][:3, 3]) / 2

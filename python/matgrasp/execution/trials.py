@@ -4,7 +4,8 @@ benchmarks/bench_execution.py. This module is the one place where execution meet
 simulator: execute_grasp itself only sees the driver.
 
 Conditions: "open_loop" (exact kinematics, no servoing), "open_loop_error" (calibration
-error, no servoing), "servo_error" (calibration error, the arm's self-calibration on the wrist
+error: joint offsets, and by default link-length, camera-mounting and image-noise errors,
+``robot_errors``; no servoing), "servo_error" (calibration error, the arm's self-calibration on the wrist
 marker, then visual servoing), "servo_error_uncalibrated" (the same without the
 self-calibration: servoing alone, as the paper), "servo_error_perception" (as servo_error,
 the object's pose from the head cameras).
@@ -98,7 +99,8 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
                conditions=("servo_error",), robot=None, scene=None, joint_offset_std: Optional[float] = None,
                options: ExecutionOptions = ExecutionOptions(), shake: bool = True,
                pictures: Optional[Path] = None, picture_conditions=None, progress=None, database=None,
-               placement=None, first: int = 0, mass: Optional[float] = None, friction: Optional[float] = None):
+               placement=None, first: int = 0, mass: Optional[float] = None, friction: Optional[float] = None,
+               robot_errors: Optional[dict] = None):
     """Run ``trials`` seeded placements x ``conditions``; returns a list of Trial. Pictures
     (external camera at pre-grasp, grasp and lift) of the first placement of each condition
     go to ``pictures`` (a folder) when given, for ``picture_conditions`` (default all).
@@ -110,11 +112,14 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
     plane (a warning says when they were not). ``first``: the number of the first placement
     (attempts of one object over several resting poses are numbered on). ``mass`` (kg) and
     ``friction`` (against the fingers): the simulated object's, when given (default: density
-    200 kg/m^3 and friction 1.0, sim_object's)."""
+    200 kg/m^3 and friction 1.0, sim_object's). ``robot_errors``: in the conditions with a
+    calibration error, the errors besides the joint offsets (SimulatedArmar's link_error_std,
+    camera_error_std, image_noise_std; default REALISTIC_ERRORS; {} for joint offsets alone,
+    the error the self-calibration models exactly)."""
     from matgrasp.execution.placement import placement_for
     from matgrasp.robot import load_robot, standard_scene
     from matgrasp.sim import sim_object
-    from matgrasp.sim.armar import DEFAULT_JOINT_OFFSET_STD, SimulatedArmar
+    from matgrasp.sim.armar import DEFAULT_JOINT_OFFSET_STD, REALISTIC_ERRORS, SimulatedArmar
     from matgrasp.sim.monitor import HoldMonitor
     for c in conditions:
         if c not in CONDITIONS:
@@ -126,6 +131,7 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
     robot = robot or load_robot()
     scene = scene or standard_scene()
     std = DEFAULT_JOINT_OFFSET_STD if joint_offset_std is None else joint_offset_std
+    extra = dict(REALISTIC_ERRORS if robot_errors is None else robot_errors)
     placement = placement_for(mesh, name) if placement is None else placement
     check_support(grasp_set, placement)
     physics = {}
@@ -146,7 +152,7 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
         for c in conditions:
             cfg = CONDITIONS[c]
             sim = SimulatedArmar(obj, rest, scene=scene, joint_offset_std=std if cfg["error"] else 0.0,
-                                 seed=seed * 1000 + p)
+                                 seed=seed * 1000 + p, **(extra if cfg["error"] else {}))
             if selection is None:
                 settled = sim.object_pose()
                 t = time.perf_counter()

@@ -14,9 +14,10 @@ from matgrasp.fileio import atomic_write
 
 _ARRAYS = ("poses", "joint_values", "epsilon", "volume", "force_closure", "candidate",
            "targets", "approaches", "orientations", "contact_offsets", "contact_points", "contact_normals",
-           "robustness")
-#: Arrays a file may lack (written before they existed): filled with NaN on loading.
-_OPTIONAL = ("robustness",)
+           "robustness", "approach_joint_values")
+#: Arrays a file may lack (written before they existed): filled in on loading (robustness NaN,
+#: approach_joint_values as execution approached before it was planned: see __post_init__).
+_OPTIONAL = ("robustness", "approach_joint_values")
 FORMAT = "matgrasp.GraspSet/1"
 
 
@@ -34,6 +35,9 @@ class GraspSet:
     (source, mesh_hash of the mesh at its scale, extent), ``info["hand"]`` (name, source),
     ``info["software"]``. robustness (G,): the share of force-closure trials with the hand
     shifted off its pose (``matgrasp.planning.robustness``), NaN where not computed.
+    approach_joint_values (G, D): the hand's DoFs to approach with (open; with a table, the
+    fingers that would cross it curled off it); sets without it get the open hand (0) with
+    palm_flexion at its planned value.
     """
 
     poses: np.ndarray
@@ -52,9 +56,17 @@ class GraspSet:
     dof_names: List[str] = dataclasses.field(default_factory=list)
     info: Dict[str, Any] = dataclasses.field(default_factory=dict)
     robustness: Any = None
+    approach_joint_values: Any = None
 
     def __post_init__(self):
         g = len(self.poses)  # the grasp count every other field is checked against
+        if self.approach_joint_values is None:
+            jv = np.asarray(self.joint_values, dtype=float)
+            self.approach_joint_values = np.zeros_like(jv)
+            if "palm_flexion" in self.dof_names and jv.ndim == 2:
+                k = self.dof_names.index("palm_flexion")
+                self.approach_joint_values[:, k] = jv[:, k]
+        self.approach_joint_values = np.asarray(self.approach_joint_values, dtype=float)
         if self.robustness is None:
             self.robustness = np.full(g, np.nan)
         self.robustness = np.asarray(self.robustness, dtype=float)
@@ -77,13 +89,14 @@ class GraspSet:
             if a.shape != shape:
                 raise ValueError(f"{name}: expected shape {shape} for {g} grasps, got {a.shape}")
         self.robustness = np.asarray(self.robustness, dtype=float)
-        jv = np.asarray(self.joint_values, dtype=float)
-        if jv.ndim != 2 or jv.shape[0] != g or jv.shape[1] != len(self.dof_names):
-            raise ValueError(f"joint_values: expected shape ({g}, {len(self.dof_names)}) (grasps x dof_names), "
-                             f"got {jv.shape}")
+        for name in ("joint_values", "approach_joint_values"):
+            jv = np.asarray(getattr(self, name), dtype=float)
+            if jv.ndim != 2 or jv.shape[0] != g or jv.shape[1] != len(self.dof_names):
+                raise ValueError(f"{name}: expected shape ({g}, {len(self.dof_names)}) (grasps x dof_names), "
+                                 f"got {jv.shape}")
         if not all(isinstance(n, str) and n for n in self.dof_names):
             raise ValueError("dof_names: expected non-empty strings")
-        for name in ("poses", "joint_values", "epsilon", "targets", "approaches", "orientations", "contact_points",
+        for name in ("poses", "joint_values", "approach_joint_values", "epsilon", "targets", "approaches", "orientations", "contact_points",
                      "contact_normals"):
             a = np.asarray(getattr(self, name), dtype=float)
             if not np.all(np.isfinite(a)):

@@ -107,6 +107,7 @@ def grasp_set(plan: _core.Plan, mesh: _core.TriangleMesh, hand: _core.HandModel,
     classes = np.asarray(cands.classes)
     return GraspSet(
         poses=trials.poses, joint_values=np.asarray(trials.joint_values, dtype=np.float64),
+        approach_joint_values=np.asarray(trials.approach_joint_values, dtype=np.float64),
         epsilon=np.asarray(trials.epsilon), volume=np.asarray(trials.volume),
         force_closure=np.asarray(trials.force_closure, dtype=bool), status=np.asarray(trials.status),
         candidate=np.arange(len(cands), dtype=np.int64), targets=np.asarray(cands.targets),

@@ -14,8 +14,10 @@ Pairs checked:
 - object: every robot shape except the hand's (the links below hand_base, the marker ball
   included). The grasp planner already tested the hand against the object at the grasp; the
   fingers touch it there by design.
-The hand's joints are locked at the chain's reference configuration (open by default), which
-is also the hand's shape during the approach.
+The hand's joints are locked at the chain's reference configuration (open by default);
+``set_hand`` puts them at another posture (the one a grasp approaches with: fingers that
+would cross the table curled off it) without rebuilding the checker (building one takes
+~0.6 s, moving the hand's shapes ~0.1 ms).
 """
 
 from __future__ import annotations
@@ -110,6 +112,7 @@ class CollisionChecker:
             pairs += [(i, o) for i in robot_ids if i not in hand]
         for a, b in pairs:
             geom.addCollisionPair(pin.CollisionPair(a, b))
+        self._hand_geoms = self._hand_shapes(geom, sorted(hand))
         self.geom = geom
         self.names = names
         self.data = chain.model.createData()
@@ -128,6 +131,43 @@ class CollisionChecker:
             self.disabled_pairs = touching
         else:
             self.disabled_pairs = []
+
+    def _hand_shapes(self, geom, hand_ids):
+        """[(reduced geometry id, full model geometry, full parent joint, reduced parent joint in
+        the full model)] of the hand's shapes, for set_hand."""
+        full, full_geom = self.chain.robot.model, self.chain.robot.collision_model
+        by_name = {g.name: g for g in full_geom.geometryObjects}
+        out = []
+        for i in hand_ids:
+            g = geom.geometryObjects[i]
+            src = by_name.get(g.name)
+            if src is None:
+                continue
+            carrier = full.getJointId(self.chain.model.names[g.parentJoint])
+            out.append((i, src.placement.copy(), src.parentJoint, carrier))
+        return out
+
+    def set_hand(self, values) -> None:
+        """Put the hand's joints at ``values`` ({robot joint name: value}; the URDF's mimic
+        joints follow the joints they mimic; joints not named keep the chain's reference) for
+        the checks that follow."""
+        pin = _pinocchio()
+        robot = self.chain.robot
+        q = self.chain.reference_q.copy()
+        for name, v in dict(values).items():
+            if name not in robot.joint_names:
+                raise ValueError(f"set_hand: {name!r} is not a joint of {robot.name}")
+            q[robot.model.joints[robot.model.getJointId(name)].idx_q] = float(v)
+        values = dict(values)
+        for name, (lead, mult, off) in robot.mimic.items():
+            if lead in values:
+                q[robot.model.joints[robot.model.getJointId(name)].idx_q] = mult * float(values[lead]) + off
+        if getattr(self, "_full_data", None) is None:
+            self._full_data = robot.model.createData()
+        data = self._full_data
+        pin.forwardKinematics(robot.model, data, q)
+        for i, local, parent, carrier in self._hand_geoms:
+            self.geom.geometryObjects[i].placement = data.oMi[carrier].inverse() * data.oMi[parent] * local
 
     @property
     def num_pairs(self) -> int:

@@ -96,6 +96,9 @@ class RobotModel:
         self.frame_names: List[str] = [f.name for f in self.model.frames if f.type == pin.FrameType.BODY]
         self._data = self.model.createData()
         self._chains: Dict[str, KinematicChain] = {}
+        #: {joint: (driving joint, multiplier, offset)} of the URDF's mimic joints (Pinocchio
+        #: loads them as independent joints)
+        self.mimic = _mimic_joints(self.urdf_path)
 
     def __repr__(self) -> str:
         return f"<RobotModel {self.name}: {len(self.joint_names)} joints, chains {list(self.chain_names)}>"
@@ -162,6 +165,16 @@ class _SerialPath:
     axes: np.ndarray        # (J, 3)
     q_index: np.ndarray     # (J,) int
     tip: np.ndarray         # (4, 4) frame in its parent joint's frame
+
+
+def _mimic_joints(urdf_path) -> Dict[str, tuple]:
+    import xml.etree.ElementTree as ET
+    out = {}
+    for j in ET.parse(urdf_path).getroot().iter("joint"):
+        m = j.find("mimic")
+        if m is not None:
+            out[j.get("name")] = (m.get("joint"), float(m.get("multiplier", 1.0)), float(m.get("offset", 0.0)))
+    return out
 
 
 class KinematicChain:

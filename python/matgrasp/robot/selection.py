@@ -4,7 +4,7 @@ robot's arm can execute where the object stands, with their joint angles and pre
 Steps, each dropping grasps with a reason: not force closure (unless asked to keep them) ->
 the reachability map says the grasp pose's cell was never reached ("unreachable_map") -> IK
 of the grasp pose with collision checks against the table, the object and the robot itself
-("ik_failed", "collision") -> IK of the pre-grasp pose, started at the grasp solution so the
+("ik_failed", "collision"; the hand in the posture it approaches with) -> IK of the pre-grasp pose, started at the grasp solution so the
 approach is a short motion ("pregrasp_unreachable"). The rest are ranked by robustness to pose
 error (when the GraspSet carries it, matgrasp.planning.robustness), then epsilon, ties by the
 distance to the joint limits, then by manipulability.
@@ -32,7 +32,8 @@ class SelectedGrasps:
 
     index (K,): rows of the GraspSet; poses / pregrasp_poses (K, 4, 4): hand base in the robot
     frame; q / pregrasp_q (K, dofs): the chain's joint vectors (chain.joint_names);
-    hand_q (K, D): the grasp's closed hand DoFs (GraspSet.joint_values); epsilon (K,);
+    hand_q (K, D): the grasp's closed hand DoFs (GraspSet.joint_values); approach_hand_q (K, D):
+    the hand's DoFs to approach with (GraspSet.approach_joint_values); epsilon (K,);
     joint_limit_margin (K,): the smallest distance of q to a limit as a fraction of that
     joint's range (0..0.5); manipulability (K,) at the GCP. reasons (G,): per GraspSet row,
     "selected" or why it was dropped; dropped(): {reason: count}. chain, joint_names, info."""
@@ -43,6 +44,7 @@ class SelectedGrasps:
     q: np.ndarray
     pregrasp_q: np.ndarray
     hand_q: np.ndarray
+    approach_hand_q: np.ndarray
     epsilon: np.ndarray
     joint_limit_margin: np.ndarray
     manipulability: np.ndarray
@@ -66,6 +68,12 @@ def _robustness(grasp_set) -> np.ndarray:
     """(G,) the set's robustness, 0 where not computed (a set without it ranks by epsilon)."""
     r = getattr(grasp_set, "robustness", None)
     return np.zeros(len(grasp_set.epsilon)) if r is None else np.nan_to_num(np.asarray(r, dtype=float), nan=0.0)
+
+
+def _hand_joints(grasp_set, g: int, robot) -> Dict[str, float]:
+    """{robot joint: value} of grasp g's approach posture (DoFs the robot lacks are left out)."""
+    return {n: float(v) for n, v in zip(grasp_set.dof_names, grasp_set.approach_joint_values[g])
+            if n in robot.joint_names}
 
 
 def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = True, *,
@@ -155,6 +163,8 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = T
                 reasons[rest] = "not_needed"
                 open_[rest] = False
                 break
+            if checker is not None:
+                checker.set_hand(_hand_joints(grasp_set, g, robot))
             r = solve_ik(kc, hand[g], frame="hand_base", collision=checker, timeout=ik_timeout,
                          max_restarts=ik_restarts, seed=seed + int(g), clock=ik_clock)
             if not r.success:
@@ -188,7 +198,8 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = T
     rows = rows[order]
     return SelectedGrasps(
         index=rows, poses=hand[rows], pregrasp_poses=pre[rows], q=q[rows], pregrasp_q=q_pre[rows],
-        hand_q=np.asarray(grasp_set.joint_values, dtype=float)[rows], epsilon=eps[rows],
+        hand_q=np.asarray(grasp_set.joint_values, dtype=float)[rows],
+        approach_hand_q=np.asarray(grasp_set.approach_joint_values, dtype=float)[rows], epsilon=eps[rows],
         joint_limit_margin=margin[rows], manipulability=manip[rows], reasons=reasons.astype(str),
         chain=chain, joint_names=list(kc.joint_names),
         info={"seconds": time.perf_counter() - start, "ik_seconds": ik_seconds,

@@ -11,6 +11,13 @@ the shared scene's table (matgrasp.robot.scene), implementing the ArmarDriver pr
   commanded angle plus a seeded offset while its encoder reports the angle without it, so the
   hand misses where the model puts it (``typical_hand_error`` measures by how much), as on the
   real robot, and only visual feedback corrects it. Head joints are exact.
+- Errors a joint offset does not explain (what a real robot has besides; all seeded, 0 by
+  default): ``link_error_std`` moves every torso / arm joint's origin (link lengths and the
+  arm's mounting) by a few millimetres; ``camera_error_std`` turns the head cameras on their
+  mount (the images come from the turned cameras, ``stereo_camera`` reports the model's
+  poses: an extrinsic calibration error); ``image_noise_std`` adds sensor noise to the stereo
+  images (the marker and the object are found in noisy pictures). ``REALISTIC_ERRORS`` holds
+  the sizes execution benchmarks use.
 
 Everything outside the protocol (ground truth, contacts, teleporting, pictures) is simulator
 only: execution code receives an ArmarDriver and cannot use it.
@@ -18,6 +25,7 @@ only: execution code receives an ArmarDriver and cannot use it.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import xml.etree.ElementTree as ET
 from typing import Dict, Mapping, Optional, Tuple
@@ -39,6 +47,11 @@ from matgrasp.sim.urdf_mjcf import GeomStyle, build_body_tree, fmt, matrix_quat,
 #: Torso / arm joint offset (rad, standard deviation) that puts the hand 1-3 cm from where the
 #: model says at typical grasp poses (measured: ``SimulatedArmar.typical_hand_error``).
 DEFAULT_JOINT_OFFSET_STD = 0.03
+#: The errors of a real robot besides the joint offsets (SimulatedArmar's keyword arguments):
+#: 2 mm per axis on each torso / arm joint origin (link lengths, mounting: "a few mm"),
+#: 0.01 rad per axis on the head cameras' mounting (about 1 deg in all), sensor noise of
+#: 2 grey levels.
+REALISTIC_ERRORS = {"link_error_std": 0.002, "camera_error_std": 0.01, "image_noise_std": 2.0}
 #: Reflected motor inertia of the arm joints (kg m^2): keeps the stiff servos stable at 2 ms.
 ARM_ARMATURE = 0.05
 HAND_ROOT = "hand_base"
@@ -55,6 +68,17 @@ def _pose(xpos, xmat) -> np.ndarray:
     return t
 
 
+def _rotation(v) -> np.ndarray:
+    """The rotation matrix of rotation vector ``v`` (Rodrigues)."""
+    v = np.asarray(v, dtype=float)
+    a = float(np.linalg.norm(v))
+    if a < 1e-12:
+        return np.eye(3)
+    k = v / a
+    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    return np.eye(3) + math.sin(a) * K + (1 - math.cos(a)) * K @ K
+
+
 def _smoothstep(s):
     s = np.clip(s, 0.0, 1.0)
     return s * s * s * (10 - 15 * s + 6 * s * s)
@@ -67,6 +91,8 @@ class SimulatedArmar:
     the robot frame (default: the scene's object pose); scene: the shared Scene; q0: initial
     joint angles by name (default: arm at zero, head from the scene); joint_offset_std (rad):
     calibration error (0: none; DEFAULT_JOINT_OFFSET_STD gives 1-3 cm), seeded by ``seed``;
+    link_error_std (m), camera_error_std (rad), image_noise_std (grey levels): the errors a
+    joint offset does not explain (module docstring; REALISTIC_ERRORS), seeded by ``seed``;
     hand_speed: rad/s of the hand commands; settle: seconds of physics after placing the
     object (see ``reset``).
     """
@@ -74,9 +100,12 @@ class SimulatedArmar:
     def __init__(self, obj: Optional[SimObject] = None, object_pose=None, *, scene: Optional[Scene] = None,
                  robot: str = "armar3b", settings: PhysicsSettings = PhysicsSettings(),
                  q0: Optional[Mapping[str, float]] = None, joint_offset_std: float = 0.0, seed: int = 0,
-                 hand_speed: float = 2.0, settle: float = 0.3):
-        if not (np.isfinite(joint_offset_std) and joint_offset_std >= 0):
-            raise ValueError(f"joint_offset_std: expected >= 0 rad, got {joint_offset_std!r}")
+                 hand_speed: float = 2.0, settle: float = 0.3, link_error_std: float = 0.0,
+                 camera_error_std: float = 0.0, image_noise_std: float = 0.0):
+        for name, v in (("joint_offset_std", joint_offset_std), ("link_error_std", link_error_std),
+                        ("camera_error_std", camera_error_std), ("image_noise_std", image_noise_std)):
+            if not (np.isfinite(v) and v >= 0):
+                raise ValueError(f"{name}: expected a finite value >= 0, got {v!r}")
         if not (np.isfinite(hand_speed) and hand_speed > 0):
             raise ValueError(f"hand_speed: expected > 0 rad/s, got {hand_speed!r}")
         self.scene = scene or standard_scene()
@@ -86,6 +115,16 @@ class SimulatedArmar:
         self.urdf = read_urdf(path)
         self._chains = {"torso": [j for j in ROBOT_CHAINS["torso_right_arm"] if j not in ROBOT_CHAINS["right_arm"]],
                         "arm": list(ROBOT_CHAINS["right_arm"]), "head": list(ROBOT_CHAINS["head"])}
+        # Errors beyond the joint offsets draw from their own stream, so a seed's joint offsets
+        # stay what they were without them.
+        err = np.random.default_rng([seed, 0xE77])
+        self.link_errors = {j: err.normal(0.0, link_error_std, 3)
+                            for j in self._chains["torso"] + self._chains["arm"]}
+        self.urdf.joints = [dataclasses.replace(j, xyz=j.xyz + self.link_errors[j.name]) if j.name in self.link_errors
+                            else j for j in self.urdf.joints]
+        self.camera_error = _rotation(err.normal(0.0, camera_error_std, 3))
+        self.image_noise_std = float(image_noise_std)
+        self._noise = np.random.default_rng([seed, 0x1A6E])
         self.body_joints = [j for c in CHAINS for j in self._chains[c]]
         hand_links = self._subtree(HAND_ROOT)
         self.hand_dofs = [j.name for j in self.urdf.actuated_joints() if j.child in hand_links]
@@ -138,7 +177,10 @@ class SimulatedArmar:
                 # MuJoCo cameras look along their -z with +y up; the optical frame has +z
                 # forward and +y down: a half turn about x.
                 fovy = math.degrees(2 * math.atan(ARMAR_WIDE["height"] / 2 / ARMAR_WIDE["fy"]))
-                ET.SubElement(body, "camera", name=name.replace("_optical", ""), quat="0 1 0 0", fovy=f"{fovy:.6f}")
+                # camera_error: the real camera turned on its mount, the body keeps the model's pose
+                ET.SubElement(body, "camera", name=name.replace("_optical", ""),
+                              quat=fmt(matrix_quat(self.camera_error @ np.diag([1.0, -1.0, -1.0]))),
+                              fovy=f"{fovy:.6f}")
         # The head's own shell encloses the URDF's optical frames, and the torso's hull box
         # (wider than the real torso) blocks their view down onto the table: hide both from
         # the head cameras (geom group 4, off for them, on for the external pictures).
@@ -375,9 +417,15 @@ class SimulatedArmar:
 
     def stereo_images(self) -> StereoImages:
         w, h = ARMAR_WIDE["width"], ARMAR_WIDE["height"]
-        left = self.picture(CAMERA_LINKS["left"].replace("_optical", ""), w, h)
-        right = self.picture(CAMERA_LINKS["right"].replace("_optical", ""), w, h)
+        left, right = (self._noisy(self.picture(CAMERA_LINKS[k].replace("_optical", ""), w, h))
+                       for k in ("left", "right"))
         return StereoImages(left, right, self.stereo_camera(), float(self.data.time))
+
+    def _noisy(self, image: np.ndarray) -> np.ndarray:
+        if self.image_noise_std <= 0:
+            return image
+        noise = self._noise.normal(0.0, self.image_noise_std, image.shape)
+        return np.clip(np.rint(image + noise), 0, 255).astype(np.uint8)
 
     def time(self) -> float:
         return float(self.data.time)
@@ -415,4 +463,4 @@ class SimulatedArmar:
         return float(np.linalg.norm(robot_model.fk(full, HAND_ROOT)[:3, 3] - robot_model.fk(true, HAND_ROOT)[:3, 3]))
 
 
-__all__ = ["SimulatedArmar", "DEFAULT_JOINT_OFFSET_STD"]
+__all__ = ["SimulatedArmar", "DEFAULT_JOINT_OFFSET_STD", "REALISTIC_ERRORS"]

@@ -254,3 +254,37 @@ def test_symmetric_lookalike_pose_is_turned_to_stand_as_placed():
     relative = np.linalg.inv(truth) @ fixed
     assert min(np.abs(relative - S).max() for S in sym.transforms()) < 1e-6
     assert upright_equivalent(truth, None, pl) is not None
+
+
+def test_approach_posture_clears_the_table_and_closing_starts_from_it(tmp_path):
+    # The bundled bottle lying on its side: grasps at table height need fingers curled off the
+    # table while the hand approaches. Every placed hand in its approach posture has all its
+    # shapes' corners above the table; with the open hand some go under; each DoF closes from
+    # its approach value onward (the ARMAR hand closes with +q); without a table the approach
+    # posture is the open hand.
+    from matgrasp.planning.graspset import GraspSet
+    mesh = matgrasp.load_mesh(bundled_objects()["bottle"])
+    lying = min(resting_poses(mesh), key=lambda r: r.com_height)
+    hand = matgrasp.load_hand("armar3_right")
+    sizes = np.array([s.size for s in hand.collision_shapes])
+    corners = np.array([[sx, sy, sz] for sx in (-0.5, 0.5) for sy in (-0.5, 0.5) for sz in (-0.5, 0.5)])
+
+    def lowest(pose, q):
+        S = hand.shape_poses(q)
+        pts = np.einsum("sij,skj->ski", S[:, :3, :3], corners[None] * sizes[:, None]) + S[:, None, :3, 3]
+        world = pts.reshape(-1, 3) @ pose[:3, :3].T + pose[:3, 3]
+        return float(np.min(world @ lying.normal) - lying.offset)
+
+    gs = matgrasp.plan_grasps(mesh, support=lying, seed=0, plane_normal_approaches=True)
+    placed = np.flatnonzero(gs.status != "support_collision")
+    assert gs.force_closure.sum() >= 10
+    assert min(lowest(gs.poses[g], gs.approach_joint_values[g]) for g in placed) >= -1e-6
+    curled = [g for g in placed if np.any(gs.approach_joint_values[g] != hand.open_preshape())]
+    assert len(curled) > 0
+    assert min(lowest(gs.poses[g], hand.open_preshape()) for g in curled) < -0.002
+    fc = np.flatnonzero(gs.force_closure)
+    assert np.all(gs.joint_values[fc] >= gs.approach_joint_values[fc] - 1e-9)
+    free = matgrasp.plan_grasps(mesh, seed=0, max_seeds=8)
+    assert np.array_equal(free.approach_joint_values, np.tile(hand.open_preshape(), (len(free), 1)))
+    back = GraspSet.load(gs.save(tmp_path / "g.npz"))
+    assert np.array_equal(back.approach_joint_values, gs.approach_joint_values)

@@ -116,3 +116,33 @@ def test_object_rests_on_the_table_and_shakes(box):
     assert sim.object_pose()[2, 3] > z + 0.02
     with pytest.raises(ValueError, match="pose"):
         sim.set_object_pose(np.eye(3))
+
+
+def test_errors_beyond_the_joint_offsets(robot, box):
+    """Link-origin errors move the true hand with exact encoders; a camera mounting error
+    moves where the object appears while the reported camera poses stay the model's; image
+    noise has the asked standard deviation; none of them changes a seed's joint offsets."""
+    base = SimulatedArmar(joint_offset_std=DEFAULT_JOINT_OFFSET_STD, seed=4, settle=0.0)
+    more = SimulatedArmar(joint_offset_std=DEFAULT_JOINT_OFFSET_STD, seed=4, settle=0.0, link_error_std=0.002,
+                          camera_error_std=0.01, image_noise_std=2.0)
+    assert np.array_equal(base.joint_offsets, more.joint_offsets)
+    links = SimulatedArmar(seed=4, settle=0.0, link_error_std=0.002)
+    links.move_joints(ARM_Q, 1.5)
+    links.wait(2.0)
+    # 9 joint origins, 2 mm per axis each: the hand moves by millimetres, not centimetres
+    assert 0.001 < chain_error(links, robot) < 0.02
+    clean, turned = SimulatedArmar(box, settle=0.0), SimulatedArmar(box, settle=0.0, seed=4, camera_error_std=0.01)
+    a, b = clean.stereo_images(), turned.stereo_images()
+    assert np.allclose(a.camera.left.pose, b.camera.left.pose)   # the model's poses in both
+    centroid = lambda img: np.argwhere((img[..., 0] > 150) & (img[..., 1] > 120) & (img[..., 2] < 80)).mean(axis=0)
+    shift = np.linalg.norm(centroid(a.left) - centroid(b.left))
+    angle = np.linalg.norm(np.log(np.linalg.eigvals(turned.camera_error)).imag) / np.sqrt(2)
+    # a turn of the camera by angle moves the image by about f * angle pixels (530 px focal)
+    assert 0.5 * 530 * angle < shift < 1.5 * 530 * angle + 1
+    noisy = SimulatedArmar(box, settle=0.0, image_noise_std=2.0).stereo_images()
+    d = noisy.left.astype(float) - a.left.astype(float)
+    assert 1.6 < d.std() < 2.4
+    with pytest.raises(ValueError, match="camera_error_std"):
+        SimulatedArmar(camera_error_std=float("nan"))
+    for s in (base, more, links, clean, turned):
+        s.close()

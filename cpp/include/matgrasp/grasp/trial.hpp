@@ -70,6 +70,10 @@ struct GraspTrials {
   // grasp is executed from).
   Eigen::Matrix<double, Eigen::Dynamic, 16, Eigen::RowMajor> poses;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> joint_values;  // (G, D) closed DoFs
+  // (G, D) the hand's DoFs before closing: open, with the fingers that would cross the
+  // support curled off it. The hand must approach in this posture (an open finger of a side
+  // grasp at table height is under the table).
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> approach_joint_values;
   Vector epsilon;  // (G,) 0 unless force closure
   // (G,) GWS volume: NaN for rated grasps unless quality.method == Hull; 0 when nothing was
   // rated (no_contact, collision_after_retract).
