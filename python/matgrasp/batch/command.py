@@ -56,11 +56,15 @@ def add_batch_command(subparsers, parents=(), formatter_class=argparse.RawDescri
                      help="rescale every object so its largest extent is this many metres")
     plan = sp.add_argument_group("planning (as in `matgrasp plan`)")
     plan.add_argument("--hand", default="armar3_right", help="bundled hand name or URDF path (default: %(default)s)")
-    plan.add_argument("--r-n", type=float, default=0.01, help="neighbourhood radius r_N, metres (default: %(default)s)")
-    plan.add_argument("--k", type=float, default=0.0, help="radius filter: keep spheres with r >= k r_max")
-    plan.add_argument("--mu", type=float, default=0.5, help="friction coefficient (default: %(default)s)")
-    plan.add_argument("--samples", type=int, default=20000, help="surface samples for the medial axis")
-    plan.add_argument("--max-seeds", type=int, default=64, help="at most this many seed spheres (0 = all)")
+    from matgrasp.planning.planner import _P  # the defaults, from the C++ options structs
+    plan.add_argument("--r-n", type=float, default=_P.candidates.symmetry.r_n,
+                      help="neighbourhood radius r_N, metres (default: %(default)s)")
+    plan.add_argument("--k", type=float, default=_P.candidates.symmetry.filter.min_radius_ratio,
+                      help="radius filter: keep spheres with r >= k r_max")
+    plan.add_argument("--mu", type=float, default=_P.trial.quality.mu, help="friction coefficient (default: %(default)s)")
+    plan.add_argument("--samples", type=int, default=_P.medial_axis.samples, help="surface samples for the medial axis")
+    plan.add_argument("--max-seeds", type=int, default=_P.candidates.max_seeds,
+                      help="at most this many seed spheres (0 = all)")
     plan.add_argument("--seed", type=int, default=0)
     plan.add_argument("--grid", action="append", default=[], metavar="NAME=V1,V2,...",
                       help="sweep r_n, k or mu over these values (repeat for a product grid)")

@@ -15,6 +15,8 @@ import numbers
 import os
 from typing import Dict, Iterable, List, Optional, Sequence
 
+from matgrasp.planning.planner import _P  # the defaults, from the C++ options structs
+
 #: Parameters a sweep grid may vary, in the order the grid is expanded.
 GRID_PARAMETERS = ("r_n", "k", "mu")
 _ALIASES = {"r_n": "r_n", "rn": "r_n", "r_N": "r_n", "k": "k", "mu": "mu"}
@@ -71,8 +73,9 @@ def hand_spec(hand) -> Dict[str, str]:
     return {"hand": hand}
 
 
-def base_parameters(*, hand="armar3_right", r_n=0.01, k=0.0, mu=0.5, seed=0, samples=20000,
-                    max_seeds: Optional[int] = 64) -> dict:
+def base_parameters(*, hand="armar3_right", r_n=_P.candidates.symmetry.r_n,
+                    k=_P.candidates.symmetry.filter.min_radius_ratio, mu=_P.trial.quality.mu, seed=0,
+                    samples=_P.medial_axis.samples, max_seeds: Optional[int] = _P.candidates.max_seeds) -> dict:
     """The validated planning parameters shared by every object of a batch."""
     if isinstance(seed, bool) or not isinstance(seed, numbers.Integral) or seed < 0:
         raise ValueError(f"seed must be a non-negative integer, got {seed!r}")

@@ -22,6 +22,7 @@ from matgrasp.batch.outdir import locked_output_dir
 from matgrasp.batch.parameters import base_parameters, expand_grid, parameters_hash
 from matgrasp.batch.summary import summary_table
 from matgrasp.batch.task import Task, base_record, run_task
+from matgrasp.planning.planner import _P  # the defaults, from the C++ options structs
 
 _MANIFEST_INTERVAL = 2.0  # seconds between manifest rewrites during a run, at least
 _STOP_GRACE = 2.5  # seconds a remote task needs to see the stop event (it polls every STOP_POLL = 1 s)
@@ -105,8 +106,9 @@ def _progress_bar(total: int, progress: Optional[bool]):
 
 
 def plan_many(inputs: Sequence, out_dir, *, grid: Optional[dict] = None, hand="armar3_right",
-              r_n: float = 0.01, k: float = 0.0, mu: float = 0.5, seed: int = 0, samples: int = 20000,
-              max_seeds: Optional[int] = 64, units=None, target_size: Optional[float] = None,
+              r_n: float = _P.candidates.symmetry.r_n, k: float = _P.candidates.symmetry.filter.min_radius_ratio,
+              mu: float = _P.trial.quality.mu, seed: int = 0, samples: int = _P.medial_axis.samples,
+              max_seeds: Optional[int] = _P.candidates.max_seeds, units=None, target_size: Optional[float] = None,
               recursive: bool = False, workers: Optional[int] = None, scheduler: Optional[str] = None,
               client=None, force: bool = False, timeout: Optional[float] = None, threads_per_object: int = 1,
               memory_limit: Optional[int] = None, progress: Optional[bool] = None) -> BatchResult:

@@ -100,9 +100,8 @@ def plan_for_placement(mesh, placement: Placement, hand="armar3_right", seed: in
     """``plan_grasps`` for the object standing as ``placement`` says: the table as support
     plane raised by ``clearance`` (m), top grasps of flat parts (plane_normal_approaches) and
     TABLE_MAX_SEEDS seeds, or every seed when those give fewer than TABLE_MIN_FORCE_CLOSURE
-    force-closure grasps (keyword arguments override); with ``top``, only ``top``
-    force-closure grasps, the best of every hand direction first (``spread_best``; None: all
-    tried grasps; selection with
+    force-closure grasps (keyword arguments override); with ``top``, only its ``top``
+    force-closure grasps of largest epsilon (None: all tried grasps; selection with
     max_selected tries them best first and stops early); robustness: rate each force-closure
     grasp's robustness to a 1 cm pose error (selection ranks by it first)."""
     from matgrasp.planning.robustness import with_robustness
@@ -116,55 +115,8 @@ def plan_for_placement(mesh, placement: Placement, hand="armar3_right", seed: in
     if "max_seeds" not in options and gs.force_closure.sum() < TABLE_MIN_FORCE_CLOSURE:
         gs = matgrasp.plan_grasps(mesh, hand=hand, seed=seed, **dict(kw, max_seeds=None))
     if top is not None:
-        gs = gs.subset(spread_best(gs, top, placement.pose.normal))
+        gs = gs.subset(gs.best(top))
     return with_robustness(gs, mesh, hand) if robustness else gs
-
-
-#: Bins (deg) of spread_best: the approach's tilt from straight down, its heading and the
-#: hand's roll about the table normal.
-SPREAD_BINS = (30.0, 45.0, 45.0)
-
-
-def spread_best(grasp_set, n: int, up) -> np.ndarray:
-    """Indices of ``n`` force-closure grasps, best epsilon first within each hand direction and
-    the directions taken in turn (round robin, the direction with the best grasp first).
-    A direction is a bin (SPREAD_BINS) of the approach's tilt from -``up`` (the table normal
-    in the object frame), its heading about ``up`` and the heading of the hand's orientation
-    vector. Why: the object's yaw on the table is unknown when planning, and the arm reaches
-    few hand directions (a side approach only from the robot's side of the object, a top
-    grasp at a third of the rolls). The n best by epsilon alone are near copies: on a
-    random object lying as it fell, 139 of its 150 best shared one direction and no grasp
-    could be executed at 6 of 8 yaws."""
-    idx = np.flatnonzero(grasp_set.force_closure)
-    if len(idx) == 0 or n <= 0:
-        return idx[:0]
-    up = np.asarray(up, dtype=float) / np.linalg.norm(up)
-    e1 = np.cross(up, [1.0, 0, 0] if abs(up[0]) < 0.9 else [0, 1.0, 0])
-    e1 /= np.linalg.norm(e1)
-    e2 = np.cross(up, e1)
-    a = np.asarray(grasp_set.approaches, dtype=float)[idx]
-    a /= np.linalg.norm(a, axis=1, keepdims=True)
-    o = np.asarray(grasp_set.orientations, dtype=float)[idx]
-    tilt = np.degrees(np.arccos(np.clip(-(a @ up), -1, 1)))
-    heading = np.degrees(np.arctan2(a @ e2, a @ e1)) % 360
-    roll = np.degrees(np.arctan2(o @ e2, o @ e1)) % 360
-    bt, bh, br = SPREAD_BINS
-    # a near-vertical approach has no heading: only its roll tells it apart
-    keys = np.stack([tilt // bt, np.where(tilt < bt / 2, -1, heading // bh), roll // br], axis=1)
-    order = np.argsort(-grasp_set.epsilon[idx], kind="stable")
-    _, group = np.unique(keys[order], axis=0, return_inverse=True)
-    group = group.ravel()
-    # rank within the group (0 = its best), then round robin: rank, then the group's best
-    rank = np.zeros(len(order), dtype=np.int64)
-    seen = {}
-    for i, g in enumerate(group):
-        rank[i] = seen.get(g, 0)
-        seen[g] = rank[i] + 1
-    first = {}
-    for i, g in enumerate(group):
-        first.setdefault(g, i)
-    turn = np.lexsort((np.array([first[g] for g in group]), rank))
-    return idx[order[turn]][:n]
 
 
 def upright_equivalent(pose, symmetry, placement: Placement) -> np.ndarray:
@@ -244,5 +196,5 @@ def placement_for(mesh, name: Optional[str] = None) -> Placement:
     return default_placement(mesh)
 
 
-__all__ = ["Placement", "by_resting_pose", "default_placement", "dropped_placements", "upright_equivalent", "placement_for", "plan_for_placement", "bundled_placements", "spread_best",
-           "MIN_TIPPING_ANGLE", "SPREAD_BINS", "TABLE_CLEARANCE", "TABLE_MAX_SEEDS", "TABLE_MIN_FORCE_CLOSURE"]
+__all__ = ["Placement", "by_resting_pose", "default_placement", "dropped_placements", "upright_equivalent", "placement_for", "plan_for_placement", "bundled_placements",
+           "MIN_TIPPING_ANGLE", "TABLE_CLEARANCE", "TABLE_MAX_SEEDS", "TABLE_MIN_FORCE_CLOSURE"]

@@ -26,7 +26,7 @@ import numpy as np
 
 from matgrasp.execution.gaze import gaze_angles
 from matgrasp.execution.records import AttemptRecord
-from matgrasp.execution.servo import CHAIN, HAND_FRAME, chain_q, move_chain, servo_to
+from matgrasp.execution.servo import CHAIN, HAND_FRAME, SERVO_THRESHOLD, chain_q, move_chain, servo_to, step_failed
 from matgrasp.execution.sweep import HandSweep
 from matgrasp.planning.hand import SQUEEZE, closing_targets
 from matgrasp.robot.driver import ArmarDriver
@@ -50,7 +50,7 @@ class ExecutionOptions:
     visual_servoing: bool = True
     #: with visual servoing: calibrate the arm's joint offsets first (calibrate_arm)
     self_calibration: bool = True
-    servo_threshold: float = 0.005
+    servo_threshold: float = SERVO_THRESHOLD
     #: a servo offset shorter than this (m) is taken for the marker's measurement noise at
     #: grasp poses (a partly hidden ball is located to 1-3 mm) and not applied
     servo_deadband: float = 0.005
@@ -148,7 +148,7 @@ def _collision_free_path(chain, checker, q_from, q_to, pregrasp_pose, grasp_pose
         qs, seed, ok = [], q_from, True
         for pose in poses:
             r = _ik_local(chain, pose, seed if pose is lift else q_to)
-            if r.position_error > 0.005 or r.orientation_error > 0.05 or checker.in_collision(r.q):
+            if step_failed(r) or checker.in_collision(r.q):
                 ok = False
                 break
             qs.append(r.q)
@@ -171,7 +171,7 @@ def _approach_waypoints(chain, T_pre, T_grasp, q, offset, n: int):
         target = np.asarray(T_grasp, dtype=float).copy()
         target[:3, 3] = T_pre[:3, 3] + (T_grasp[:3, 3] - T_pre[:3, 3]) * s - offset
         r = _ik_local(chain, target, q)
-        if r.position_error > 0.005 or r.orientation_error > 0.05:
+        if step_failed(r):
             # local IK can stall near a joint limit: restarts, but only a solution close to
             # the arm's current configuration (no swing of the arm next to the object)
             r = chain.ik(target, frame=HAND_FRAME, q0=q, position_tolerance=1e-4, orientation_tolerance=1e-3,
@@ -327,7 +327,7 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
     T_lift = T_now.copy()
     T_lift[2, 3] += o.lift
     r = _ik_local(chain, T_lift, q)
-    if r.position_error > 0.005 or r.orientation_error > 0.05:
+    if step_failed(r):
         record.reason = "lift_ik_failed"
         return record
     move_chain(driver, chain, r.q, o.joint_speed, o.lift_time, settle=0.0)

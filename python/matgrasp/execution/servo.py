@@ -15,11 +15,23 @@ import numpy as np
 
 from matgrasp.execution.marker import MarkerThresholds, locate_marker
 from matgrasp.robot.driver import ArmarDriver
+from matgrasp.robot.model import ARM_CHAIN
 
 MARKER_FRAME = "wrist_marker"
 HAND_FRAME = "hand_base"
 #: The chain execution moves: hip yaw and the right arm.
-CHAIN = "torso_right_arm"
+CHAIN = ARM_CHAIN
+#: A local IK step that ends further than this from its target (m, rad) has failed: the arm
+#: is at a limit or the pose is out of reach (the sequence's moves and the servo's steps) ...
+STEP_TOLERANCE = (0.005, 0.05)
+#: ... except a servo correction, which may stop up to 1 cm short and still be a step toward
+#: the marker's target (the next measurement corrects the rest).
+SERVO_STEP_TOLERANCE = (0.01, 0.05)
+
+
+def step_failed(r, tolerance=STEP_TOLERANCE) -> bool:
+    """Whether IK result ``r`` ends further from its target than ``tolerance`` (m, rad)."""
+    return r.position_error > tolerance[0] or r.orientation_error > tolerance[1]
 
 
 @dataclasses.dataclass
@@ -56,7 +68,11 @@ def marker_in_hand(chain) -> np.ndarray:
     return np.linalg.solve(chain.fk(q, HAND_FRAME), chain.fk(q, MARKER_FRAME))
 
 
-def servo_to(driver: ArmarDriver, chain, hand_target, *, threshold: float = 0.005, max_iterations: int = 8,
+#: The servo stops once the marker is this close to its target (m).
+SERVO_THRESHOLD = 0.005
+
+
+def servo_to(driver: ArmarDriver, chain, hand_target, *, threshold: float = SERVO_THRESHOLD, max_iterations: int = 8,
              joint_speed: float = 0.6, min_time: float = 0.4, thresholds: MarkerThresholds = MarkerThresholds(),
              offset: Optional[np.ndarray] = None) -> ServoResult:
     """Servo the hand base to ``hand_target`` (4, 4, robot frame). ``offset``: a calibration
@@ -82,10 +98,11 @@ def servo_to(driver: ArmarDriver, chain, hand_target, *, threshold: float = 0.00
         command[:3, 3] -= offset
         r = chain.ik(command, frame=HAND_FRAME, q0=q, restarts=False, position_tolerance=1e-4,
                      orientation_tolerance=1e-3, timeout=0.02)
-        if r.position_error > 0.01 or r.orientation_error > 0.05:
+        if step_failed(r, SERVO_STEP_TOLERANCE):
             break
         move_chain(driver, chain, r.q, joint_speed, min_time)
     return ServoResult(errors, offset, bool(errors) and errors[-1] < threshold, seen)
 
 
-__all__ = ["ServoResult", "servo_to", "move_chain", "chain_q", "marker_in_hand", "MARKER_FRAME", "HAND_FRAME", "CHAIN"]
+__all__ = ["ServoResult", "servo_to", "move_chain", "chain_q", "marker_in_hand", "step_failed", "MARKER_FRAME", "HAND_FRAME",
+           "CHAIN", "STEP_TOLERANCE", "SERVO_STEP_TOLERANCE"]

@@ -22,7 +22,7 @@ from typing import Optional
 import numpy as np
 
 from matgrasp.execution.records import AttemptRecord
-from matgrasp.execution.sequence import ExecutionOptions, execute_grasp, select_for_execution
+from matgrasp.execution.sequence import CHAIN, ExecutionOptions, execute_grasp, select_for_execution
 
 CONDITIONS = {
     "open_loop": dict(error=False, servo=False),
@@ -141,7 +141,7 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
     if friction is not None:
         physics["friction"] = float(friction)
     obj = sim_object(mesh, name, rgba=OBJECT_RGBA, base=placement.base_box(), **physics)
-    chain = robot.chain("torso_right_arm")
+    chain = robot.chain(CHAIN)
     out = []
     for p, pose in enumerate(placements(scene, trials, seed, placement=placement), start=first):
         # the object as it comes to rest where it was put (some bundled objects fall over)

@@ -21,7 +21,12 @@ import time
 
 import numpy as np
 
-from matgrasp.robot.model import KinematicChain, _pinocchio
+from typing import TYPE_CHECKING
+
+from matgrasp.robot._pinocchio import pinocchio as _pinocchio
+
+if TYPE_CHECKING:  # a KinematicChain's ik method calls solve_ik: no import back at run time
+    from matgrasp.robot.model import KinematicChain
 
 
 @dataclasses.dataclass

@@ -26,12 +26,8 @@ import numpy as np
 from matgrasp.robot.camera import ARMAR_WIDE, PinholeCamera, StereoCamera
 
 
-def _pinocchio():
-    try:
-        import pinocchio
-    except ImportError as e:  # pragma: no cover - depends on the environment
-        raise ImportError("matgrasp.robot needs Pinocchio: pip install pin (or matgrasp[robot])") from e
-    return pinocchio
+from matgrasp.robot._pinocchio import pinocchio as _pinocchio
+from matgrasp.robot.ik import solve_ik
 
 
 # The chains of ARMAR-IIIb (joint names of data/robots/armar3b.urdf, root to tip).
@@ -42,6 +38,8 @@ CHAINS = {
                   "right_forearm_roll", "right_wrist_1", "right_wrist_2"],
     "head": ["neck_pitch", "neck_roll", "neck_yaw", "head_tilt", "eye_tilt", "left_eye_pan", "right_eye_pan"],
 }
+#: The chain that executes grasps (the torso's yaw and the right arm): its one home.
+ARM_CHAIN = "torso_right_arm"
 # Links of the right hand (below hand_base); the grasp planner owns their contact with the
 # object, so the arm's collision check against the object leaves them out.
 HAND_ROOT = "hand_base"
@@ -262,7 +260,6 @@ class KinematicChain:
     def ik(self, target, frame: str = "gcp", q0=None, **options):
         """Inverse kinematics of ``frame`` to the (4, 4) ``target`` in the robot frame; see
         matgrasp.robot.ik.solve_ik for the options and the result."""
-        from matgrasp.robot.ik import solve_ik
         return solve_ik(self, target, frame=frame, q0=q0, **options)
 
     # --- many configurations (numpy) -------------------------------------------------------

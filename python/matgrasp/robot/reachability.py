@@ -24,6 +24,7 @@ from typing import Tuple
 import numpy as np
 
 from matgrasp.fileio import atomic_write
+from matgrasp.robot.model import ARM_CHAIN
 
 from matgrasp.robot.ik import check_pose
 
@@ -66,7 +67,7 @@ class ReachabilityMap:
     # --- building -------------------------------------------------------------------------
 
     @classmethod
-    def build(cls, robot, chain: str = "torso_right_arm", frame: str = "gcp", samples: int = 1_000_000,
+    def build(cls, robot, chain: str = ARM_CHAIN, frame: str = "gcp", samples: int = 1_000_000,
               resolution: Tuple[float, float] = (0.05, 0.2), bounds=None, seed: int = 0,
               progress=None) -> "ReachabilityMap":
         """Sample ``samples`` joint vectors (seeded) and count them per cell.

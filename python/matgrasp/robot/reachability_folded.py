@@ -28,6 +28,7 @@ from typing import Tuple
 import numpy as np
 
 from matgrasp.fileio import atomic_write
+from matgrasp.robot.model import ARM_CHAIN
 
 from matgrasp.robot.ik import check_pose
 from matgrasp.robot.reachability import _CHUNK, _STREAM_CHUNK, euler_xyz
@@ -78,7 +79,7 @@ class FoldedReachabilityMap:
     build_seconds: float = 0.0
 
     @classmethod
-    def build(cls, robot, chain: str = "torso_right_arm", frame: str = "gcp", samples: int = 1_000_000,
+    def build(cls, robot, chain: str = ARM_CHAIN, frame: str = "gcp", samples: int = 1_000_000,
               resolution: Tuple[float, float] = (0.05, 0.2), seed: int = 0, progress=None) -> "FoldedReachabilityMap":
         """Sample ``samples`` joint vectors of the chain (the same seeded stream as
         ReachabilityMap.build) and record per canonical cell the arm-alone azimuth sectors."""

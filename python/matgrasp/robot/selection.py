@@ -24,6 +24,7 @@ from typing import Dict
 import numpy as np
 
 from matgrasp.robot.ik import check_pose, solve_ik
+from matgrasp.robot.model import ARM_CHAIN
 
 
 @dataclasses.dataclass
@@ -77,7 +78,7 @@ def _hand_joints(grasp_set, g: int, robot) -> Dict[str, float]:
 
 
 def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = True, *,
-                  chain: str = "torso_right_arm", scene=None, object_mesh=None, collision: bool = True,
+                  chain: str = ARM_CHAIN, scene=None, object_mesh=None, collision: bool = True,
                   pregrasp_distance: float = 0.1, force_closure_only: bool = True,
                   ik_restarts: int = 20, ik_timeout: float = 0.1, ik_clock=time.thread_time,
                   seed: int = 0, max_selected=None) -> SelectedGrasps:

@@ -35,7 +35,7 @@ import numpy as np
 from matgrasp.resources import data_dir
 from matgrasp.robot.camera import ARMAR_WIDE, PinholeCamera, StereoCamera
 from matgrasp.robot.driver import CHAINS, HandState, JointState, StereoImages, check_duration
-from matgrasp.robot.model import CHAINS as ROBOT_CHAINS
+from matgrasp.robot.model import ARM_CHAIN, CHAINS as ROBOT_CHAINS
 from matgrasp.robot.scene import Scene, standard_scene
 from matgrasp.sim._mujoco import mujoco
 from matgrasp.sim.hand_mjcf import finger_of, hand_actuators, parts_touching, to_xml
@@ -113,7 +113,7 @@ class SimulatedArmar:
         self.obj = obj
         path = robot if str(robot).endswith(".urdf") else data_dir() / "robots" / f"{robot}.urdf"
         self.urdf = read_urdf(path)
-        self._chains = {"torso": [j for j in ROBOT_CHAINS["torso_right_arm"] if j not in ROBOT_CHAINS["right_arm"]],
+        self._chains = {"torso": [j for j in ROBOT_CHAINS[ARM_CHAIN] if j not in ROBOT_CHAINS["right_arm"]],
                         "arm": list(ROBOT_CHAINS["right_arm"]), "head": list(ROBOT_CHAINS["head"])}
         # Errors beyond the joint offsets draw from their own stream, so a seed's joint offsets
         # stay what they were without them.
