@@ -34,7 +34,7 @@ from matgrasp.execution.placement import by_resting_pose, dropped_placements, pl
 from matgrasp.execution.trials import CONDITIONS, run_trials, unstarted  # noqa: E402
 
 
-def run_object(obj, drops: int, seed: int, condition: str, robot, log, top=None):
+def run_object(obj, drops: int, seed: int, condition: str, robot, log, top=None, database=None):
     """Trials of one object (list of Trial), force-closure counts per drawn pose, the repair."""
     t0 = time.perf_counter()
     try:
@@ -52,6 +52,7 @@ def run_object(obj, drops: int, seed: int, condition: str, robot, log, top=None)
             continue
         trials += run_trials(mesh, gs, name=obj.name, trials=count, seed=seed * 100 + g, conditions=(condition,),
                              robot=robot, placement=placement, first=len(trials), mass=mass, friction=friction,
+                             database=database,
                              progress=(lambda t: log(f"    {t.placement}: {'ok' if t.success else t.reason}")))
     repair = mesh.report.repair_method or "-"
     return trials, fc, repair, time.perf_counter() - t0
@@ -80,7 +81,9 @@ def main(argv=None):
     ap.add_argument("--top", type=int, default=150,
                     help="execute from the N force-closure grasps of largest epsilon per table (selection runs IK on "
                          "each until one is reachable: thousands of unreachable grasps cost minutes)")
-    ap.add_argument("--condition", default="servo_error", choices=[c for c in CONDITIONS if "perception" not in c])
+    ap.add_argument("--condition", default="servo_error", choices=list(CONDITIONS),
+                    help="servo_error_perception: the pose from the head cameras, with a view database of every "
+                         "object of the run (trained first, minutes)")
     ap.add_argument("--quick", action="store_true", help="one bundled object, one drop, open loop (seconds): a smoke test")
     args = ap.parse_args(argv)
     if args.quick:
@@ -96,12 +99,24 @@ def main(argv=None):
           flush=True)
     from matgrasp.robot import load_robot
     robot = load_robot()
+    database = None
+    if CONDITIONS[args.condition].get("perception"):
+        from matgrasp.perception import ObjectDatabase
+        meshes = {}
+        for o in objs:
+            try:
+                meshes[o.name] = matgrasp.load_mesh(o.path, units=o.units, target_size=o.target_size)
+            except matgrasp.MeshError:
+                pass  # refused: counted as such below
+        t0 = time.perf_counter()
+        database = ObjectDatabase.train(meshes)
+        print(f"perception: view database of {len(meshes)} objects trained in {time.perf_counter() - t0:.0f} s", flush=True)
     print("| object | source | repair | force closure per drawn pose | success | s |")
     print("|---|---|---|---|---|---|")
     rows = []
     for i, obj in enumerate(objs):
         trials, fc, repair, secs = run_object(obj, args.drops, args.seed * 1000 + i, args.condition, robot,
-                                              log=lambda s: print(s, flush=True), top=args.top)
+                                              log=lambda s: print(s, flush=True), top=args.top, database=database)
         rows.append(dict(obj=obj, trials=trials, fc=fc, repair=repair, seconds=secs))
         ok = sum(t.success for t in trials)
         print(f"| {obj.name} | {obj.source} | {repair[:70]} | {fc} | {ok}/{len(trials)} | {secs:.0f} |", flush=True)

@@ -11,6 +11,11 @@ void expose_candidates(py::module_& m) {
       .def_readwrite("flipped", &CandidateOptions::flipped)
       .def_readwrite("plane_normal_approaches", &CandidateOptions::plane_normal_approaches,
                      "rim spheres also approached along their plane's normals (top grasps of flat objects)")
+      .def_readwrite("top_down", &CandidateOptions::top_down,
+                     "(3,) the table's up direction in the object frame: every seed also approached straight down "
+                     "against it; zero = off")
+      .def_readwrite("top_down_rolls", &CandidateOptions::top_down_rolls,
+                     "hand orientations of the top-down approaches over a half turn (twins with flipped)")
       .def_readwrite("spread", &CandidateOptions::spread, "metres, 0 = off")
       .def_readwrite("max_seeds", &CandidateOptions::max_seeds, "0 = all seed spheres")
       .def_readwrite("seed", &CandidateOptions::seed);

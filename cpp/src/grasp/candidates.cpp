@@ -95,6 +95,8 @@ Candidates candidate_grasps(const MedialAxis& ma, const LocalSymmetry& sym, cons
       rho.push_back(sym.rho[i]);
     }
   };
+  const bool has_top_down = o.top_down.norm() > 0;
+  const Vec3 up = has_top_down ? Vec3(o.top_down.normalized()) : Vec3::UnitZ();
   for (std::int32_t i : seeds) {
     const Vec3 e1 = sym.e1.row(i).transpose(), e2 = sym.e2.row(i).transpose();
     if (static_cast<SymmetryClass>(sym.classes[i]) == SymmetryClass::axis) {
@@ -114,6 +116,17 @@ Candidates candidate_grasps(const MedialAxis& ma, const LocalSymmetry& sym, cons
         const Vec3 normal = e1.cross(e2).normalized();
         add(i, normal, e1);
         add(i, -normal, e1);
+      }
+    }
+    if (has_top_down) {
+      // roll 0: the sphere's e1 laid into the table plane (any horizontal line if e1 is vertical)
+      Vec3 h = e1 - e1.dot(up) * up;
+      if (h.norm() < 1e-6) h = up.unitOrthogonal();
+      h.normalize();
+      const Vec3 g = up.cross(h);
+      for (int k = 0; k < o.top_down_rolls; ++k) {
+        const double t = M_PI * k / o.top_down_rolls;
+        add(i, -up, (std::cos(t) * h + std::sin(t) * g).normalized());
       }
     }
   }
@@ -141,6 +154,10 @@ void check(const CandidateOptions& o) {
   require(o.spread >= 0 && detail::finite(o.spread), "candidate_grasps", "spread", "be a length >= 0 in metres (0 = off)",
           o.spread);
   require(o.max_seeds >= 0, "candidate_grasps", "max_seeds", "be >= 0 (0 = all seed spheres)", o.max_seeds);
+  require(o.top_down.allFinite(), "candidate_grasps", "top_down", "be a finite direction (zero = off)",
+          o.top_down.norm());
+  require(o.top_down_rolls >= 1 && o.top_down_rolls <= 36, "candidate_grasps", "top_down_rolls", "be in 1..36",
+          o.top_down_rolls);
 }
 
 Candidates candidate_grasps(const MedialAxis& ma, const CandidateOptions& o) {

@@ -37,11 +37,13 @@ BASE_MIN_WIDTH = 0.06
 class Placement:
     """pose: how the object rests (its table plane in the object frame; pass it to
     ``plan_grasps(support=...)``); base: thickness (m) of a plate fixed under it (0: none);
-    note: why this placement."""
+    note: why this placement; dropped: the object was put down as it fell (in one of its
+    stable resting poses, which one not known to the robot), not stood up by a person."""
 
     pose: RestingPose
     base: float = 0.0
     note: str = ""
+    dropped: bool = False
 
     def __post_init__(self):
         if not (np.isfinite(self.base) and self.base >= 0):
@@ -98,7 +100,8 @@ def plan_for_placement(mesh, placement: Placement, hand="armar3_right", seed: in
                        top: Optional[int] = None, clearance: float = TABLE_CLEARANCE, robustness: bool = True,
                        **options):
     """``plan_grasps`` for the object standing as ``placement`` says: the table as support
-    plane raised by ``clearance`` (m), top grasps of flat parts (plane_normal_approaches) and
+    plane raised by ``clearance`` (m), top grasps of flat parts (plane_normal_approaches), every
+    seed also approached from straight above at several hand rolls (top_down), and
     TABLE_MAX_SEEDS seeds, or every seed when those give fewer than TABLE_MIN_FORCE_CLOSURE
     force-closure grasps (keyword arguments override); with ``top``, only its ``top``
     force-closure grasps of largest epsilon (None: all tried grasps; selection with
@@ -109,7 +112,7 @@ def plan_for_placement(mesh, placement: Placement, hand="armar3_right", seed: in
     if not (np.isfinite(clearance) and clearance >= 0):
         raise ValueError(f"plan_for_placement: clearance must be >= 0 m, got {clearance!r}")
     support = (placement.pose.normal, placement.pose.offset + clearance)
-    kw = dict(support=support, plane_normal_approaches=True, max_seeds=TABLE_MAX_SEEDS)
+    kw = dict(support=support, plane_normal_approaches=True, top_down=placement.pose.normal, max_seeds=TABLE_MAX_SEEDS)
     kw.update(options)
     gs = matgrasp.plan_grasps(mesh, hand=hand, seed=seed, **kw)
     if "max_seeds" not in options and gs.force_closure.sum() < TABLE_MIN_FORCE_CLOSURE:
@@ -117,6 +120,13 @@ def plan_for_placement(mesh, placement: Placement, hand="armar3_right", seed: in
     if top is not None:
         gs = gs.subset(gs.best(top))
     return with_robustness(gs, mesh, hand) if robustness else gs
+
+
+def stable_up_axes(mesh) -> np.ndarray:
+    """(K, 3) the object-frame axes that point up in the object's stable resting poses (the
+    table normals of ``resting_poses``): what perception may assume of an object put down as
+    it fell, without knowing which pose it fell into."""
+    return np.array([r.normal for r in resting_poses(mesh)], dtype=float).reshape(-1, 3)
 
 
 def upright_equivalent(pose, symmetry, placement: Placement) -> np.ndarray:
@@ -163,7 +173,8 @@ def dropped_placements(mesh, n: int, seed: int = 0, min_probability: float = 0.0
     p = np.array([r.probability for r in poses])
     rng = np.random.default_rng([seed, 0x0D50])
     drawn = rng.choice(len(poses), size=n, p=p / p.sum())
-    return [Placement(poses[i], note=f"dropped: resting pose {i} of {len(poses)} (p = {poses[i].probability:.2f})")
+    return [Placement(poses[i], note=f"dropped: resting pose {i} of {len(poses)} (p = {poses[i].probability:.2f})",
+                      dropped=True)
             for i in drawn]
 
 
@@ -196,5 +207,5 @@ def placement_for(mesh, name: Optional[str] = None) -> Placement:
     return default_placement(mesh)
 
 
-__all__ = ["Placement", "by_resting_pose", "default_placement", "dropped_placements", "upright_equivalent", "placement_for", "plan_for_placement", "bundled_placements",
+__all__ = ["Placement", "by_resting_pose", "default_placement", "dropped_placements", "upright_equivalent", "placement_for", "plan_for_placement", "bundled_placements", "stable_up_axes",
            "MIN_TIPPING_ANGLE", "TABLE_CLEARANCE", "TABLE_MAX_SEEDS", "TABLE_MIN_FORCE_CLOSURE"]

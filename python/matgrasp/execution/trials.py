@@ -177,7 +177,8 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
             believed, chosen, chosen_s = settled, selection, select_s
             pose_error = rotation_error = float("nan")
             if cfg.get("perception"):
-                believed, pose_error, rotation_error = _perceive(sim, database, name, settled, robot, scene, placement)
+                believed, pose_error, rotation_error = _perceive(sim, database, name, settled, robot, scene, placement,
+                                                                 mesh)
                 if believed is None:
                     trial = Trial(p, c, settled, AttemptRecord(), False, "not_recognized")
                     out.append(trial)
@@ -238,18 +239,22 @@ def _save_frames(path: Path, frames: dict) -> None:
     img.save(path)
 
 
-def _perceive(sim, database, name, truth, robot, scene, placement=None):
+def _perceive(sim, database, name, truth, robot, scene, placement=None, mesh=None):
     """The object's pose as the head cameras see it (None when it is not recognised), and its
     position and orientation errors against the simulator's truth. The robot first moves its
     arm out of view and looks at the table spot where objects are put (it knows the table, not
-    the object's pose). Of a
-    symmetric object's look-alike poses the one standing as ``placement`` says is taken
-    (``upright_equivalent``)."""
+    the object's pose), and how it was put down: stood up as ``placement`` says, or, dropped,
+    in one of its stable resting poses (``stable_up_axes`` of ``mesh``), not which. Of a symmetric object's look-alike poses the
+    one standing as ``placement`` says is taken (``upright_equivalent``: the one there are
+    grasps for)."""
     from matgrasp.execution.observe import look_at_table
-    from matgrasp.execution.placement import upright_equivalent
+    from matgrasp.execution.placement import stable_up_axes, upright_equivalent
     look_at_table(sim, robot, scene)
     images = sim.stereo_images()
-    upright = {name: placement.pose.normal} if placement is not None else None
+    # what the robot knows of how the object rests: stood up as placed, or, dropped, in one of
+    # its stable resting poses (not which)
+    ups = None if placement is None else stable_up_axes(mesh) if placement.dropped else placement.pose.normal
+    upright = {name: ups} if ups is not None else None
     found = [d for d in database.recognize(images.left, images.right, images.camera, upright=upright)
              if d.name == name]
     if not found:

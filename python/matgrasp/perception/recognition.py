@@ -73,10 +73,11 @@ def recognize(db, left, right, stereo, min_score: float = 0.9, max_candidates: i
               views_per_candidate: int = 2, segmentation: dict | None = None,
               iterations: int = 8, coarse_iterations: int = 4, finalists: int = 2, upright=None) -> list:
     """Detections, one per region pair, in the order of the pairs (largest regions first).
-    upright: {object name: (3,) object-frame axis known to point up} (how the objects were put
-    on the table); hypotheses of such an object whose axis points more than 45 deg off the
-    vertical are dropped when any other is left (silhouettes cannot tell a mug from the same mug
-    upside down and turned about)."""
+    upright: {object name: (3,) object-frame axis known to point up, or (K, 3) axes of which one
+    does} (how the objects can rest on the table: one axis for an object stood up, the normals
+    of its stable resting poses for one put down as it fell); hypotheses of such an object none
+    of whose axes points within 45 deg of the vertical are dropped when any other is left
+    (silhouettes cannot tell a mug from the same mug upside down and turned about)."""
     for name, img in (("left", left), ("right", right)):
         a = np.asarray(img)
         if a.ndim != 3 or a.shape[2] != 3 or a.dtype != np.uint8:
@@ -127,8 +128,9 @@ def recognize(db, left, right, stereo, min_score: float = 0.9, max_candidates: i
             fits.append((res.rms_px if np.isfinite(res.rms_px) else 1e9, i, v, res.pose))
         if upright:
             def stands(f):
-                axis = upright.get(db.objects[f[1]].name)
-                return axis is None or (f[3][:3, :3] @ np.asarray(axis, dtype=float))[2] >= np.cos(np.pi / 4)
+                axes = upright.get(db.objects[f[1]].name)
+                return axes is None or np.max((np.atleast_2d(np.asarray(axes, dtype=float)) @ f[3][:3, :3].T)[:, 2]) \
+                    >= np.cos(np.pi / 4)
             fits = [f for f in fits if stands(f)] or fits
         fits.sort(key=lambda f: f[0])
         scored = []

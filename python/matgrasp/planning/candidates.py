@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from typing import Optional
 
+import numpy as np
+
 from matgrasp import _core, arguments
 
 _S = _core.LocalSymmetryOptions()  # defaults, from the C++ options structs
@@ -50,7 +52,9 @@ def candidate_options(r_n: Optional[float] = None, k: Optional[float] = None,
                       axis_threshold: Optional[float] = None, plane_threshold: Optional[float] = None,
                       min_neighbours: Optional[int] = None, axis_directions: int = _C.axis_directions,
                       flipped: bool = _C.flipped, plane_normal_approaches: bool = _C.plane_normal_approaches,
-                      spread: Optional[float] = None, max_seeds: Optional[int] = None, seed: int = _C.seed, threads: int = _S.threads, symmetry: Optional[_core.LocalSymmetry] = None,
+                      spread: Optional[float] = None, max_seeds: Optional[int] = None, seed: int = _C.seed,
+                      top_down=None, top_down_rolls: int = _C.top_down_rolls,
+                      threads: int = _S.threads, symmetry: Optional[_core.LocalSymmetry] = None,
                       stage: str = "candidate_grasps") -> _core.CandidateOptions:
     """A checked CandidateOptions. Symmetry parameters left None come from ``symmetry`` (when
     given) or the defaults; max_seeds / spread None mean off."""
@@ -65,6 +69,12 @@ def candidate_options(r_n: Optional[float] = None, k: Optional[float] = None,
         axis_directions=axis_directions, flipped=flipped, plane_normal_approaches=plane_normal_approaches, spread=spread, max_seeds=max_seeds, seed=seed)
     if max_seeds is not None and max_seeds < 1:
         raise ValueError(f"{stage}: max_seeds must be >= 1 (None = all seed spheres), got {max_seeds!r}")
+    if top_down is not None:
+        up = np.asarray(top_down, dtype=float)
+        if up.shape != (3,) or not np.all(np.isfinite(up)) or np.linalg.norm(up) == 0:
+            raise ValueError(f"{stage}: top_down must be a non-zero (3,) direction (the table's up) or None, got {top_down!r}")
+        o.top_down = up / np.linalg.norm(up)
+    arguments.fill(o, stage, top_down_rolls=top_down_rolls)
     return arguments.checked(o)
 
 
@@ -78,7 +88,10 @@ def candidate_grasps(medial_axis: _core.MedialAxis, r_n: Optional[float] = None,
     from outside the rim toward the neighbourhood's centre of gravity, orientation along e1;
     spheres inside a plane give none. ``plane_normal_approaches`` (off: the paper's rules) adds
     approaches along both normals of a rim sphere's plane (top grasps of flat objects on a
-    table; with a ``support`` in the trial the one from below is dropped). ``flipped`` adds each candidate with the orientation
+    table; with a ``support`` in the trial the one from below is dropped). ``top_down`` (the
+    table's up direction in the object frame; None: off, the paper's rules) also approaches
+    every seed straight down, the hand at ``top_down_rolls`` orientations over a half turn
+    (reachable at any yaw of the object on the table). ``flipped`` adds each candidate with the orientation
     negated. ``spread`` (metres) keeps at most one seed sphere per cube of that size and
     ``max_seeds`` caps their number (spatially even, seeded by ``seed``): the sphere filter
     keeps thousands of seeds on real objects, and each seed gives up to 8 candidates.

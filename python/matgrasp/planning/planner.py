@@ -30,13 +30,14 @@ def planner_options(r_n: float = _P.candidates.symmetry.r_n, k: float = _P.candi
                     spread: Optional[float] = None, cone_edges: int = _P.trial.quality.cone_edges,
                     method: str = "expanding", threads: int = 0, min_extent: float = _P.min_extent,
                     max_extent: float = _P.max_extent, support=None,
-                    plane_normal_approaches: bool = _P.candidates.plane_normal_approaches) -> _core.PlannerOptions:
+                    plane_normal_approaches: bool = _P.candidates.plane_normal_approaches, top_down=None,
+                    top_down_rolls: int = _P.candidates.top_down_rolls) -> _core.PlannerOptions:
     """A checked PlannerOptions from the keyword arguments of ``plan_grasps``."""
     o = _core.PlannerOptions()
     o.medial_axis = medial_axis_options(samples, seed, stage="plan_grasps")
     o.candidates = candidate_options(r_n, k, min_object_angle, max_diameter, max_seeds=max_seeds,
                                      spread=spread, seed=seed, plane_normal_approaches=plane_normal_approaches,
-                                     stage="plan_grasps")
+                                     top_down=top_down, top_down_rolls=top_down_rolls, stage="plan_grasps")
     if max_seeds is None:
         o.candidates.max_seeds = 0  # every candidate
     o.trial = trial_options(mu, cone_edges, method=method, support=support, stage="plan_grasps")
@@ -87,7 +88,10 @@ def plan_grasps(mesh: MeshLike, hand="armar3_right", r_n: float = _P.candidates.
     frame or a RestingPose (``resting_poses``): grasps whose hand would cross it fail
     ("support_collision") and fingers stop on it; None plans for the object alone, as the
     paper does. plane_normal_approaches: rim spheres also approached along their plane's
-    normals (top grasps of flat objects; off by default, the paper's candidates). progress: print a line of counts and timings. medial_axis: reuse a
+    normals (top grasps of flat objects; off by default, the paper's candidates). top_down,
+    top_down_rolls: every seed also approached straight down against ``top_down`` (the
+    table's up in the object frame; None: off) at that many hand rolls over a half turn (see
+    candidate_grasps). progress: print a line of counts and timings. medial_axis: reuse a
     MedialAxis of this mesh (samples and seed then do not apply to it).
 
     Returns a GraspSet with one tried grasp per candidate: poses (G, 4, 4) in the object
@@ -128,7 +132,10 @@ def grasp_set(plan: _core.Plan, mesh: _core.TriangleMesh, hand: _core.HandModel,
                            "max_seeds": o.candidates.max_seeds or None, "spread": o.candidates.spread or None,
                            "cone_edges": o.trial.quality.cone_edges, "method": o.trial.quality.method.name,
                            "support": _support_info(o.trial),
-                           "plane_normal_approaches": bool(o.candidates.plane_normal_approaches)},
+                           "plane_normal_approaches": bool(o.candidates.plane_normal_approaches),
+                           "top_down": (None if not np.any(o.candidates.top_down) else
+                                        [float(x) for x in o.candidates.top_down]),
+                           "top_down_rolls": int(o.candidates.top_down_rolls)},
             "counts": {"spheres": len(plan.medial_axis), "candidates_all": _all_candidates(plan, o),
                        "tried": len(cands), "candidates": len(cands),
                        "force_closure": int(np.sum(trials.force_closure)),
@@ -165,4 +172,6 @@ def _all_candidates(plan: _core.Plan, o: _core.PlannerOptions) -> int:
     full.axis_directions = o.candidates.axis_directions
     full.flipped = o.candidates.flipped
     full.plane_normal_approaches = o.candidates.plane_normal_approaches
+    full.top_down = o.candidates.top_down
+    full.top_down_rolls = o.candidates.top_down_rolls
     return len(_core._candidate_grasps(plan.medial_axis, plan.symmetry, full))

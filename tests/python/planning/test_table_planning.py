@@ -128,6 +128,31 @@ def test_plane_normal_approaches_add_two_per_rim_candidate():
     assert np.abs(np.einsum("ij,ij->i", more.approaches, more.orientations)).max() < 1e-9
 
 
+def test_top_down_approaches_come_from_above_at_spread_rolls():
+    # Every seed sphere gets rolls x 2 (flipped) approaches straight down against the table's
+    # up (tilted here, so nothing is axis-aligned by accident), their orientations horizontal
+    # and 180/rolls degrees apart.
+    mesh = box_mesh()
+    ma = matgrasp.medial_axis(mesh, seed=0)
+    up = np.array([0.3, -0.2, 0.93])
+    up /= np.linalg.norm(up)
+    plain = matgrasp.candidate_grasps(ma)
+    seeds = len(np.unique(plain.sphere_index))
+    for rolls in (2, 3):
+        more = matgrasp.candidate_grasps(ma, top_down=up, top_down_rolls=rolls)
+        assert len(more) == len(plain) + 2 * rolls * seeds
+        down = np.flatnonzero(more.approaches @ up < -1 + 1e-9)
+        assert len(down) >= 2 * rolls * seeds
+        o = more.orientations[down]
+        assert np.abs(o @ up).max() < 1e-9
+        first = down[more.sphere_index[down] == more.sphere_index[down[0]]]
+        angles = np.degrees(np.arctan2(np.cross(more.orientations[first[0]], more.orientations[first]) @ up,
+                                       more.orientations[first] @ more.orientations[first[0]])) % 360
+        assert np.allclose(np.sort(angles), np.arange(2 * rolls) * 180 / rolls, atol=1e-6)
+    with pytest.raises(ValueError, match="top_down"):
+        matgrasp.candidate_grasps(ma, top_down=(0, 0, 0))
+
+
 def test_base_plate_holds_a_toppling_figure_upright():
     pytest.importorskip("mujoco")
     from matgrasp.execution.placement import Placement, placement_for

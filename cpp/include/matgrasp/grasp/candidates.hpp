@@ -13,6 +13,14 @@ struct CandidateOptions {
   // still spread along the rim, closing across it): top grasps of flat objects lying on a
   // table, whose in-plane rim approaches run into the table. Off: the paper's candidates.
   bool plane_normal_approaches = false;
+  // With a table: every seed sphere is also approached straight down, against this up
+  // direction of the table (object frame; zero = off, the paper's candidates), the hand
+  // turned to top_down_rolls orientations spread over a half turn (and their twins with
+  // flipped). Why: the object's yaw on the table is not known when planning, and an arm
+  // reaches a hand from above at about half of its rolls, from the side only from its own
+  // side of the object: grasps from above at spread rolls leave some executable at any yaw.
+  Vec3 top_down = Vec3::Zero();
+  int top_down_rolls = 2;
   // Fewer, well-spread candidates: at most one seed sphere per cube of this size (metres,
   // 0 = off), and at most max_seeds seed spheres (0 = off; the cube size then grows until
   // the count fits). Ties are broken by a seeded shuffle: deterministic.
