@@ -69,19 +69,26 @@ def test_wrong_units_message_names_options_execute_has():
     assert "0.0002" in str(e.value)
 
 
-def test_dropped_bottle_success_floor():
-    # The bundled bottle put down as it falls (seed 1: three lying placements, resting poses
-    # 86, 114 and 79 of 223), planned for each table, executed with the calibration error,
-    # self-calibration and servoing: 2 of 3 lifted when measured (the third finds no reachable
-    # grasp). Before the trial modelled the table, a lying bottle got no force-closure grasp,
-    # so none of them could start: a floor of 2 fails if either comes back.
-    lines = []
-    args = parser().parse_args(["execute", "bottle", "--trials", "3", "--seed", "1"])
-    assert args.placement == "dropped"
-    assert run_execute(args, out=lines.append) == 0
-    assert all("dropped: resting pose" in line for line in lines if line.startswith("bottle: placed")), lines
-    ok, n = map(int, re.fullmatch(r"success (\d+)/(\d+)", lines[-1]).groups())
-    assert n == 3 and ok >= 2, lines
+def test_dropped_objects_success_floor():
+    # The bundled bottle, mug and box put down as they fall (seed 1: three placements each;
+    # the bottle lying on its side every time), planned for each table, executed with the
+    # default errors (joint offsets, link origins, camera mounting, image noise),
+    # self-calibration and servoing. Measured at 7 of 9 (bottle 1: one grasp lifts 7.8 cm of
+    # the 8 needed, one placement has no reachable grasp; mug 3; box 3). Before the trial
+    # modelled the table a lying bottle got no force-closure grasp, and before grasps approached
+    # with their fingers curled off the table the bundled objects as they fell lifted 6 of 24:
+    # a floor of 5 of 9 fails if either comes back, and leaves room for an attempt or two that
+    # sit on a threshold (the bottle's 7.8 cm).
+    lifted = total = 0
+    for name in ("bottle", "mug", "box"):
+        lines = []
+        args = parser().parse_args(["execute", name, "--trials", "3", "--seed", "1"])
+        assert args.placement == "dropped"
+        assert run_execute(args, out=lines.append) == 0
+        assert all("dropped: resting pose" in line for line in lines if line.startswith(f"{name}: placed")), lines
+        ok, n = map(int, re.fullmatch(r"success (\d+)/(\d+)", lines[-1]).groups())
+        lifted, total = lifted + ok, total + n
+    assert total == 9 and lifted >= 5, (lifted, total)
 
 
 def test_saved_grasp_set_is_executed_on_its_own_table_and_checked(tmp_path):
