@@ -113,7 +113,8 @@ def _check_folder(out: pathlib.Path) -> None:
 def _plan(mesh, args, progress, ma=None):
     from matgrasp.planning.planner import run_planner
     return run_planner(mesh, hand=args.hand, r_n=args.r_n, k=args.k, mu=args.mu, seed=args.seed,
-                       samples=args.samples, max_seeds=args.max_seeds or None, progress=progress, medial_axis=ma)
+                       samples=args.samples, max_seeds=args.max_seeds or None, patch_grid=args.patch_grid,
+                       progress=progress, medial_axis=ma)
 
 
 SUMMARY_HEADER = (f"{'object':<12}{'spheres':>8}{'candidates':>12}{'tried':>7}{'closure':>9}{'best eps':>9}"
@@ -299,6 +300,9 @@ def build_parser() -> argparse.ArgumentParser:
                              "object (each seed gives up to 8 candidates: 4 approaches x 2 hand orientations); "
                              "0 tries all candidates (tens of thousands on real objects, minutes)")
         sp.add_argument("--seed", type=int, default=0, help="random seed (surface samples, thinning)")
+        sp.add_argument("--patch-grid", type=int, default=_P.trial.patch_grid, metavar="N",
+                        help="flat fingertips and jaw pads touch at N x N points over the touching area "
+                             "(0: one point contact per shape; 3 lets a parallel jaw hold a box)")
 
     sp = sub.add_parser("plan", parents=[common], formatter_class=_Formatter,
                         help="plan grasps of a mesh and save the GraspSet")

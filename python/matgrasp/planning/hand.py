@@ -24,7 +24,8 @@ def bundled_hands() -> list:
 
 def load_hand(name_or_path: Union[str, os.PathLike]) -> HandModel:
     """A hand model: a bundled hand by name (``"armar3_right"``, ``"parallel_jaw"``, see
-    ``bundled_hands()``) or any URDF file by path.
+    ``bundled_hands()``; also by the URDF's robot name, ``HandModel.name``, which grasp sets
+    record: ``"armar3_right_hand"``) or any URDF file by path.
 
     The URDF must use box, cylinder and sphere collision geometry only, have at least one
     movable joint without ``<mimic>``, and a link named ``gcp`` (grasp centre point).
@@ -37,6 +38,9 @@ def load_hand(name_or_path: Union[str, os.PathLike]) -> HandModel:
         name_or_path = os.fspath(name_or_path)
     if not isinstance(name_or_path, str):
         raise ValueError(f"load_hand: expected a hand name or a URDF path, got {type(name_or_path).__name__}")
+    # the name a GraspSet records (info["hand"]["name"]) is the URDF's robot name: it loads
+    # the same bundled hand back
+    name_or_path = _bundled_by_robot_name().get(name_or_path, name_or_path)
     path = name_or_path if ("/" in name_or_path or name_or_path.endswith(".urdf")) else str(HANDS_DIR / f"{name_or_path}.urdf")
     try:
         stamp = os.stat(path).st_mtime_ns
@@ -68,6 +72,18 @@ def closing_targets(joint_values, dof_names: Sequence[str], squeeze: float = SQU
     if lower is not None or upper is not None:
         q = np.clip(q, -np.inf if lower is None else lower, np.inf if upper is None else upper)
     return q
+
+
+@functools.lru_cache(maxsize=1)
+def _bundled_by_robot_name() -> dict:
+    """{URDF robot name: bundled file name} of the bundled hands whose two names differ."""
+    import xml.etree.ElementTree as ET
+    out = {}
+    for n in bundled_hands():
+        robot = ET.parse(HANDS_DIR / f"{n}.urdf").getroot().get("name")
+        if robot and robot != n:
+            out[robot] = n
+    return out
 
 
 @functools.lru_cache(maxsize=16)

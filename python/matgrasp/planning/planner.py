@@ -31,7 +31,8 @@ def planner_options(r_n: float = _P.candidates.symmetry.r_n, k: float = _P.candi
                     method: str = "expanding", threads: int = 0, min_extent: float = _P.min_extent,
                     max_extent: float = _P.max_extent, support=None,
                     plane_normal_approaches: bool = _P.candidates.plane_normal_approaches, top_down=None,
-                    top_down_rolls: int = _P.candidates.top_down_rolls) -> _core.PlannerOptions:
+                    top_down_rolls: int = _P.candidates.top_down_rolls,
+                    patch_grid: int = _P.trial.patch_grid) -> _core.PlannerOptions:
     """A checked PlannerOptions from the keyword arguments of ``plan_grasps``."""
     o = _core.PlannerOptions()
     o.medial_axis = medial_axis_options(samples, seed, stage="plan_grasps")
@@ -40,7 +41,8 @@ def planner_options(r_n: float = _P.candidates.symmetry.r_n, k: float = _P.candi
                                      top_down=top_down, top_down_rolls=top_down_rolls, stage="plan_grasps")
     if max_seeds is None:
         o.candidates.max_seeds = 0  # every candidate
-    o.trial = trial_options(mu, cone_edges, method=method, support=support, stage="plan_grasps")
+    o.trial = trial_options(mu, cone_edges, method=method, support=support, patch_grid=patch_grid,
+                            stage="plan_grasps")
     arguments.fill(o, "plan_grasps", threads=threads, min_extent=min_extent, max_extent=max_extent)
     return arguments.checked(o)
 
@@ -91,7 +93,9 @@ def plan_grasps(mesh: MeshLike, hand="armar3_right", r_n: float = _P.candidates.
     normals (top grasps of flat objects; off by default, the paper's candidates). top_down,
     top_down_rolls: every seed also approached straight down against ``top_down`` (the
     table's up in the object frame; None: off) at that many hand rolls over a half turn (see
-    candidate_grasps). progress: print a line of counts and timings. medial_axis: reuse a
+    candidate_grasps). patch_grid n > 0: a touching box shape (a flat fingertip or jaw pad)
+    contacts the object at n x n points over the touching area, not one (see try_grasps).
+    progress: print a line of counts and timings. medial_axis: reuse a
     MedialAxis of this mesh (samples and seed then do not apply to it).
 
     Returns a GraspSet with one tried grasp per candidate: poses (G, 4, 4) in the object
@@ -135,7 +139,8 @@ def grasp_set(plan: _core.Plan, mesh: _core.TriangleMesh, hand: _core.HandModel,
                            "plane_normal_approaches": bool(o.candidates.plane_normal_approaches),
                            "top_down": (None if not np.any(o.candidates.top_down) else
                                         [float(x) for x in o.candidates.top_down]),
-                           "top_down_rolls": int(o.candidates.top_down_rolls)},
+                           "top_down_rolls": int(o.candidates.top_down_rolls),
+                           "patch_grid": int(o.trial.patch_grid)},
             "counts": {"spheres": len(plan.medial_axis), "candidates_all": _all_candidates(plan, o),
                        "tried": len(cands), "candidates": len(cands),
                        "force_closure": int(np.sum(trials.force_closure)),

@@ -8,6 +8,7 @@ import pytest
 
 import matgrasp
 from matgrasp import HandModel, load_hand
+from matgrasp.resources import bundled_objects
 
 MM = 1e-3
 
@@ -175,3 +176,25 @@ def test_unknown_names_and_bad_arguments(armar, tmp_path):
         armar.frame_pose("wrist")
     with pytest.raises(ValueError):
         load_hand(42)
+
+
+def test_the_name_a_grasp_set_records_loads_the_same_hand():
+    for name in matgrasp.bundled_hands():
+        hand = matgrasp.load_hand(name)
+        back = matgrasp.load_hand(hand.name)       # what GraspSet.info["hand"]["name"] holds
+        assert back.source == hand.source and back.dof_names == hand.dof_names
+    with pytest.raises(ValueError):
+        matgrasp.load_hand("no_such_hand")
+
+
+def test_patch_contacts_let_a_parallel_jaw_hold_a_box():
+    # Each flat jaw touching a box face is one point contact without patches (no force closure
+    # can come of two points); a 3 x 3 patch per touching pad resists torques about the
+    # squeeze axis, so jaw grasps across the box close.
+    from matgrasp.cli import build_parser
+    box = bundled_objects()["box"]
+    point = matgrasp.plan_grasps(box, hand="parallel_jaw", max_seeds=16, samples=5000)
+    patch = matgrasp.plan_grasps(box, hand="parallel_jaw", max_seeds=16, samples=5000, patch_grid=3)
+    assert point.force_closure.sum() == 0 and patch.force_closure.sum() >= 10
+    assert patch.info["parameters"]["patch_grid"] == 3
+    assert build_parser().parse_args(["plan", "box.obj", "--patch-grid", "3"]).patch_grid == 3
