@@ -1041,6 +1041,22 @@ class CandidateOptions:
     @spread.setter
     def spread(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    @property
+    def top_down(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (3,) the table's up direction in the object frame: every seed also approached straight down against it; zero = off
+        """
+    @top_down.setter
+    def top_down(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        ...
+    @property
+    def top_down_rolls(self) -> int:
+        """
+        hand orientations of the top-down approaches over a half turn (twins with flipped)
+        """
+    @top_down_rolls.setter
+    def top_down_rolls(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
 class Candidates:
     """
     Candidate grasps: target, approach and hand orientation.
