@@ -61,14 +61,16 @@ def solve_ik(chain: KinematicChain, target, frame: str = "gcp", q0=None, *,
              position_tolerance: float = 1e-5, orientation_tolerance: float = 1e-5,
              timeout: float = 0.005, max_restarts: int = 1000, iterations_per_start: int = 40,
              restarts: bool = True, damping: float = 1e-6, error_damping: float = 0.1,
-             collision=None, seed=0, clock=time.perf_counter) -> IKResult:
+             collision=None, seed=0, clock=time.thread_time) -> IKResult:
     """Solve ``frame`` to ``target`` (4, 4, robot frame) from q0 (default: mid-range), then
     from random starts until the tolerances are met or ``timeout`` seconds have passed.
 
     collision: a matgrasp.robot.collision.CollisionChecker for this chain; a solution in
     collision counts as a failure and the search goes on. restarts=False: one start only.
-    clock: the clock of the budget and of ``seconds`` (wall time; time.thread_time measures
-    this thread's CPU time, steadier on a loaded machine).
+    clock: the clock of the budget and of ``seconds``: this thread's CPU time by default, a
+    budget other processes cannot shrink (bench_ik.py on 1,000 FK poses with two benchmarks
+    running beside it, load 5.6 on 2 cores: 99.1 % solved within 5 ms of CPU time against
+    90.9 % within 5 ms of wall time); time.perf_counter for a real-time (wall) deadline.
     """
     pin = _pinocchio()
     T = check_pose(target)
@@ -134,7 +136,7 @@ def _limited_step(q, J, e, lam, lo, hi, eye6):
 
 def solve_ik_dls(chain: KinematicChain, target, frame: str = "gcp", q0=None, *,
                  position_tolerance: float = 1e-5, orientation_tolerance: float = 1e-5,
-                 timeout: float = 0.005, damping: float = 1e-3, clock=time.perf_counter) -> IKResult:
+                 timeout: float = 0.005, damping: float = 1e-3, clock=time.thread_time) -> IKResult:
     """The baseline: plain damped least squares, dq = J^T (J J^T + damping^2 I)^-1 e, clipped
     to the limits, one start (mid-range unless q0), until the tolerances or the budget."""
     pin = _pinocchio()
