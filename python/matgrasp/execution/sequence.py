@@ -183,6 +183,19 @@ def _approach_waypoints(chain, T_pre, T_grasp, q, offset, n: int):
     return out
 
 
+def _lift_q(chain, q, height: float):
+    """The chain's joints with the hand ``height`` m above where it is at ``q`` (same
+    orientation): local IK, else restarts kept within MAX_APPROACH_JOINT_STEP of q (local IK
+    stalls near a joint limit); None when the arm cannot lift there."""
+    target = chain.fk(q, HAND_FRAME)
+    target[2, 3] += height
+    r = _ik_local(chain, target, q)
+    if not step_failed(r):
+        return r.q
+    r = chain.ik(target, frame=HAND_FRAME, q0=q, position_tolerance=1e-4, orientation_tolerance=1e-3, timeout=0.05)
+    return r.q if r.success and np.max(np.abs(r.q - q)) <= MAX_APPROACH_JOINT_STEP else None
+
+
 def _ik_local(chain, target, q0):
     return chain.ik(target, frame=HAND_FRAME, q0=q0, restarts=False, position_tolerance=1e-4,
                     orientation_tolerance=1e-3, timeout=0.02)
@@ -253,6 +266,9 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
                                np.zeros(3), o.approach_waypoints) is None:
             record.tried.append((int(selection.index[i]), "approach_unreachable"))
             continue
+        if _lift_q(chain, selection.q[i], o.lift) is None:  # a grasp the arm could not lift
+            record.tried.append((int(selection.index[i]), "lift_unreachable"))
+            continue
         path = _collision_free_path(chain, checker, chain_q(driver, chain), selection.pregrasp_q[i],
                                     selection.pregrasp_poses[i], selection.poses[i], o, sweep)
         if path is None:
@@ -322,15 +338,11 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
     clock.stage("close")
     notify("close")
 
-    q = chain_q(driver, chain)
-    T_now = chain.fk(q, HAND_FRAME)
-    T_lift = T_now.copy()
-    T_lift[2, 3] += o.lift
-    r = _ik_local(chain, T_lift, q)
-    if step_failed(r):
+    q_lift = _lift_q(chain, chain_q(driver, chain), o.lift)
+    if q_lift is None:
         record.reason = "lift_ik_failed"
         return record
-    move_chain(driver, chain, r.q, o.joint_speed, o.lift_time, settle=0.0)
+    move_chain(driver, chain, q_lift, o.joint_speed, o.lift_time, settle=0.0)
     clock.stage("lift")
     driver.wait(o.hold_time)
     hs = driver.hand_state()
