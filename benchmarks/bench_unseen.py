@@ -31,7 +31,7 @@ import unseen_objects  # noqa: E402
 
 import matgrasp  # noqa: E402
 from matgrasp.execution.placement import by_resting_pose, dropped_placements, plan_for_placement  # noqa: E402
-from matgrasp.execution.trials import CONDITIONS, run_trials, unstarted  # noqa: E402
+from matgrasp.execution.trials import CONDITIONS, run_trials, trial_line, unstarted  # noqa: E402
 
 
 def run_object(obj, drops: int, seed: int, condition: str, robot, log, top=None, database=None):
@@ -53,7 +53,7 @@ def run_object(obj, drops: int, seed: int, condition: str, robot, log, top=None,
         trials += run_trials(mesh, gs, name=obj.name, trials=count, seed=seed * 100 + g, conditions=(condition,),
                              robot=robot, placement=placement, first=len(trials), mass=mass, friction=friction,
                              database=database,
-                             progress=(lambda t: log(f"    {t.placement}: {'ok' if t.success else t.reason}")))
+                             progress=(lambda t: log(f"    {obj.name} {trial_line(t)}")))
     repair = mesh.report.repair_method or "-"
     return trials, fc, repair, time.perf_counter() - t0
 
