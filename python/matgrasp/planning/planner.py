@@ -66,9 +66,10 @@ def run_planner(mesh: MeshLike, hand="armar3_right", r_n: float = _P.candidates.
     if progress:
         c = gs.info["counts"]
         s = plan.seconds
+        # the axis / rim breakdown counts the tried candidates, so it stands beside them
         print(f"medial axis: {c['spheres']} spheres in {s.medial_axis:.2f} s; candidates: "
-              f"{c['candidates_all']:,} ({c['axis_candidates']} axis, {c['rim_candidates']} rim), "
-              f"{c['tried']} tried (max_seeds {options.get('max_seeds', _P.candidates.max_seeds)}) in "
+              f"{c['candidates_all']:,}, {c['tried']} tried ({c['axis_candidates']} axis, {c['rim_candidates']} rim; "
+              f"max_seeds {options.get('max_seeds', _P.candidates.max_seeds)}) in "
               f"{s.candidates:.2f} s; trials: {c['force_closure']} force closure in {s.trials:.2f} s")
     return plan, gs
 
