@@ -211,7 +211,8 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
                     trial.shake_held = monitor.shake(gt).shake_held
             trial.wall_seconds = time.perf_counter() - t
             if frames:
-                _save_frames(Path(pictures) / f"execution_{name}_{c}.png", frames)
+                _save_frames(Path(pictures) / f"execution_{name}_{c}.png", frames,
+                             f"{name}, placement {p}, {c}: {'success' if trial.success else 'FAIL'} ({trial.reason})")
             sim.close()
             out.append(trial)
             if progress:
@@ -228,15 +229,26 @@ def _model_error(chain, at_close: dict, offsets) -> float:
     return float(np.linalg.norm(at_close["hand_close"][:3, 3] - chain.fk(q, "hand_base")[:3, 3]))
 
 
-def _save_frames(path: Path, frames: dict) -> None:
-    from PIL import Image
-    panels = [frames[k] for k in ("pregrasp", "close", "hold") if k in frames]
-    if not panels:
+def _save_frames(path: Path, frames: dict, title: str = "") -> None:
+    """The external camera at pre-grasp, close and hold side by side, each panel named and the
+    attempt (object, placement, condition, outcome) written above them."""
+    from PIL import Image, ImageDraw
+    stages = [k for k in ("pregrasp", "close", "hold") if k in frames]
+    if not stages:
         return
     path.parent.mkdir(parents=True, exist_ok=True)
-    img = Image.fromarray(np.hstack(panels))
-    img = img.resize((img.width // 2, img.height // 2), Image.LANCZOS)
-    img.save(path)
+    img = Image.fromarray(np.hstack([frames[k] for k in stages]))
+    img = img.resize((img.width // 2, img.height // 2), Image.Resampling.LANCZOS)
+    out = Image.new("RGB", (img.width, img.height + 22), "white")
+    out.paste(img, (0, 22))
+    draw = ImageDraw.Draw(out)
+    draw.text((6, 5), title, fill="black")
+    width = img.width // len(stages)
+    for j, k in enumerate(stages):
+        label = {"pregrasp": "pre-grasp", "close": "closed", "hold": "after the lift"}[k]
+        draw.rectangle([j * width + 4, 26, j * width + 8 + 7 * len(label), 40], fill="white")
+        draw.text((j * width + 6, 27), label, fill="black")
+    out.save(path)
 
 
 def _perceive(sim, database, name, truth, robot, scene, placement=None, mesh=None):

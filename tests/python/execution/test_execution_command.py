@@ -44,6 +44,10 @@ def test_one_attempt_on_the_bottle(tmp_path):
     assert len(records) == 1 and records[0]["success"] and records[0]["rise"] > 0.08
     assert records[0]["record"]["stage"] == "done"
     assert (tmp_path / "execution_bottle_open_loop.png").stat().st_size > 10_000
+    from PIL import Image
+    png = np.asarray(Image.open(tmp_path / "execution_bottle_open_loop.png").convert("L"))
+    # three half-size 640 x 480 frames under a 22 px title band with the attempt written in it
+    assert png.shape == (240 + 22, 3 * 320) and (png[:22] < 100).any() and (png[:22] == 255).mean() > 0.8
 
 
 def test_bad_arguments_raise(tmp_path):
