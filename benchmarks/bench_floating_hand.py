@@ -83,21 +83,23 @@ def main(argv=None):
         rig = FloatingHandRig(obj, settings=settings)
         top, median, extra, others = chosen_grasps(gs, args.per_object, args.non_fc, rng)
         results = {}
+        sim_seconds = 0.0
         t0 = time.perf_counter()
         for g in np.concatenate([top, median, extra, others]).astype(int):
             q = gs.joint_values[g]
             if args.close == "full":
                 q = np.where([d != "palm_flexion" for d in rig.dofs], rig.model.actuator_ctrlrange[:, 1], q)
             results[g] = rig.trial(gs.poses[g], q, squeeze=args.squeeze)
+            sim_seconds += float(rig.data.time)  # each trial starts from time 0 (mj_resetData)
         wall = (time.perf_counter() - t0) / max(1, len(results))
-        sim_t = 3.0 + 3.0  # close + settle 1 s, lift + hold 2 s, shake 3 s (when held)
+        sim_t = sim_seconds / max(1, len(results))  # measured: simulated seconds per trial
         fc = np.concatenate([top, median, extra]).astype(int)
         held = lambda ids: sum(results[g].held for g in ids)
         shake = sum(bool(results[g].shake_held) for g in fc)
         fails = collections.Counter(results[g].reason for g in fc if not results[g].held)
         print(f"| {name} | {obj.mass:.3f} | {len(obj.decomposition)} | {held(fc)}/{len(fc)} | {held(top)}/{len(top)} | "
               f"{held(median)}/{len(median)} | {shake}/{len(fc)} | {held(others)}/{len(others)} | {wall:.2f} | "
-              f"{sim_t:.0f} | {dict(fails)} |", flush=True)
+              f"{sim_t:.1f} | {dict(fails)} |", flush=True)
         totals.update(fc_held=held(fc), fc=len(fc), top=held(top), ntop=len(top), med=held(median),
                       nmed=len(median), shake=shake, other=held(others), nother=len(others))
     t = totals
