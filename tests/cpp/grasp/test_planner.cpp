@@ -23,10 +23,13 @@ TEST(Planner, BundledBoxGetsForceClosureGraspsWithTheArmarHand) {
     EXPECT_EQ(fc, plan.trials.epsilon[g] > 0);
     closure += fc;
   }
-  EXPECT_GT(closure, 0);
+  // 8 seeds give 16 candidates (one rim approach, both hand orientations); 11 are force closure
+  // when measured: a floor of 8 fails if a third of them is lost.
+  EXPECT_EQ(plan.trials.size(), 16);
+  EXPECT_GE(closure, 8);
   EXPECT_EQ(plan.trials.contact_offsets[plan.trials.size()], plan.trials.contact_points.rows());
   EXPECT_GT(plan.seconds.medial_axis, 0);
-  EXPECT_GE(plan.seconds.trials, 0);
+  EXPECT_GT(plan.seconds.trials, 0);  // 16 trials ran: their clock moved
 
   // The same medial axis passed back in gives the same trials, bit for bit.
   const Plan again = plan_grasps(box, *hand, o, plan.medial_axis);

@@ -21,7 +21,9 @@ def bottle_plan():
 def test_bottle_plan_has_force_closure_grasps_that_hold_the_bottle(bottle_plan):
     gs = bottle_plan
     assert len(gs) > 0 and len(gs) <= 16 * 8
-    assert gs.force_closure.sum() >= 0.3 * len(gs)
+    # 69 of the 94 candidates of 16 seeds (73 %) are force closure when measured: 60 % fails if
+    # a sixth of them is lost
+    assert gs.force_closure.sum() >= 0.6 * len(gs)
     best = gs.best(1)[0]
     p, n = gs.contacts(best)
     assert len(p) >= 3 and gs.epsilon[best] > 0
