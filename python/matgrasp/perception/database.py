@@ -19,11 +19,10 @@ import types
 
 import numpy as np
 
-from matgrasp.perception._opencv import cv2
 from matgrasp.perception.eigenspace import Eigenspace
-from matgrasp.perception.silhouette import SilhouetteModel, fibonacci_sphere
+from matgrasp.perception.silhouette import SilhouetteModel
 from matgrasp.perception.symmetry import ObjectSymmetry, detect_symmetry
-from matgrasp.perception.views import look_rotation, normalise, render_direction_contours, roll
+from matgrasp.perception.views import training_views
 
 FORMAT = "matgrasp.perception.ObjectDatabase/1"
 
@@ -76,34 +75,6 @@ def _as_mesh_arrays(mesh):
     return np.asarray(m.vertices, dtype=float), np.asarray(m.faces, dtype=np.int64)
 
 
-def _object_views(model: SilhouetteModel, opt: TrainOptions):
-    """Normalised views (N, D), rotations (N, 3, 3) and centroid offsets (N, 2)."""
-    n = opt.n_directions * opt.n_rolls
-    views = np.empty((n, opt.image_size ** 2), np.float32)
-    rots = np.empty((n, 3, 3))
-    offsets = np.empty((n, 2))
-    angles = 2 * np.pi * np.arange(opt.n_rolls) / opt.n_rolls
-    k = 0
-    for d in fibonacci_sphere(opt.n_directions):
-        r_co = look_rotation(d)
-        contours = render_direction_contours(model, r_co, opt.focal_px, opt.distance)
-        # silhouette centroid relative to the principal point (where the 3D centroid projects)
-        canvas_off = np.concatenate(contours).min(0) - 2
-        size = (np.concatenate(contours).max(0) - canvas_off + 3).astype(int)
-        mask = np.zeros((size[1], size[0]), np.uint8)
-        cv2().fillPoly(mask, [np.round(c - canvas_off).astype(np.int32) for c in contours], 255)
-        m = cv2().moments(mask, binaryImage=True)
-        centre = np.array([m["m10"] / m["m00"], m["m01"] / m["m00"]]) + canvas_off
-        for a in angles:
-            c, s = np.cos(a), np.sin(a)
-            rot2 = np.array([[c, s], [-s, c]])
-            views[k] = normalise([p @ rot2 for p in contours], opt.image_size)
-            rots[k] = roll(a) @ r_co
-            offsets[k] = (centre @ rot2) / opt.focal_px * opt.distance
-            k += 1
-    return views, rots, offsets
-
-
 class ObjectDatabase:
     """Known objects for recognition. Build with ObjectDatabase.train({name: mesh}) or load a
     saved one; recognize(left, right, stereo) finds them in a stereo pair."""
@@ -140,7 +111,8 @@ class ObjectDatabase:
         for name, mesh in meshes.items():
             v, f = _as_mesh_arrays(mesh)
             sil = SilhouetteModel(v, f)
-            views, rots, offsets = _object_views(sil, opt)
+            views, rots, offsets = training_views(sil, opt.n_directions, opt.n_rolls, opt.image_size,
+                                                  opt.focal_px, opt.distance)
             dims = min(opt.object_dims, views.shape[1], len(views) - 1)
             space = Eigenspace.fit(views, dims, seed=opt.seed)
             sym = detect_symmetry(sil, seed=opt.seed)

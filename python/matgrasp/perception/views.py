@@ -91,17 +91,33 @@ def render_direction_contours(model: SilhouetteModel, r_co: np.ndarray, focal: f
 
 
 def training_views(model: SilhouetteModel, n_directions: int, n_rolls: int, size: int,
-                   focal: float = 530.0, distance: float = 0.75) -> np.ndarray:
-    """(n_directions * n_rolls, size*size) float32 normalised views, in the order of
-    view_rotations(n_directions, n_rolls)."""
-    out = np.empty((n_directions * n_rolls, size * size), np.float32)
+                   focal: float = 530.0, distance: float = 0.75):
+    """The views an object is trained on (ObjectDatabase.train): (N, size*size) float32
+    normalised views, N = n_directions * n_rolls, in the order of view_rotations; their
+    rotations R_co (N, 3, 3); and each view's silhouette-centroid offset (N, 2) from the
+    principal point, at unit depth and unit focal length. One render per direction: a roll
+    about the optical axis rotates its contour."""
+    n = n_directions * n_rolls
+    views = np.empty((n, size * size), np.float32)
+    rots = np.empty((n, 3, 3))
+    offsets = np.empty((n, 2))
     angles = 2 * np.pi * np.arange(n_rolls) / n_rolls
     k = 0
     for d in fibonacci_sphere(n_directions):
-        contours = render_direction_contours(model, look_rotation(d), focal, distance)
+        r_co = look_rotation(d)
+        contours = render_direction_contours(model, r_co, focal, distance)
+        # silhouette centroid relative to the principal point (where the 3D centroid projects)
+        canvas_off = np.concatenate(contours).min(0) - 2
+        extent = (np.concatenate(contours).max(0) - canvas_off + 3).astype(int)
+        mask = np.zeros((extent[1], extent[0]), np.uint8)
+        cv2().fillPoly(mask, [np.round(c - canvas_off).astype(np.int32) for c in contours], 255)
+        m = cv2().moments(mask, binaryImage=True)
+        centre = np.array([m["m10"] / m["m00"], m["m01"] / m["m00"]]) + canvas_off
         for a in angles:
             c, s = np.cos(a), np.sin(a)
-            rot = np.array([[c, s], [-s, c]])  # row vectors: p' = Rz(a)[:2,:2] p
-            out[k] = normalise([p @ rot for p in contours], size)
+            rot2 = np.array([[c, s], [-s, c]])  # row vectors: p' = Rz(a)[:2,:2] p
+            views[k] = normalise([p @ rot2 for p in contours], size)
+            rots[k] = roll(a) @ r_co
+            offsets[k] = (centre @ rot2) / focal * distance
             k += 1
-    return out
+    return views, rots, offsets

@@ -61,8 +61,10 @@ def test_roll_of_a_view_is_a_rotation_of_its_image():
     about the principal point, so training rolls one rendered contour."""
     m = model("mug")
     d = np.array([0.3, -0.5, 0.6])
-    views = training_views(m, 1, 8, 32)  # direction of a 1-point Fibonacci sphere: (0,0,1)-ish
-    rots = view_rotations(1, 8)
+    views, rots, offsets = training_views(m, 1, 8, 32)  # a 1-point Fibonacci sphere: (0,0,1)-ish
+    assert np.allclose(rots, view_rotations(1, 8))
+    # the centroid offset turns with the roll, its length stays
+    assert np.allclose(np.linalg.norm(offsets, axis=1), np.linalg.norm(offsets[0]), atol=1e-12)
     for k in (1, 3, 6):
         direct = normalise(render_direction_contours(m, rots[k], 530.0, 0.75), 32)
         assert views[k] @ direct > 0.97
@@ -74,7 +76,7 @@ def test_roll_of_a_view_is_a_rotation_of_its_image():
 
 def test_eigenspace_finds_a_stored_view_and_its_neighbour():
     m = model("box")
-    views = training_views(m, 60, 12, 32)
+    views, _, _ = training_views(m, 60, 12, 32)
     space = Eigenspace.fit(views, 20)
     assert space.basis.shape == (20, 1024)
     assert np.allclose(space.basis @ space.basis.T, np.eye(20), atol=1e-4)
