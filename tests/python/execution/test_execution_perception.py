@@ -36,7 +36,10 @@ def test_bottle_executed_on_its_perceived_pose(database):
         # The perception goals: median translation <= 3 mm, rotation <= 3 deg (symmetry-aware).
         assert t.pose_error < 0.003 and np.degrees(t.rotation_error) < 3.0, (t.pose_error, t.rotation_error)
         assert t.success == (t.reason == "held")
-    assert sum(t.success for t in trials) >= 1
+    # Both lift when measured (with the default errors: joint offsets, link origins, camera
+    # mounting, image noise; perceived 2.9 and 0.9 mm off): the seeds fix the simulation, so
+    # either failing is a change in perception, selection or execution.
+    assert sum(t.success for t in trials) == 2
 
 
 def test_perception_condition_needs_a_database_that_knows_the_object(database):
