@@ -17,7 +17,7 @@ Pairs checked:
 The hand's joints are locked at the chain's reference configuration (open by default);
 ``set_hand`` puts them at another posture (the one a grasp approaches with: fingers that
 would cross the table curled off it) without rebuilding the checker (building one takes
-~0.6 s, moving the hand's shapes ~0.1 ms).
+~0.6 s, moving the hand's shapes 0.16 ms).
 """
 
 from __future__ import annotations
