@@ -30,6 +30,7 @@ from matgrasp.execution.servo import CHAIN, HAND_FRAME, SERVO_THRESHOLD, chain_q
 from matgrasp.execution.sweep import HandSweep
 from matgrasp.planning.hand import SQUEEZE, closing_targets
 from matgrasp.robot.driver import ArmarDriver
+from matgrasp.robot.selection import hand_joints
 
 #: The largest joint change (rad) between approach waypoints 2.5 cm apart that is still the
 #: same arm configuration (a restarted IK may find another one).
@@ -170,30 +171,30 @@ def _approach_waypoints(chain, T_pre, T_grasp, q, offset, n: int):
     for s in np.linspace(0, 1, n + 1)[1:]:
         target = np.asarray(T_grasp, dtype=float).copy()
         target[:3, 3] = T_pre[:3, 3] + (T_grasp[:3, 3] - T_pre[:3, 3]) * s - offset
-        r = _ik_local(chain, target, q)
-        if step_failed(r):
-            # local IK can stall near a joint limit: restarts, but only a solution close to
-            # the arm's current configuration (no swing of the arm next to the object)
-            r = chain.ik(target, frame=HAND_FRAME, q0=q, position_tolerance=1e-4, orientation_tolerance=1e-3,
-                         timeout=0.05)
-            if not r.success or np.max(np.abs(r.q - q)) > MAX_APPROACH_JOINT_STEP:
-                return None
-        q = r.q
+        q = _ik_near(chain, target, q)
+        if q is None:
+            return None
         out.append(q)
     return out
 
 
-def _lift_q(chain, q, height: float):
-    """The chain's joints with the hand ``height`` m above where it is at ``q`` (same
-    orientation): local IK, else restarts kept within MAX_APPROACH_JOINT_STEP of q (local IK
-    stalls near a joint limit); None when the arm cannot lift there."""
-    target = chain.fk(q, HAND_FRAME)
-    target[2, 3] += height
+def _ik_near(chain, target, q):
+    """Joints reaching ``target`` close to ``q``: local IK, else restarts kept within
+    MAX_APPROACH_JOINT_STEP of q (local IK can stall near a joint limit; no swing of the arm
+    next to the object); None when there is none."""
     r = _ik_local(chain, target, q)
     if not step_failed(r):
         return r.q
     r = chain.ik(target, frame=HAND_FRAME, q0=q, position_tolerance=1e-4, orientation_tolerance=1e-3, timeout=0.05)
     return r.q if r.success and np.max(np.abs(r.q - q)) <= MAX_APPROACH_JOINT_STEP else None
+
+
+def _lift_q(chain, q, height: float):
+    """The chain's joints with the hand ``height`` m above where it is at ``q`` (same
+    orientation), or None when the arm cannot lift there."""
+    target = chain.fk(q, HAND_FRAME)
+    target[2, 3] += height
+    return _ik_near(chain, target, q)
 
 
 def _ik_local(chain, target, q0):
@@ -260,7 +261,7 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
         # the hand approaches in the grasp's approach posture: open, fingers that would cross
         # the table curled off it (the planner's trial)
         approach_hand = np.asarray(selection.approach_hand_q[i], dtype=float)
-        checker.set_hand({d: float(v) for d, v in zip(names, approach_hand) if d in robot.joint_names})
+        checker.set_hand(hand_joints(names, approach_hand, robot))
         sweep = HandSweep(chain, approach_hand, object_mesh, T_obj) if object_mesh is not None else None
         if _approach_waypoints(chain, selection.pregrasp_poses[i], selection.poses[i], selection.pregrasp_q[i],
                                np.zeros(3), o.approach_waypoints) is None:

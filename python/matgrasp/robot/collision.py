@@ -113,6 +113,7 @@ class CollisionChecker:
         for a, b in pairs:
             geom.addCollisionPair(pin.CollisionPair(a, b))
         self._hand_geoms = self._hand_shapes(geom, sorted(hand))
+        self._full_data = full.createData()
         self.geom = geom
         self.names = names
         self.data = chain.model.createData()
@@ -133,8 +134,8 @@ class CollisionChecker:
             self.disabled_pairs = []
 
     def _hand_shapes(self, geom, hand_ids):
-        """[(reduced geometry id, full model geometry, full parent joint, reduced parent joint in
-        the full model)] of the hand's shapes, for set_hand."""
+        """[(reduced geometry id, its placement on its full-model joint, that joint, the joint it
+        rides on in the reduced model, as a full-model id)] of the hand's shapes, for set_hand."""
         full, full_geom = self.chain.robot.model, self.chain.robot.collision_model
         by_name = {g.name: g for g in full_geom.geometryObjects}
         out = []
@@ -153,17 +154,14 @@ class CollisionChecker:
         the checks that follow."""
         pin = _pinocchio()
         robot = self.chain.robot
+        values = {name: float(v) for name, v in dict(values).items()}
+        values.update({name: mult * values[lead] + off for name, (lead, mult, off) in robot.mimic.items()
+                       if lead in values})
         q = self.chain.reference_q.copy()
-        for name, v in dict(values).items():
+        for name, v in values.items():
             if name not in robot.joint_names:
                 raise ValueError(f"set_hand: {name!r} is not a joint of {robot.name}")
-            q[robot.model.joints[robot.model.getJointId(name)].idx_q] = float(v)
-        values = dict(values)
-        for name, (lead, mult, off) in robot.mimic.items():
-            if lead in values:
-                q[robot.model.joints[robot.model.getJointId(name)].idx_q] = mult * float(values[lead]) + off
-        if getattr(self, "_full_data", None) is None:
-            self._full_data = robot.model.createData()
+            q[robot.model.joints[robot.model.getJointId(name)].idx_q] = v
         data = self._full_data
         pin.forwardKinematics(robot.model, data, q)
         for i, local, parent, carrier in self._hand_geoms:

@@ -71,10 +71,10 @@ def _robustness(grasp_set) -> np.ndarray:
     return np.zeros(len(grasp_set.epsilon)) if r is None else np.nan_to_num(np.asarray(r, dtype=float), nan=0.0)
 
 
-def _hand_joints(grasp_set, g: int, robot) -> Dict[str, float]:
-    """{robot joint: value} of grasp g's approach posture (DoFs the robot lacks are left out)."""
-    return {n: float(v) for n, v in zip(grasp_set.dof_names, grasp_set.approach_joint_values[g])
-            if n in robot.joint_names}
+def hand_joints(dof_names, values, robot) -> Dict[str, float]:
+    """{robot joint: value} of hand DoF ``values`` named ``dof_names`` (DoFs the robot lacks
+    are left out): what CollisionChecker.set_hand takes."""
+    return {n: float(v) for n, v in zip(dof_names, values) if n in robot.joint_names}
 
 
 def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = True, *,
@@ -165,7 +165,7 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = T
                 open_[rest] = False
                 break
             if checker is not None:
-                checker.set_hand(_hand_joints(grasp_set, g, robot))
+                checker.set_hand(hand_joints(grasp_set.dof_names, grasp_set.approach_joint_values[g], robot))
             r = solve_ik(kc, hand[g], frame="hand_base", collision=checker, timeout=ik_timeout,
                          max_restarts=ik_restarts, seed=seed + int(g), clock=ik_clock)
             if not r.success:
