@@ -25,6 +25,7 @@ from typing import Callable, Optional
 import numpy as np
 
 from matgrasp.execution.gaze import gaze_angles
+from matgrasp.execution.physics_check import PhysicsCheck, rank_by_physics
 from matgrasp.execution.records import AttemptRecord
 from matgrasp.execution.servo import CHAIN, HAND_FRAME, SERVO_THRESHOLD, chain_q, move_chain, servo_to, step_failed
 from matgrasp.execution.sweep import HandSweep
@@ -72,6 +73,9 @@ class ExecutionOptions:
     via_heights: tuple = (0.1, 0.2, 0.3)
     via_backoffs: tuple = (0.0, 0.1)
     blocked_margin: float = 0.03
+    #: try the selected grasps in physics first, on the table, and execute those that lift
+    #: first (execution/physics_check; needs MuJoCo and the object's mesh); None: skip
+    physics_check: Optional[PhysicsCheck] = PhysicsCheck()
 
     def __post_init__(self):
         for name in ("servo_threshold", "joint_speed", "min_move_time", "approach_time", "hand_effort",
@@ -92,13 +96,19 @@ def select_for_execution(grasp_set, object_pose, robot, options: "ExecutionOptio
     """select_grasps with the options' pre-grasp distance; when that leaves no grasp, again
     with the shorter ``options.pregrasp_fallbacks`` (each grasp at the first of them whose
     pre-grasp is reachable). Grasps with a reachable 10 cm pre-grasp keep it; the upright star
-    on its tips has none at some yaws, but grasps 5-7 cm back."""
+    on its tips has none at some yaws, but grasps 5-7 cm back. With ``options.physics_check``
+    and the object's mesh, the selected grasps are then ranked by trying them in physics
+    (rank_by_physics)."""
     from matgrasp.robot.selection import select_grasps
     kw = dict(scene=scene, object_mesh=object_mesh, max_selected=options.max_grasps)
     selection = select_grasps(grasp_set, object_pose, robot, pregrasp_distance=options.pregrasp_distance, **kw)
     if len(selection) == 0 and options.pregrasp_fallbacks and \
             selection.dropped().get("pregrasp_unreachable", 0) > 0:
         selection = select_grasps(grasp_set, object_pose, robot, pregrasp_distance=options.pregrasp_fallbacks, **kw)
+    if options.physics_check is not None and object_mesh is not None and len(selection):
+        from matgrasp.robot.scene import standard_scene
+        selection = rank_by_physics(selection, object_mesh, object_pose, scene or standard_scene(),
+                                    options.physics_check, dof_names=list(grasp_set.dof_names))
     return selection
 
 

@@ -58,6 +58,7 @@ class Trial:
     select_seconds: float = 0.0
     pose_error: float = float("nan")      # perception: estimated vs true object position (m)
     rotation_error: float = float("nan")  # perception: the same for orientation (rad, modulo symmetry)
+    physics_check: str = ""               # the executed grasp's physics check: "lifted k of n", "not tried"
 
 
 def unstarted(condition: str, count: int, first: int = 0, reason: str = "no_force_closure_grasp"):
@@ -216,6 +217,7 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
                                 calibration=calibration, on_stage=on_stage)
             trial = Trial(p, c, settled, rec, False, rec.reason or "incomplete",
                           select_seconds=chosen_s, pose_error=pose_error, rotation_error=rotation_error)
+            trial.physics_check = _physics_score(chosen, rec.grasp)
             if "q_close" in at_grasp:
                 trial.hand_error = _model_error(chain, at_grasp, None)
                 if rec.calibration:
@@ -238,6 +240,16 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
             if progress:
                 progress(trial)
     return out
+
+
+def _physics_score(selection, grasp: int) -> str:
+    """What the physics check (execution/physics_check) said of the executed grasp."""
+    check = selection.info.get("physics_check")
+    if check is None or grasp < 0:
+        return ""
+    rows = np.flatnonzero(np.asarray(selection.index) == grasp)
+    score = check["scores"][int(rows[0])] if len(rows) else None
+    return "not tried" if score is None else f"lifted {score} of {check['of']}"
 
 
 def _model_error(chain, at_close: dict, offsets) -> float:
@@ -319,6 +331,7 @@ def trial_line(t: Trial) -> str:
             + ", hand off the grasp "
             f"{1000 * t.grasp_error:.1f} mm{servo} sim {r.total_sim_seconds:.1f} s "
             f"wall {t.wall_seconds:.1f} s (+ select {t.select_seconds:.1f} s)"
+            + (f", physics check {t.physics_check}" if t.physics_check else "")
             + (f" perceived pose off by {1000 * t.pose_error:.1f} mm, {np.degrees(t.rotation_error):.1f} deg"
                if np.isfinite(t.pose_error) else ""))
 

@@ -10,6 +10,11 @@ Sequence of one trial (after DexGraspBench's pre-grasp -> grasp -> squeeze, and 
 force test): gravity off, the fingers go from open to the planned joint values plus a squeeze
 in ``close_time``, settle; gravity on; lift ``lift`` m along world +z in ``lift_time``; hold;
 then, recorded separately, a force of m g along +-x, +-y, +-z for ``shake_time`` each.
+
+With a table (``FloatingHandRig(..., table=scene.table)``), ``approach_trial`` runs a grasp the
+way the arm executes it: the object rests on the table under gravity, the hand comes in along
+its approach from the pre-grasp in its approach posture, closes, lifts; the object may be
+pushed over or away on the way in, as on the robot.
 """
 
 from __future__ import annotations
@@ -24,7 +29,8 @@ from matgrasp.sim._mujoco import mujoco
 from matgrasp.planning.hand import SQUEEZE, closing_targets
 from matgrasp.sim.hand_mjcf import finger_of, hand_actuators, parts_touching, to_xml
 from matgrasp.sim.objects import SimObject
-from matgrasp.sim.physics import ROBOT_CONAFFINITY, ROBOT_CONTYPE, VISUAL_XML, PhysicsSettings
+from matgrasp.sim.physics import (ROBOT_CONAFFINITY, ROBOT_CONTYPE, VISUAL_XML, WORLD_CONAFFINITY, WORLD_CONTYPE,
+                                  PhysicsSettings)
 from matgrasp.sim.urdf_mjcf import GeomStyle, build_body_tree, matrix_quat, mimic_equalities, read_urdf
 
 
@@ -47,10 +53,12 @@ def _pose_qpos(pose):
 
 
 class FloatingHandRig:
-    """One object (free, no table) and the free-floating hand, compiled once; ``trial`` resets
-    and runs one grasp. ``hand`` names a URDF in data/hands or is a path."""
+    """One object (free) and the free-floating hand, compiled once; ``trial`` resets and runs
+    one grasp. ``hand`` names a URDF in data/hands or is a path; ``table``: (size (3,), pose
+    (4, 4)) of a table box (Scene.table) for ``approach_trial``, or None."""
 
-    def __init__(self, obj: SimObject, hand: str = "armar3_right", settings: PhysicsSettings = PhysicsSettings()):
+    def __init__(self, obj: SimObject, hand: str = "armar3_right", settings: PhysicsSettings = PhysicsSettings(),
+                 table=None):
         path = hand if str(hand).endswith(".urdf") else data_dir() / "hands" / f"{hand}.urdf"
         self.urdf = read_urdf(path)
         self.settings = settings
@@ -61,6 +69,14 @@ class FloatingHandRig:
         hand_body.insert(0, _el("freejoint", name="hand_free"))
         hand_body.insert(1, _el("inertial", pos="0 0 0.03", mass="0.3", diaginertia="4e-4 4e-4 4e-4"))
         obj_assets, obj_body, self.assets = obj.mjcf("object")
+        table_xml = ""
+        if table is not None:
+            size, tpose = np.asarray(table[0], dtype=float), np.asarray(table[1], dtype=float)
+            table_xml = (f'<geom name="table" type="box" size="{" ".join(f"{v:.9g}" for v in size / 2)}" '
+                         f'pos="{" ".join(f"{v:.9g}" for v in tpose[:3, 3])}" '
+                         f'quat="{" ".join(f"{v:.9g}" for v in matrix_quat(tpose[:3, :3]))}" '
+                         f'contype="{WORLD_CONTYPE}" conaffinity="{WORLD_CONAFFINITY}"/>')
+        self.has_table = table is not None
         xml = f"""<mujoco model="floating_hand">
 <compiler angle="radian" autolimits="true"/>
 {settings.option_xml()}
@@ -69,6 +85,7 @@ class FloatingHandRig:
 <asset>{to_xml(list(assets.el))}{obj_assets}</asset>
 <worldbody>
 <light pos="0.3 -0.3 1.0" dir="-0.3 0.3 -1" diffuse="0.7 0.7 0.7"/>
+{table_xml}
 <body name="hand_mocap" mocap="true"/>
 {to_xml([hand_body])}
 {obj_body}
@@ -112,12 +129,13 @@ class FloatingHandRig:
     def _object_in_hand(self) -> np.ndarray:
         return np.linalg.solve(self.hand_pose(), self.object_pose())[:3, 3]
 
-    def _run(self, seconds: float, mocap_from=None, mocap_to=None, ctrl_from=None, ctrl_to=None):
+    def _run(self, seconds: float, mocap_from=None, mocap_to=None, ctrl_from=None, ctrl_to=None, smooth=True):
         n = max(1, int(round(seconds / self.model.opt.timestep)))
         for i in range(n):
             s = (i + 1) / n
             if mocap_to is not None:
-                self.data.mocap_pos[0] = mocap_from + (mocap_to - mocap_from) * (3 * s * s - 2 * s ** 3)
+                f = (3 * s * s - 2 * s ** 3) if smooth else s
+                self.data.mocap_pos[0] = mocap_from + (mocap_to - mocap_from) * f
             if ctrl_to is not None:
                 self.data.ctrl[:] = ctrl_from + (ctrl_to - ctrl_from) * s
             mujoco.mj_step(self.model, self.data)
@@ -192,6 +210,68 @@ class FloatingHandRig:
             d.xfrc_applied[self._obj_body] = 0.0
             shake_held = shake_slip < max_slip
         return HoldResult(bool(held), rise, slip, closing_shift, end_touch, shake_held, shake_slip, reason)
+
+
+    def approach_trial(self, object_pose, pregrasp_pose, grasp_pose, approach_values, joint_values,
+                       squeeze: float = SQUEEZE, settle_time: float = 0.3, approach_time: float = 1.0,
+                       close_time: float = 1.0, lift: float = 0.10, lift_time: float = 1.0, hold_time: float = 0.5,
+                       min_rise: float = 0.08, max_slip: float = 0.02) -> HoldResult:
+        """Run one grasp as the arm executes it (needs the table): the object at
+        ``object_pose`` (4, 4, the rig's frame: the table's) settles on the table; the hand base
+        goes from ``pregrasp_pose`` to ``grasp_pose`` (4, 4 each) at constant speed with the
+        DoFs at ``approach_values``, closes to ``joint_values`` plus ``squeeze`` in
+        ``close_time``, then lifts ``lift`` m. closing_shift is here the object's displacement
+        from where it settled to where it was when the fingers had closed (the approach's push
+        included). DoFs in ``self.dofs`` order."""
+        if not self.has_table:
+            raise ValueError("approach_trial: this rig has no table (FloatingHandRig(..., table=scene.table))")
+        poses = [np.asarray(p, dtype=float) for p in (object_pose, pregrasp_pose, grasp_pose)]
+        for name, p in zip(("object_pose", "pregrasp_pose", "grasp_pose"), poses):
+            if p.shape != (4, 4) or not np.all(np.isfinite(p)):
+                raise ValueError(f"approach_trial: {name} must be a finite (4, 4) matrix, got shape {p.shape}")
+        q_open, q = (np.asarray(v, dtype=float) for v in (approach_values, joint_values))
+        for name, v in (("approach_values", q_open), ("joint_values", q)):
+            if v.shape != (len(self.dofs),):
+                raise ValueError(f"approach_trial: {name} must have shape ({len(self.dofs)},), got {v.shape}")
+        T_obj, T_pre, T_grasp = poses
+        m, d = self.model, self.data
+        mujoco.mj_resetData(m, d)
+        m.opt.gravity[:] = (0, 0, -9.81)
+        d.qpos[self._obj_qadr:self._obj_qadr + 7] = _pose_qpos(T_obj)
+        d.qpos[self._hand_qadr:self._hand_qadr + 7] = _pose_qpos(T_pre)
+        d.qpos[self._dof_qadr] = q_open
+        d.mocap_pos[0] = T_pre[:3, 3]
+        d.mocap_quat[0] = matrix_quat(T_grasp[:3, :3])
+        d.ctrl[:] = q_open
+        mujoco.mj_forward(m, d)
+        self._run(settle_time)
+        start = self.object_pose()[:3, 3].copy()
+        self._run(approach_time, mocap_from=T_pre[:3, 3].copy(), mocap_to=T_grasp[:3, 3].copy(), smooth=False)
+        lo, hi = m.actuator_ctrlrange[:, 0], m.actuator_ctrlrange[:, 1]
+        target = closing_targets(q, self.dofs, squeeze, lo, hi)
+        self._run(close_time, ctrl_from=q_open, ctrl_to=target)
+        closing_shift = float(np.linalg.norm(self.object_pose()[:3, 3] - start))
+        touching = self.fingers_in_contact()
+        in_hand0 = self._object_in_hand()
+        z0 = self.object_pose()[2, 3]
+        p0 = d.mocap_pos[0].copy()
+        self._run(lift_time, mocap_from=p0, mocap_to=p0 + [0, 0, lift])
+        self._run(hold_time)
+        rise = float(self.object_pose()[2, 3] - z0)
+        slip = float(np.linalg.norm(self._object_in_hand() - in_hand0))
+        end_touch = self.fingers_in_contact()
+        held = rise >= min_rise and slip < max_slip and len(end_touch) >= 2
+        if held:
+            reason = "held"
+        elif len(touching) == 0:
+            reason = "no_contact"
+        elif closing_shift > max_slip and len(touching) < 2:
+            reason = "knocked_away"
+        elif rise < min_rise:
+            reason = "dropped"
+        else:
+            reason = "slipped"
+        return HoldResult(bool(held), rise, slip, closing_shift, end_touch, None, float("nan"), reason)
 
 
 class _Assets:

@@ -1,0 +1,140 @@
+"""Rank the executable grasps by trying them in physics first: the hand alone (the
+floating-hand rig) comes in along each selected grasp's approach to the object resting on the
+table, closes and lifts, at the planned pose and shifted sideways by the arm's remaining
+position error. Grasps that lift at every shift go first.
+
+Why: force closure and the kinematic robustness score (planning/robustness) rate the grasp with
+the object held still. On the robot the approach pushes the object, fingers land a few
+millimetres off, and the table is in the way: on the held-out split 11 of 20 attempts that
+closed the hand did not lift, 9 of them with the servo within 4 mm of its target
+(benchmarks/README_unseen.md, commit 06d0ba8). The check runs the same MuJoCo contact model as
+the simulated robot but knows neither the object's mass nor its friction: it assumes
+``PhysicsCheck.mass`` and the planner's friction coefficient (the low end of what the objects
+have), so a grasp that passes holds the heavier and the more slippery objects too.
+GraspIt! and DexGraspBench likewise judge planned grasps by simulating them, with the hand alone.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from typing import Dict, List, Optional
+
+import numpy as np
+
+from matgrasp.planning.hand import SQUEEZE
+
+
+@dataclasses.dataclass(frozen=True)
+class PhysicsCheck:
+    """How the selected grasps are tried (metres, kilograms).
+
+    mass: the object's assumed mass (the robot does not know it; household objects this hand
+    lifts weigh up to about half a kilogram); friction: against the fingers (the planner's
+    default mu); position_error: the sideways shift (perpendicular to the approach) of the four
+    shifted trials, what is left of the arm's error after servoing (the servo ends within 4 mm
+    on the held-out split); max_checked: grasps tried, in the selection's order; enough: stop
+    once this many grasps lifted at every shift."""
+
+    mass: float = 0.3
+    friction: float = 0.5
+    position_error: float = 0.004
+    max_checked: int = 20
+    enough: int = 3
+    squeeze: float = SQUEEZE
+
+    def __post_init__(self):
+        for name in ("mass", "friction"):
+            if not (getattr(self, name) > 0):
+                raise ValueError(f"PhysicsCheck.{name}: expected > 0, got {getattr(self, name)!r}")
+        if not (self.position_error >= 0):
+            raise ValueError(f"PhysicsCheck.position_error: expected >= 0 m, got {self.position_error!r}")
+        if self.max_checked < 1 or self.enough < 1:
+            raise ValueError("PhysicsCheck: max_checked >= 1 and enough >= 1")
+
+
+def _shifts(approach: np.ndarray, distance: float) -> List[np.ndarray]:
+    """The planned pose and four shifts of ``distance`` perpendicular to ``approach``."""
+    a = approach / max(np.linalg.norm(approach), 1e-12)
+    u = np.cross(a, [0.0, 0.0, 1.0])
+    if np.linalg.norm(u) < 1e-6:  # approaching straight down: any horizontal pair
+        u = np.array([1.0, 0.0, 0.0])
+    u /= np.linalg.norm(u)
+    v = np.cross(a, u)
+    out = [np.zeros(3)]
+    if distance > 0:
+        out += [distance * u, -distance * u, distance * v, -distance * v]
+    return out
+
+
+def rank_by_physics(selection, object_mesh, object_pose, scene, check: PhysicsCheck = PhysicsCheck(),
+                    hand: str = "armar3_right", dof_names: Optional[List[str]] = None):
+    """``selection`` (SelectedGrasps, robot frame) re-ordered: the grasps that lifted the object
+    at the planned pose and at every shift first, then by how many shifted trials lifted, the
+    selection's own order within a tie; grasps not tried (past ``enough`` or ``max_checked``)
+    keep their order after the tried ones that lifted every time. ``object_mesh``: the
+    object's mesh; ``object_pose`` (4, 4): where the object is believed to be; ``scene``: the
+    table. ``dof_names``: the order of the selection's hand values (GraspSet.dof_names;
+    default the rig's hand's). The scores go to ``info["physics_check"]``."""
+    from matgrasp.planning.mesh import as_mesh, validate_mesh
+    from matgrasp.sim import PhysicsSettings, sim_object
+    from matgrasp.sim.floating_hand import FloatingHandRig
+    t0 = time.perf_counter()
+    if len(selection) == 0:
+        return selection
+    mesh = as_mesh(object_mesh)
+    volume = validate_mesh(mesh).volume
+    obj = sim_object(mesh, "object", density=check.mass / volume, friction=check.friction)
+    rig = FloatingHandRig(obj, hand=hand, settings=PhysicsSettings(), table=scene.table)
+    names = list(dof_names) if dof_names is not None else rig.dofs
+    if sorted(names) != sorted(rig.dofs):
+        raise ValueError(f"rank_by_physics: hand values for DoFs {names}, the rig's hand has {rig.dofs}")
+    order = [names.index(d) for d in rig.dofs]
+    T_obj = np.asarray(object_pose, dtype=float)
+    n = len(selection)
+    tried = min(n, check.max_checked)
+    score = np.full(n, np.nan)
+    reasons: Dict[int, str] = {}
+    full = 0
+    for i in range(tried):
+        if full >= check.enough:
+            break
+        pre, grasp = np.asarray(selection.pregrasp_poses[i]), np.asarray(selection.poses[i])
+        open_q = np.asarray(selection.approach_hand_q[i], dtype=float)[order]
+        closed_q = np.asarray(selection.hand_q[i], dtype=float)[order]
+        held = 0
+        shifts = _shifts(grasp[:3, 3] - pre[:3, 3], check.position_error)
+        for k, shift in enumerate(shifts):
+            P, G = pre.copy(), grasp.copy()
+            P[:3, 3] += shift
+            G[:3, 3] += shift
+            r = rig.approach_trial(T_obj, P, G, open_q, closed_q, squeeze=check.squeeze)
+            if k == 0:
+                reasons[i] = r.reason
+            if not r.held:
+                if k == 0:
+                    break   # not even at the planned pose: no need for the shifts
+                continue
+            held += 1
+        score[i] = held
+        full += held == len(shifts)
+    # lifted at every shift > untried (after ``enough``) > partly > never
+    best = len(_shifts(np.array([1.0, 0, 0]), check.position_error))
+    key = np.where(np.isnan(score), best - 0.5, score)
+    perm = np.argsort(-key, kind="stable")
+    out = _permuted(selection, perm)
+    out.info = dict(out.info, physics_check={
+        "scores": [None if np.isnan(score[j]) else int(score[j]) for j in perm],
+        "of": best, "reasons": [reasons.get(int(j), "not_tried") for j in perm],
+        "seconds": time.perf_counter() - t0, "mass": check.mass, "friction": check.friction,
+        "position_error": check.position_error})
+    return out
+
+
+def _permuted(selection, perm):
+    rows = ("index", "poses", "pregrasp_poses", "q", "pregrasp_q", "hand_q", "approach_hand_q", "epsilon",
+            "joint_limit_margin", "manipulability")
+    return dataclasses.replace(selection, **{f: np.asarray(getattr(selection, f))[perm] for f in rows})
+
+
+__all__ = ["PhysicsCheck", "rank_by_physics"]
