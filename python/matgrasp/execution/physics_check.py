@@ -1,7 +1,7 @@
 """Rank the executable grasps by trying them in physics first: the hand alone (the
 floating-hand rig) comes in along each selected grasp's approach to the object resting on the
-table, closes and lifts, at the planned pose and shifted sideways by the arm's remaining
-position error. Grasps that lift at every shift go first.
+table, closes and lifts, at the planned pose and shifted and tilted by the arm's remaining
+error. Grasps that lift at every shift go first.
 
 Why: force closure and the kinematic robustness score (planning/robustness) rate the grasp with
 the object held still. On the robot the approach pushes the object, fingers land a few
@@ -23,6 +23,7 @@ from typing import Dict, List, Optional
 import numpy as np
 
 from matgrasp.planning.hand import SQUEEZE
+from matgrasp.robot.camera import rotation_from_vector
 
 
 @dataclasses.dataclass(frozen=True)
@@ -31,14 +32,17 @@ class PhysicsCheck:
 
     mass: the object's assumed mass (the robot does not know it; household objects this hand
     lifts weigh up to about half a kilogram); friction: against the fingers (the planner's
-    default mu); position_error: the sideways shift (perpendicular to the approach) of the four
-    shifted trials, what is left of the arm's error after servoing (the servo ends within 4 mm
-    on the held-out split); max_checked: grasps tried, in the selection's order; enough: stop
+    default mu); position_error (m) and rotation_error (rad): the sideways shift (perpendicular
+    to the approach) and the tilt of each of the four perturbed trials, what is left of the
+    arm's error after self-calibration and servoing (the servo ends within 4 mm on the held-out
+    split; the marker is a ball, so the hand's orientation is not servoed: on the bundled box
+    lying flat the calibrated hand was 3.1 deg off the planned orientation); max_checked: grasps tried, in the selection's order; enough: stop
     once this many grasps lifted at every shift."""
 
     mass: float = 0.3
     friction: float = 0.5
     position_error: float = 0.004
+    rotation_error: float = 0.05
     max_checked: int = 20
     enough: int = 3
     squeeze: float = SQUEEZE
@@ -49,21 +53,37 @@ class PhysicsCheck:
                 raise ValueError(f"PhysicsCheck.{name}: expected > 0, got {getattr(self, name)!r}")
         if not (self.position_error >= 0):
             raise ValueError(f"PhysicsCheck.position_error: expected >= 0 m, got {self.position_error!r}")
+        if not (self.rotation_error >= 0):
+            raise ValueError(f"PhysicsCheck.rotation_error: expected >= 0 rad, got {self.rotation_error!r}")
         if self.max_checked < 1 or self.enough < 1:
             raise ValueError("PhysicsCheck: max_checked >= 1 and enough >= 1")
 
 
-def _shifts(approach: np.ndarray, distance: float) -> List[np.ndarray]:
-    """The planned pose and four shifts of ``distance`` perpendicular to ``approach``."""
+def _perturbations(approach: np.ndarray, distance: float, angle: float) -> List[np.ndarray]:
+    """The planned pose (identity) and four errors as (4, 4) transforms applied on the left in
+    the robot frame about the hand base's origin: each a shift of ``distance`` perpendicular to
+    ``approach`` (+-u, +-v) and a tilt of ``angle`` about the other perpendicular axis."""
     a = approach / max(np.linalg.norm(approach), 1e-12)
     u = np.cross(a, [0.0, 0.0, 1.0])
     if np.linalg.norm(u) < 1e-6:  # approaching straight down: any horizontal pair
         u = np.array([1.0, 0.0, 0.0])
     u /= np.linalg.norm(u)
     v = np.cross(a, u)
-    out = [np.zeros(3)]
-    if distance > 0:
-        out += [distance * u, -distance * u, distance * v, -distance * v]
+    out = [np.eye(4)]
+    if distance > 0 or angle > 0:
+        for shift, axis in ((u, v), (-u, -v), (v, -u), (-v, u)):
+            E = np.eye(4)
+            E[:3, :3] = rotation_from_vector(angle * axis)
+            E[:3, 3] = distance * shift
+            out.append(E)
+    return out
+
+
+def _perturbed(pose: np.ndarray, E: np.ndarray, centre: np.ndarray) -> np.ndarray:
+    """``pose`` rotated by E's rotation about ``centre`` and shifted by E's translation."""
+    out = pose.copy()
+    out[:3, :3] = E[:3, :3] @ pose[:3, :3]
+    out[:3, 3] = centre + E[:3, :3] @ (pose[:3, 3] - centre) + E[:3, 3]
     return out
 
 
@@ -103,11 +123,10 @@ def rank_by_physics(selection, object_mesh, object_pose, scene, check: PhysicsCh
         open_q = np.asarray(selection.approach_hand_q[i], dtype=float)[order]
         closed_q = np.asarray(selection.hand_q[i], dtype=float)[order]
         held = 0
-        shifts = _shifts(grasp[:3, 3] - pre[:3, 3], check.position_error)
-        for k, shift in enumerate(shifts):
-            P, G = pre.copy(), grasp.copy()
-            P[:3, 3] += shift
-            G[:3, 3] += shift
+        shifts = _perturbations(grasp[:3, 3] - pre[:3, 3], check.position_error, check.rotation_error)
+        for k, E in enumerate(shifts):
+            # the arm's error turns the hand about the wrist, where the servo's marker is
+            P, G = _perturbed(pre, E, pre[:3, 3]), _perturbed(grasp, E, grasp[:3, 3])
             r = rig.approach_trial(T_obj, P, G, open_q, closed_q, squeeze=check.squeeze)
             if k == 0:
                 reasons[i] = r.reason
@@ -119,7 +138,7 @@ def rank_by_physics(selection, object_mesh, object_pose, scene, check: PhysicsCh
         score[i] = held
         full += held == len(shifts)
     # lifted at every shift > untried (after ``enough``) > partly > never
-    best = len(_shifts(np.array([1.0, 0, 0]), check.position_error))
+    best = len(_perturbations(np.array([1.0, 0, 0]), check.position_error, check.rotation_error))
     key = np.where(np.isnan(score), best - 0.5, score)
     perm = np.argsort(-key, kind="stable")
     out = _permuted(selection, perm)
@@ -127,7 +146,7 @@ def rank_by_physics(selection, object_mesh, object_pose, scene, check: PhysicsCh
         "scores": [None if np.isnan(score[j]) else int(score[j]) for j in perm],
         "of": best, "reasons": [reasons.get(int(j), "not_tried") for j in perm],
         "seconds": time.perf_counter() - t0, "mass": check.mass, "friction": check.friction,
-        "position_error": check.position_error})
+        "position_error": check.position_error, "rotation_error": check.rotation_error})
     return out
 
 

@@ -18,6 +18,7 @@ of their targets). Ground truth belongs to the simulator's tests and benchmarks.
 
 from __future__ import annotations
 
+import collections
 import dataclasses
 import time
 from typing import Callable, Optional
@@ -188,6 +189,22 @@ def _approach_waypoints(chain, T_pre, T_grasp, q, offset, n: int):
     return out
 
 
+def _pregrasp_on_the_approach_line(chain, selection, i: int, n: int):
+    """Joints at grasp ``i``'s pre-grasp from which the straight approach stays in one arm
+    configuration: the selection's, else the one reached by following the line back from the
+    grasp's joints (IK found the two poses' joints independently; at the bundled bottle lying
+    down all three selected grasps had them in different configurations); None when neither."""
+    if _approach_waypoints(chain, selection.pregrasp_poses[i], selection.poses[i], selection.pregrasp_q[i],
+                           np.zeros(3), n) is not None:
+        return np.asarray(selection.pregrasp_q[i], dtype=float)
+    back = _approach_waypoints(chain, selection.poses[i], selection.pregrasp_poses[i], selection.q[i], np.zeros(3), n)
+    if back is None:
+        return None
+    q_pre = back[-1]
+    forward = _approach_waypoints(chain, selection.pregrasp_poses[i], selection.poses[i], q_pre, np.zeros(3), n)
+    return q_pre if forward is not None else None
+
+
 def _ik_near(chain, target, q):
     """Joints reaching ``target`` close to ``q``: local IK, else restarts kept within
     MAX_APPROACH_JOINT_STEP of q (local IK can stall near a joint limit; no swing of the arm
@@ -273,14 +290,14 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
         approach_hand = np.asarray(selection.approach_hand_q[i], dtype=float)
         checker.set_hand(hand_joints(names, approach_hand, robot))
         sweep = HandSweep(chain, approach_hand, object_mesh, T_obj) if object_mesh is not None else None
-        if _approach_waypoints(chain, selection.pregrasp_poses[i], selection.poses[i], selection.pregrasp_q[i],
-                               np.zeros(3), o.approach_waypoints) is None:
+        q_pre = _pregrasp_on_the_approach_line(chain, selection, i, o.approach_waypoints)
+        if q_pre is None or checker.in_collision(q_pre) or (sweep is not None and sweep.collides(q_pre)):
             record.tried.append((int(selection.index[i]), "approach_unreachable"))
             continue
         if _lift_q(chain, selection.q[i], o.lift) is None:  # a grasp the arm could not lift
             record.tried.append((int(selection.index[i]), "lift_unreachable"))
             continue
-        path = _collision_free_path(chain, checker, chain_q(driver, chain), selection.pregrasp_q[i],
+        path = _collision_free_path(chain, checker, chain_q(driver, chain), q_pre,
                                     selection.pregrasp_poses[i], selection.poses[i], o, sweep)
         if path is None:
             record.tried.append((int(selection.index[i]), "path_collision"))
@@ -293,7 +310,7 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
         # the head follows the torso's yaw to keep the grasp point (where the marker will be) in view
         look = (selection.pregrasp_poses[i][:3, 3] + selection.poses[i][:3, 3]) / 2
         after = driver.joint_state().as_dict()
-        after.update(zip(chain.joint_names, selection.pregrasp_q[i]))
+        after.update(zip(chain.joint_names, q_pre))
         driver.move_joints(gaze_angles(robot, after, look), 1.0)
         for q in path:
             move_chain(driver, chain, q, o.joint_speed, o.min_move_time)
@@ -322,7 +339,10 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
         if at_pregrasp >= MAX_PREGRASP_RETRIES:
             break
     if k is None:
-        record.reason = "approach_ik_failed" if at_pregrasp else "all_paths_collide"
+        # why no grasp was driven to: at the pre-grasp, or the most frequent reason before moving
+        why = collections.Counter(reason for _, reason in record.tried).most_common(1)
+        record.reason = "approach_ik_failed" if at_pregrasp else \
+            {"path_collision": "all_paths_collide"}.get(why[0][0], why[0][0]) if why else "all_paths_collide"
         return record
     T_grasp = selection.poses[k]
     assert waypoints is not None  # set with k

@@ -54,6 +54,7 @@ class Trial:
     hand_error: float = float("nan")     # calibration error at the grasp (m), true vs model
     calibrated_hand_error: float = float("nan")  # the same with the self-calibration's offsets
     grasp_error: float = float("nan")    # true hand to where the grasp wants it on the true object (m)
+    grasp_rotation_error: float = float("nan")  # the same for the hand's orientation (rad)
     wall_seconds: float = 0.0             # the attempt without grasp selection
     select_seconds: float = 0.0
     pose_error: float = float("nan")      # perception: estimated vs true object position (m)
@@ -225,6 +226,8 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
             if at_grasp and rec.grasp >= 0:
                 wanted = at_grasp["object"] @ grasp_set.poses[rec.grasp]
                 trial.grasp_error = float(np.linalg.norm(at_grasp["hand"][:3, 3] - wanted[:3, 3]))
+                cos = (np.trace(wanted[:3, :3].T @ at_grasp["hand"][:3, :3]) - 1) / 2
+                trial.grasp_rotation_error = float(np.arccos(np.clip(cos, -1.0, 1.0)))
             if rec.completed:
                 gt = monitor.judge()
                 trial.success, trial.reason = gt.success, gt.reason
@@ -329,7 +332,7 @@ def trial_line(t: Trial) -> str:
             f" shake {t.shake_held} calibration error {1000 * t.hand_error:.1f} mm"
             + (f" ({1000 * t.calibrated_hand_error:.1f} mm calibrated)" if np.isfinite(t.calibrated_hand_error) else "")
             + ", hand off the grasp "
-            f"{1000 * t.grasp_error:.1f} mm{servo} sim {r.total_sim_seconds:.1f} s "
+            f"{1000 * t.grasp_error:.1f} mm {np.degrees(t.grasp_rotation_error):.1f} deg{servo} sim {r.total_sim_seconds:.1f} s "
             f"wall {t.wall_seconds:.1f} s (+ select {t.select_seconds:.1f} s)"
             + (f", physics check {t.physics_check}" if t.physics_check else "")
             + (f" perceived pose off by {1000 * t.pose_error:.1f} mm, {np.degrees(t.rotation_error):.1f} deg"

@@ -214,13 +214,16 @@ class FloatingHandRig:
 
     def approach_trial(self, object_pose, pregrasp_pose, grasp_pose, approach_values, joint_values,
                        squeeze: float = SQUEEZE, settle_time: float = 0.3, approach_time: float = 1.0,
-                       close_time: float = 1.0, lift: float = 0.10, lift_time: float = 1.0, hold_time: float = 0.5,
-                       min_rise: float = 0.08, max_slip: float = 0.02) -> HoldResult:
+                       close_time: float = 1.2, hand_speed: float = 2.0, lift: float = 0.10, lift_time: float = 1.0,
+                       hold_time: float = 0.5, min_rise: float = 0.08, max_slip: float = 0.02) -> HoldResult:
         """Run one grasp as the arm executes it (needs the table): the object at
         ``object_pose`` (4, 4, the rig's frame: the table's) settles on the table; the hand base
         goes from ``pregrasp_pose`` to ``grasp_pose`` (4, 4 each) at constant speed with the
-        DoFs at ``approach_values``, closes to ``joint_values`` plus ``squeeze`` in
-        ``close_time``, then lifts ``lift`` m. closing_shift is here the object's displacement
+        DoFs at ``approach_values``, closes to ``joint_values`` plus ``squeeze``, every DoF's
+        command ramped at ``hand_speed`` rad/s for ``close_time`` s (as SimulatedArmar closes
+        the hand: the DoFs with less to travel arrive first, which decides what touches
+        first; closing all DoFs in proportion instead lifted a box the arm then dropped),
+        then lifts ``lift`` m. closing_shift is here the object's displacement
         from where it settled to where it was when the fingers had closed (the approach's push
         included). DoFs in ``self.dofs`` order."""
         if not self.has_table:
@@ -249,7 +252,12 @@ class FloatingHandRig:
         self._run(approach_time, mocap_from=T_pre[:3, 3].copy(), mocap_to=T_grasp[:3, 3].copy(), smooth=False)
         lo, hi = m.actuator_ctrlrange[:, 0], m.actuator_ctrlrange[:, 1]
         target = closing_targets(q, self.dofs, squeeze, lo, hi)
-        self._run(close_time, ctrl_from=q_open, ctrl_to=target)
+        step = hand_speed * m.opt.timestep
+        cmd = q_open.copy()
+        for _ in range(max(1, int(round(close_time / m.opt.timestep)))):
+            cmd += np.clip(target - cmd, -step, step)
+            d.ctrl[:] = cmd
+            mujoco.mj_step(m, d)
         closing_shift = float(np.linalg.norm(self.object_pose()[:3, 3] - start))
         touching = self.fingers_in_contact()
         in_hand0 = self._object_in_hand()

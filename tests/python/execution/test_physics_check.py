@@ -1,0 +1,96 @@
+"""The physics check before execution: the hand alone, on the table, approaches, closes and
+lifts each selected grasp; a grasp that lifts the bottle goes before one that closes on thin
+air, whatever order the selection had; bad input gets clear errors."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+pytest.importorskip("mujoco", reason="the sim extra (mujoco) is not installed")
+import matgrasp.sim  # noqa: E402,F401  the project's own module: imported plainly, never skipped
+pytest.importorskip("pinocchio")
+
+import matgrasp
+from matgrasp.execution.physics_check import PhysicsCheck, rank_by_physics
+from matgrasp.resources import bundled_objects
+from matgrasp.robot import load_robot, select_grasps, standard_scene
+from matgrasp.sim import FloatingHandRig, sim_object
+
+
+@pytest.fixture(scope="module")
+def bottle():
+    mesh = matgrasp.load_mesh(bundled_objects()["bottle"])
+    gs = matgrasp.plan_grasps(mesh, hand="armar3_right", seed=0)
+    gs = gs.subset(gs.best(40))
+    robot, scene = load_robot(), standard_scene()
+    pose = scene.object_pose()      # standing upright on the table, as modelled
+    selection = select_grasps(gs, pose, robot, scene=scene, object_mesh=mesh, max_selected=3)
+    assert len(selection) == 3
+    return mesh, gs, scene, pose, selection
+
+
+def _moved_aside(selection, row, by):
+    """The selection with grasp ``row``'s pre-grasp and grasp poses moved by ``by`` (m)."""
+    poses, pre = selection.poses.copy(), selection.pregrasp_poses.copy()
+    poses[row, :3, 3] += by
+    pre[row, :3, 3] += by
+    return dataclasses.replace(selection, poses=poses, pregrasp_poses=pre)
+
+
+def test_a_grasp_at_thin_air_goes_after_grasps_that_lift(bottle):
+    mesh, gs, scene, pose, selection = bottle
+    # the first grasp 0.3 m beside the bottle: the hand closes on nothing
+    bad = _moved_aside(selection, 0, [0.3, 0.0, 0.0])
+    ranked = rank_by_physics(bad, mesh, pose, scene, PhysicsCheck(enough=3), dof_names=list(gs.dof_names))
+    check = ranked.info["physics_check"]
+    assert check["of"] == 5                              # the planned pose and four shifts
+    assert list(ranked.index) == [selection.index[1], selection.index[2], selection.index[0]]
+    assert check["scores"][-1] == 0 and check["reasons"][-1] == "no_contact"
+    # both real grasps lift the assumed 0.3 kg at mu 0.5 at every 4 mm shift
+    assert check["scores"][:2] == [5, 5] and check["reasons"][:2] == ["held", "held"]
+    # every row moved with its grasp
+    for k, g in enumerate(ranked.index):
+        j = int(np.flatnonzero(bad.index == g)[0])
+        np.testing.assert_array_equal(ranked.poses[k], bad.poses[j])
+        np.testing.assert_array_equal(ranked.q[k], bad.q[j])
+        np.testing.assert_array_equal(ranked.hand_q[k], bad.hand_q[j])
+
+
+def test_grasps_past_enough_are_not_tried_and_keep_their_order(bottle):
+    mesh, gs, scene, pose, selection = bottle
+    ranked = rank_by_physics(selection, mesh, pose, scene, PhysicsCheck(enough=1), dof_names=list(gs.dof_names))
+    check = ranked.info["physics_check"]
+    assert list(ranked.index) == list(selection.index)
+    assert check["scores"] == [5, None, None] and check["reasons"][1:] == ["not_tried", "not_tried"]
+
+
+def test_approach_trial_lifts_the_bottle_from_the_table(bottle):
+    mesh, gs, scene, pose, selection = bottle
+    rig = FloatingHandRig(sim_object(mesh, "bottle", density=200.0), table=scene.table)
+    order = [list(gs.dof_names).index(d) for d in rig.dofs]
+    r = rig.approach_trial(pose, selection.pregrasp_poses[0], selection.poses[0],
+                           selection.approach_hand_q[0][order], selection.hand_q[0][order])
+    assert r.held and r.reason == "held"
+    assert 0.08 <= r.rise <= 0.105      # lifted 0.10 m with the hand (soft contacts sag < 5 mm)
+    assert r.closing_shift < 0.01       # the approach and the closing moved it less than 1 cm
+
+
+def test_bad_input_is_refused(bottle):
+    mesh, gs, scene, pose, selection = bottle
+    for kw, name in ((dict(mass=0.0), "mass"), (dict(friction=-1.0), "friction"),
+                     (dict(position_error=float("nan")), "position_error")):
+        with pytest.raises(ValueError, match=f"PhysicsCheck.{name}"):
+            PhysicsCheck(**kw)
+    with pytest.raises(ValueError, match="max_checked >= 1"):
+        PhysicsCheck(max_checked=0)
+    no_table = FloatingHandRig(sim_object(mesh, "bottle"))
+    with pytest.raises(ValueError, match="has no table"):
+        no_table.approach_trial(pose, pose, pose, np.zeros(len(no_table.dofs)), np.zeros(len(no_table.dofs)))
+    rig = FloatingHandRig(sim_object(mesh, "bottle"), table=scene.table)
+    with pytest.raises(ValueError, match="pregrasp_pose"):
+        rig.approach_trial(pose, np.eye(3), pose, np.zeros(len(rig.dofs)), np.zeros(len(rig.dofs)))
+    with pytest.raises(ValueError, match="joint_values"):
+        rig.approach_trial(pose, pose, pose, np.zeros(len(rig.dofs)), np.zeros(2))
+    with pytest.raises(ValueError, match="hand values for DoFs"):
+        rank_by_physics(selection, mesh, pose, scene, dof_names=["a", "b"])
