@@ -9,8 +9,8 @@ millimetres off, and the table is in the way: on the held-out split 11 of 20 att
 closed the hand did not lift, 9 of them with the servo within 4 mm of its target
 (benchmarks/README_unseen.md, commit 06d0ba8). The check runs the same MuJoCo contact model as
 the simulated robot but knows neither the object's mass nor its friction: it assumes
-``PhysicsCheck.mass`` and the planner's friction coefficient (the low end of what the objects
-have), so a grasp that passes holds the heavier and the more slippery objects too.
+``PhysicsCheck.mass`` (heavy) and the planner's friction coefficient (the low end of what the
+objects have), so a grasp that passes holds the lighter and the less slippery objects too.
 GraspIt! and DexGraspBench likewise judge planned grasps by simulating them, with the hand alone.
 """
 
@@ -30,8 +30,10 @@ from matgrasp.robot.camera import rotation_from_vector
 class PhysicsCheck:
     """How the selected grasps are tried (metres, kilograms).
 
-    mass: the object's assumed mass (the robot does not know it; household objects this hand
-    lifts weigh up to about half a kilogram); friction: against the fingers (the planner's
+    mass: the object's assumed mass (the robot does not know it): the heaviest household
+    object the benchmarks put on the table (0.5 kg), so a lighter one is held with margin (at
+    0.3 kg, the bundled bottle lying down, 0.4 kg in that run, was dropped by a grasp that had
+    passed 4 of 5); friction: against the fingers (the planner's
     default mu); position_error (m) and rotation_error (rad): the sideways shift (perpendicular
     to the approach) and the tilt of each of the four perturbed trials, what is left of the
     arm's error after self-calibration and servoing (the servo ends within 4 mm on the held-out
@@ -39,7 +41,7 @@ class PhysicsCheck:
     lying flat the calibrated hand was 3.1 deg off the planned orientation); max_checked: grasps tried, in the selection's order; enough: stop
     once this many grasps lifted at every shift."""
 
-    mass: float = 0.3
+    mass: float = 0.5
     friction: float = 0.5
     position_error: float = 0.004
     rotation_error: float = 0.05

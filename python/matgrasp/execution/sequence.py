@@ -96,15 +96,21 @@ class ExecutionOptions:
 def select_for_execution(grasp_set, object_pose, robot, options: "ExecutionOptions", scene=None, object_mesh=None):
     """select_grasps with the options' pre-grasp distance; when that leaves no grasp, again
     with the shorter ``options.pregrasp_fallbacks`` (each grasp at the first of them whose
-    pre-grasp is reachable). Grasps with a reachable 10 cm pre-grasp keep it; the upright star
-    on its tips has none at some yaws, but grasps 5-7 cm back. With ``options.physics_check``
+    pre-grasp is reachable and whose straight approach stays in one arm configuration). Grasps
+    with a reachable 10 cm pre-grasp keep it; the upright star on its tips has none at some
+    yaws, but grasps 5-7 cm back. With ``options.physics_check``
     and the object's mesh, the selected grasps are then ranked by trying them in physics
     (rank_by_physics)."""
     from matgrasp.robot.selection import select_grasps
-    kw = dict(scene=scene, object_mesh=object_mesh, max_selected=options.max_grasps)
+    chain = robot.chain(CHAIN)
+
+    def on_the_line(q_grasp, q_pre, T_grasp, T_pre):
+        return _pregrasp_on_the_approach_line(chain, T_pre, T_grasp, q_pre, q_grasp, options.approach_waypoints)
+
+    kw = dict(scene=scene, object_mesh=object_mesh, max_selected=options.max_grasps, approach_check=on_the_line)
     selection = select_grasps(grasp_set, object_pose, robot, pregrasp_distance=options.pregrasp_distance, **kw)
     if len(selection) == 0 and options.pregrasp_fallbacks and \
-            selection.dropped().get("pregrasp_unreachable", 0) > 0:
+            any(selection.dropped().get(r, 0) for r in ("pregrasp_unreachable", "approach_unreachable")):
         selection = select_grasps(grasp_set, object_pose, robot, pregrasp_distance=options.pregrasp_fallbacks, **kw)
     if options.physics_check is not None and object_mesh is not None and len(selection):
         from matgrasp.robot.scene import standard_scene
@@ -189,20 +195,19 @@ def _approach_waypoints(chain, T_pre, T_grasp, q, offset, n: int):
     return out
 
 
-def _pregrasp_on_the_approach_line(chain, selection, i: int, n: int):
-    """Joints at grasp ``i``'s pre-grasp from which the straight approach stays in one arm
-    configuration: the selection's, else the one reached by following the line back from the
-    grasp's joints (IK found the two poses' joints independently; at the bundled bottle lying
-    down all three selected grasps had them in different configurations); None when neither."""
-    if _approach_waypoints(chain, selection.pregrasp_poses[i], selection.poses[i], selection.pregrasp_q[i],
-                           np.zeros(3), n) is not None:
-        return np.asarray(selection.pregrasp_q[i], dtype=float)
-    back = _approach_waypoints(chain, selection.poses[i], selection.pregrasp_poses[i], selection.q[i], np.zeros(3), n)
+def _pregrasp_on_the_approach_line(chain, T_pre, T_grasp, q_pre, q_grasp, n: int):
+    """Joints at the pre-grasp ``T_pre`` from which the straight approach to ``T_grasp`` stays
+    in one arm configuration: ``q_pre``, else the one reached by following the line back from
+    the grasp's joints ``q_grasp`` (IK finds the two poses' joints independently: on the bundled
+    bottle lying down, all three selected grasps had them in different configurations); None
+    when neither."""
+    if _approach_waypoints(chain, T_pre, T_grasp, q_pre, np.zeros(3), n) is not None:
+        return np.asarray(q_pre, dtype=float)
+    back = _approach_waypoints(chain, T_grasp, T_pre, q_grasp, np.zeros(3), n)
     if back is None:
         return None
-    q_pre = back[-1]
-    forward = _approach_waypoints(chain, selection.pregrasp_poses[i], selection.poses[i], q_pre, np.zeros(3), n)
-    return q_pre if forward is not None else None
+    forward = _approach_waypoints(chain, T_pre, T_grasp, back[-1], np.zeros(3), n)
+    return back[-1] if forward is not None else None
 
 
 def _ik_near(chain, target, q):
@@ -290,7 +295,8 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
         approach_hand = np.asarray(selection.approach_hand_q[i], dtype=float)
         checker.set_hand(hand_joints(names, approach_hand, robot))
         sweep = HandSweep(chain, approach_hand, object_mesh, T_obj) if object_mesh is not None else None
-        q_pre = _pregrasp_on_the_approach_line(chain, selection, i, o.approach_waypoints)
+        q_pre = _pregrasp_on_the_approach_line(chain, selection.pregrasp_poses[i], selection.poses[i],
+                                               selection.pregrasp_q[i], selection.q[i], o.approach_waypoints)
         if q_pre is None or checker.in_collision(q_pre) or (sweep is not None and sweep.collides(q_pre)):
             record.tried.append((int(selection.index[i]), "approach_unreachable"))
             continue

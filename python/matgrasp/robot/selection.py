@@ -5,7 +5,8 @@ Steps, each dropping grasps with a reason: not force closure (unless asked to ke
 the reachability map says the grasp pose's cell was never reached ("unreachable_map") -> IK
 of the grasp pose with collision checks against the table, the object and the robot itself
 ("ik_failed", "collision"; the hand in the posture it approaches with) -> IK of the pre-grasp pose, started at the grasp solution so the
-approach is a short motion ("pregrasp_unreachable"). The rest are ranked by robustness to pose
+approach is a short motion ("pregrasp_unreachable") -> with ``approach_check``, the straight
+approach followable from there ("approach_unreachable"). The rest are ranked by robustness to pose
 error (when the GraspSet carries it, matgrasp.planning.robustness), then epsilon, ties by the
 distance to the joint limits, then by manipulability.
 
@@ -81,7 +82,7 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = T
                   chain: str = ARM_CHAIN, scene=None, object_mesh=None, collision: bool = True,
                   pregrasp_distance: Union[float, Sequence[float]] = 0.1, force_closure_only: bool = True,
                   ik_restarts: int = 20, ik_timeout: float = 0.1, ik_clock=time.thread_time,
-                  seed: int = 0, max_selected=None) -> SelectedGrasps:
+                  seed: int = 0, max_selected=None, approach_check=None) -> SelectedGrasps:
     """Select and rank the grasps of ``grasp_set`` (object frame) for the object at
     ``object_pose`` (4, 4, robot frame).
 
@@ -99,7 +100,10 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = T
     take ~20 ms. max_selected: stop once this many grasps passed, trying them by descending
     epsilon (the best ones are the same as without the cap, up to ties; the untried ones get
     the reason "not_needed"): a GraspSet of hundreds of force-closure grasps then costs the
-    IK of a few dozen.
+    IK of a few dozen. approach_check(q, q_pre, grasp_pose, pregrasp_pose): the joints to use
+    at the pre-grasp for the straight approach from there (execution passes one that follows
+    the line by local IK), or None where there are none: that pre-grasp distance is then
+    passed over, and a grasp with none left is dropped as "approach_unreachable".
     """
     from matgrasp.robot.scene import standard_scene
     T_obj = check_pose(object_pose, "object_pose")
@@ -172,17 +176,22 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = T
                 reasons[g] = "collision" if r.reason == "collision" else "ik_failed"
                 open_[g] = False
                 continue
+            q_line, line_failed = None, False
             for d in distances:          # the first pre-grasp distance whose pose is reachable
                 pre[g, :3, 3] = hand[g, :3, 3] - d * approach[g]
                 rp = solve_ik(kc, pre[g], frame="hand_base", q0=r.q, collision=checker, timeout=ik_timeout,
                               max_restarts=ik_restarts, seed=seed + int(g), clock=ik_clock)
-                if rp.success:
+                if not rp.success:
+                    continue
+                q_line = rp.q if approach_check is None else approach_check(r.q, rp.q, hand[g], pre[g])
+                if q_line is not None and (checker is None or q_line is rp.q or not checker.in_collision(q_line)):
                     break
-            if not rp.success:
-                reasons[g] = "pregrasp_unreachable"
+                q_line, line_failed = None, True
+            if q_line is None:
+                reasons[g] = "approach_unreachable" if line_failed else "pregrasp_unreachable"
                 open_[g] = False
                 continue
-            q[g], q_pre[g] = r.q, rp.q
+            q[g], q_pre[g] = r.q, q_line
             found += 1
             span = kc.upper_limits - kc.lower_limits
             margin[g] = float(np.min(np.minimum(r.q - kc.lower_limits, kc.upper_limits - r.q) / span))

@@ -259,3 +259,33 @@ def test_execution_falls_back_to_a_shorter_pregrasp_only_without_a_grasp(robot, 
     assert sorted(far.index.tolist()) == [0, 1, 2, 3] and far.info["pregrasp_distance"] == [0.1]
     with pytest.raises(ValueError, match="pregrasp_fallbacks"):
         ExecutionOptions(pregrasp_fallbacks=(0.2,))
+
+
+def test_approach_check_replaces_or_drops_the_pregrasp_joints(robot, constructed):
+    """approach_check sees each grasp's joints and poses; what it returns becomes pregrasp_q,
+    and None drops the grasp as approach_unreachable (every pre-grasp distance tried)."""
+    gs, T_obj, world, approach_world = constructed
+    seen = []
+
+    def replace(q, q_pre, T_grasp, T_pre):
+        seen.append((T_grasp.copy(), T_pre.copy()))
+        return q_pre + 0.01
+
+    sel = select_grasps(gs, T_obj, robot, collision=False, ik_restarts=200, ik_timeout=1.0, approach_check=replace)
+    assert sorted(sel.index.tolist()) == [0, 1, 2, 3] and len(seen) == 4
+    arm = robot.chain("torso_right_arm")
+    for k, g in enumerate(sel.index):
+        # the replaced joints are 0.01 rad off the IK solution, which FK puts at the pre-grasp
+        np.testing.assert_allclose(arm.fk(sel.pregrasp_q[k] - 0.01, "hand_base")[:3, 3],
+                                   sel.pregrasp_poses[k][:3, 3], atol=1e-5)
+    calls = []
+
+    def refuse(q, q_pre, T_grasp, T_pre):
+        calls.append(np.linalg.norm(T_grasp[:3, 3] - T_pre[:3, 3]))
+        return None
+
+    sel = select_grasps(gs, T_obj, robot, collision=False, ik_restarts=200, ik_timeout=1.0,
+                        pregrasp_distance=(0.1, 0.05), approach_check=refuse)
+    assert len(sel) == 0 and sel.dropped() == {"approach_unreachable": 4, "ik_failed": 1, "not_force_closure": 1}
+    # both distances asked for every grasp whose pre-grasp IK succeeded at both
+    assert len(calls) >= 4 and set(np.round(calls, 6)) <= {0.1, 0.05}
