@@ -59,4 +59,37 @@ def look_at(driver: ArmarDriver, robot, point, duration: float = 0.5) -> dict:
     return angles
 
 
-__all__ = ["GAZE_JOINTS", "gaze_angles", "look_at"]
+def marker_in_view(robot, chain, q, look, head_q, object_mesh=None, object_pose=None,
+                   min_facing: float = 0.2, samples: int = 40) -> bool:
+    """Would the head, looking at ``look`` (3,) with the other head joints at ``head_q`` (the
+    head chain's order), see the wrist marker with ``chain`` at ``q``? The marker sits on the
+    back of the hand (hand base +x): it must face both cameras (cosine of the angle between
+    the back of the hand and the line to the camera at least ``min_facing``) and the line to
+    each camera must not pass through the object (``object_mesh`` at ``object_pose``,
+    ``samples`` points per line). A prediction from the model: the servo cannot correct a
+    grasp whose marker it never sees (on the bundled clown lying down, such a grasp was closed
+    29 mm off its planned pose)."""
+    import matgrasp
+    from matgrasp.execution.servo import HAND_FRAME, MARKER_FRAME
+    positions = dict(zip(robot.chain("head").joint_names, head_q))
+    positions.update(zip(chain.joint_names, q))
+    positions.update(gaze_angles(robot, positions, look))
+    full = _full_q(robot, positions)
+    marker = robot.fk(full, MARKER_FRAME)[:3, 3]
+    back = robot.fk(full, HAND_FRAME)[:3, 0]
+    inv = None if object_mesh is None else np.linalg.inv(object_pose)
+    radius = 0.02  # the marker ball's (data/robots/armar3b.urdf)
+    for cam in CAMERAS:
+        to_cam = robot.fk(full, cam)[:3, 3] - marker
+        dist = float(np.linalg.norm(to_cam))
+        if back @ to_cam < min_facing * dist:
+            return False
+        if inv is not None:
+            s = np.linspace(radius / dist, 1.0, samples)[:, None]
+            line = marker + s * to_cam
+            if np.any(matgrasp.points_inside(object_mesh, line @ inv[:3, :3].T + inv[:3, 3])):
+                return False
+    return True
+
+
+__all__ = ["GAZE_JOINTS", "gaze_angles", "look_at", "marker_in_view"]

@@ -90,14 +90,16 @@ def _perturbed(pose: np.ndarray, E: np.ndarray, centre: np.ndarray) -> np.ndarra
 
 
 def rank_by_physics(selection, object_mesh, object_pose, scene, check: PhysicsCheck = PhysicsCheck(),
-                    hand: str = "armar3_right", dof_names: Optional[List[str]] = None):
+                    hand: str = "armar3_right", dof_names: Optional[List[str]] = None, preferred=None):
     """``selection`` (SelectedGrasps, robot frame) re-ordered: the grasps that lifted the object
     at the planned pose and at every shift first, then by how many shifted trials lifted, the
     selection's own order within a tie; grasps not tried (past ``enough`` or ``max_checked``)
     keep their order after the tried ones that lifted every time. ``object_mesh``: the
     object's mesh; ``object_pose`` (4, 4): where the object is believed to be; ``scene``: the
     table. ``dof_names``: the order of the selection's hand values (GraspSet.dof_names;
-    default the rig's hand's). The scores go to ``info["physics_check"]``."""
+    default the rig's hand's). ``preferred`` (K,) bool: grasps that go before all others
+    whatever their score (execution: those whose wrist marker the head will see), tried first.
+    The scores go to ``info["physics_check"]``."""
     from matgrasp.planning.mesh import as_mesh, validate_mesh
     from matgrasp.sim import PhysicsSettings, sim_object
     from matgrasp.sim.floating_hand import FloatingHandRig
@@ -114,6 +116,11 @@ def rank_by_physics(selection, object_mesh, object_pose, scene, check: PhysicsCh
     order = [names.index(d) for d in rig.dofs]
     T_obj = np.asarray(object_pose, dtype=float)
     n = len(selection)
+    first = np.ones(n, bool) if preferred is None else np.asarray(preferred, dtype=bool)
+    if first.shape != (n,):
+        raise ValueError(f"rank_by_physics: preferred must have shape ({n},), got {first.shape}")
+    front = np.argsort(~first, kind="stable")       # the preferred ones are tried first
+    selection, first = _permuted(selection, front), first[front]
     tried = min(n, check.max_checked)
     score = np.full(n, np.nan)
     reasons: Dict[int, str] = {}
@@ -142,10 +149,11 @@ def rank_by_physics(selection, object_mesh, object_pose, scene, check: PhysicsCh
     # lifted at every shift > untried (after ``enough``) > partly > never
     best = len(_perturbations(np.array([1.0, 0, 0]), check.position_error, check.rotation_error))
     key = np.where(np.isnan(score), best - 0.5, score)
-    perm = np.argsort(-key, kind="stable")
+    perm = np.lexsort((-key, ~first))
     out = _permuted(selection, perm)
     out.info = dict(out.info, physics_check={
         "scores": [None if np.isnan(score[j]) else int(score[j]) for j in perm],
+        "preferred": [bool(first[j]) for j in perm],
         "of": best, "reasons": [reasons.get(int(j), "not_tried") for j in perm],
         "seconds": time.perf_counter() - t0, "mass": check.mass, "friction": check.friction,
         "position_error": check.position_error, "rotation_error": check.rotation_error})

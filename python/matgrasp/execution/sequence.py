@@ -25,7 +25,7 @@ from typing import Callable, Optional
 
 import numpy as np
 
-from matgrasp.execution.gaze import gaze_angles
+from matgrasp.execution.gaze import gaze_angles, marker_in_view
 from matgrasp.execution.physics_check import PhysicsCheck, rank_by_physics
 from matgrasp.execution.records import AttemptRecord
 from matgrasp.execution.servo import CHAIN, HAND_FRAME, SERVO_THRESHOLD, chain_q, move_chain, servo_to, step_failed
@@ -37,6 +37,9 @@ from matgrasp.robot.selection import hand_joints
 #: The largest joint change (rad) between approach waypoints 2.5 cm apart that is still the
 #: same arm configuration (a restarted IK may find another one).
 MAX_APPROACH_JOINT_STEP = 0.3
+#: When the physics check finds no grasp the head sees that lifts every time among the first
+#: ``max_grasps`` selected, this many times as many are selected and checked.
+WIDER_SELECTION = 4
 #: How many grasps may be abandoned at their pre-grasp (approach out of reach once corrected)
 #: before the attempt gives up.
 MAX_PREGRASP_RETRIES = 3
@@ -99,24 +102,48 @@ def select_for_execution(grasp_set, object_pose, robot, options: "ExecutionOptio
     pre-grasp is reachable and whose straight approach stays in one arm configuration). Grasps
     with a reachable 10 cm pre-grasp keep it; the upright star on its tips has none at some
     yaws, but grasps 5-7 cm back. With ``options.physics_check``
-    and the object's mesh, the selected grasps are then ranked by trying them in physics
-    (rank_by_physics)."""
+    and the object's mesh, the selected grasps are then ranked: those whose wrist marker the
+    head will see at the pre-grasp (marker_in_view) first, each group by trying them in
+    physics (rank_by_physics)."""
     from matgrasp.robot.selection import select_grasps
     chain = robot.chain(CHAIN)
 
     def on_the_line(q_grasp, q_pre, T_grasp, T_pre):
         return _pregrasp_on_the_approach_line(chain, T_pre, T_grasp, q_pre, q_grasp, options.approach_waypoints)
 
-    kw = dict(scene=scene, object_mesh=object_mesh, max_selected=options.max_grasps, approach_check=on_the_line)
-    selection = select_grasps(grasp_set, object_pose, robot, pregrasp_distance=options.pregrasp_distance, **kw)
-    if len(selection) == 0 and options.pregrasp_fallbacks and \
-            any(selection.dropped().get(r, 0) for r in ("pregrasp_unreachable", "approach_unreachable")):
-        selection = select_grasps(grasp_set, object_pose, robot, pregrasp_distance=options.pregrasp_fallbacks, **kw)
-    if options.physics_check is not None and object_mesh is not None and len(selection):
-        from matgrasp.robot.scene import standard_scene
-        selection = rank_by_physics(selection, object_mesh, object_pose, scene or standard_scene(),
-                                    options.physics_check, dof_names=list(grasp_set.dof_names))
-    return selection
+    def select(count):
+        kw = dict(scene=scene, object_mesh=object_mesh, max_selected=count, approach_check=on_the_line)
+        selection = select_grasps(grasp_set, object_pose, robot, pregrasp_distance=options.pregrasp_distance, **kw)
+        if len(selection) == 0 and options.pregrasp_fallbacks and \
+                any(selection.dropped().get(r, 0) for r in ("pregrasp_unreachable", "approach_unreachable")):
+            selection = select_grasps(grasp_set, object_pose, robot, pregrasp_distance=options.pregrasp_fallbacks, **kw)
+        return selection
+
+    selection = select(options.max_grasps)
+    check = options.physics_check
+    if check is None or object_mesh is None or len(selection) == 0:
+        return selection
+    from matgrasp.robot.scene import standard_scene
+    scene = scene or standard_scene()
+
+    def ranked(selection, check):
+        # grasps whose marker the head will see at the pre-grasp go first: the servo corrects
+        # only those (the look point is execute_grasp's)
+        seen = np.array([marker_in_view(robot, chain, selection.pregrasp_q[k],
+                                        (selection.pregrasp_poses[k][:3, 3] + selection.poses[k][:3, 3]) / 2,
+                                        scene.head_q, object_mesh, object_pose) for k in range(len(selection))])
+        return rank_by_physics(selection, object_mesh, object_pose, scene, check,
+                               dof_names=list(grasp_set.dof_names), preferred=seen)
+
+    out = ranked(selection, check)
+    result = out.info["physics_check"]
+    if len(selection) >= options.max_grasps and not (result["preferred"][0] and result["scores"][0] == result["of"]):
+        # no seen grasp lifted every time: look further down the ranking (penguin lying
+        # down: none of the first 20 lifted even at the planned pose)
+        wider = select(WIDER_SELECTION * options.max_grasps)
+        if len(wider) > len(selection):
+            out = ranked(wider, dataclasses.replace(check, max_checked=WIDER_SELECTION * check.max_checked))
+    return out
 
 
 class _Clock:
