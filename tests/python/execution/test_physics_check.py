@@ -94,3 +94,30 @@ def test_bad_input_is_refused(bottle):
         rig.approach_trial(pose, pose, pose, np.zeros(len(rig.dofs)), np.zeros(2))
     with pytest.raises(ValueError, match="hand values for DoFs"):
         rank_by_physics(selection, mesh, pose, scene, dof_names=["a", "b"])
+
+
+def test_marker_in_view_is_blocked_by_an_object_between_marker_and_camera(bottle):
+    """The prediction the ranking uses: with the facing test off, the marker is seen unless an
+    object lies on the line to a camera; a facing threshold above 1 (no cosine reaches it)
+    hides it whatever the hand's orientation."""
+    from shapes import box
+    from matgrasp.execution.gaze import CAMERAS, gaze_angles, marker_in_view, _full_q
+    mesh, gs, scene, pose, selection = bottle
+    robot = load_robot()
+    chain = robot.chain("torso_right_arm")
+    q = selection.pregrasp_q[0]
+    look = (selection.pregrasp_poses[0][:3, 3] + selection.poses[0][:3, 3]) / 2
+    assert marker_in_view(robot, chain, q, look, scene.head_q, min_facing=-1.0)
+    assert not marker_in_view(robot, chain, q, look, scene.head_q, min_facing=1.01)
+    # a 6 cm cube halfway between the marker and the left camera
+    positions = dict(zip(robot.chain("head").joint_names, scene.head_q))
+    positions.update(zip(chain.joint_names, q))
+    positions.update(gaze_angles(robot, positions, look))
+    full = _full_q(robot, positions)
+    middle = (robot.fk(full, "wrist_marker")[:3, 3] + robot.fk(full, CAMERAS[0])[:3, 3]) / 2
+    cube = matgrasp.load_mesh(box(0.03, 0.03, 0.03))
+    at = np.eye(4)
+    at[:3, 3] = middle
+    assert not marker_in_view(robot, chain, q, look, scene.head_q, cube, at, min_facing=-1.0)
+    at[:3, 3] = middle + [0.0, 0.0, 0.5]      # the same cube half a metre above the line
+    assert marker_in_view(robot, chain, q, look, scene.head_q, cube, at, min_facing=-1.0)
