@@ -1,7 +1,8 @@
 """Rank the executable grasps by trying them in physics first: the hand alone (the
 floating-hand rig) comes in along each selected grasp's approach to the object resting on the
 table, closes and lifts, at the planned pose and shifted and tilted by the arm's remaining
-error. Grasps that lift at every shift go first.
+error; each trial then hangs a growing weight on the object. Grasps that hold the most go
+first.
 
 Why: force closure and the kinematic robustness score (planning/robustness) rate the grasp with
 the object held still. On the robot the approach pushes the object, fingers land a few
@@ -30,10 +31,13 @@ from matgrasp.robot.camera import rotation_from_vector
 class PhysicsCheck:
     """How the selected grasps are tried (metres, kilograms).
 
-    mass: the object's assumed mass (the robot does not know it): the heaviest household
-    object the benchmarks put on the table (0.5 kg), so a lighter one is held with margin (at
-    0.3 kg, the bundled bottle lying down, 0.4 kg in that run, was dropped by a grasp that had
-    passed 4 of 5); friction: against the fingers (the planner's
+    mass: the heaviest object the check asks a grasp to hold (the robot does not know the
+    object's mass): the heaviest household object the benchmarks put on the table (0.5 kg);
+    lift_mass: the object's mass while it is lifted, after which a growing weight up to
+    ``mass`` pulls it down: each trial scores the share of ``mass`` it held, so grasps that
+    hold less than 0.5 kg are still told apart (with a fixed 0.5 kg, every grasp of the bundled
+    dog scored 0, and with 0.3 kg the bottle lying down, 0.4 kg in that run, was dropped by a
+    grasp that had lifted it in 4 of 5 trials); friction: against the fingers (the planner's
     default mu); position_error (m) and rotation_error (rad): the sideways shift (perpendicular
     to the approach) and the tilt of each of the four perturbed trials, what is left of the
     arm's error after self-calibration and servoing (the servo ends within 4 mm on the held-out
@@ -42,6 +46,7 @@ class PhysicsCheck:
     once this many grasps lifted at every shift."""
 
     mass: float = 0.5
+    lift_mass: float = 0.1
     friction: float = 0.5
     position_error: float = 0.004
     rotation_error: float = 0.05
@@ -53,6 +58,8 @@ class PhysicsCheck:
         for name in ("mass", "friction"):
             if not (getattr(self, name) > 0):
                 raise ValueError(f"PhysicsCheck.{name}: expected > 0, got {getattr(self, name)!r}")
+        if not (0 < self.lift_mass <= self.mass):
+            raise ValueError(f"PhysicsCheck.lift_mass: expected in (0, mass], got {self.lift_mass!r}")
         if not (self.position_error >= 0):
             raise ValueError(f"PhysicsCheck.position_error: expected >= 0 m, got {self.position_error!r}")
         if not (self.rotation_error >= 0):
@@ -91,10 +98,11 @@ def _perturbed(pose: np.ndarray, E: np.ndarray, centre: np.ndarray) -> np.ndarra
 
 def rank_by_physics(selection, object_mesh, object_pose, scene, check: PhysicsCheck = PhysicsCheck(),
                     hand: str = "armar3_right", dof_names: Optional[List[str]] = None, preferred=None):
-    """``selection`` (SelectedGrasps, robot frame) re-ordered: the grasps that lifted the object
-    at the planned pose and at every shift first, then by how many shifted trials lifted, the
-    selection's own order within a tie; grasps not tried (past ``enough`` or ``max_checked``)
-    keep their order after the tried ones that lifted every time. ``object_mesh``: the
+    """``selection`` (SelectedGrasps, robot frame) re-ordered by score, the selection's own
+    order within a tie: per trial (the planned pose and four perturbed), the share of
+    ``check.mass`` it held (0 where it did not lift ``check.lift_mass``), summed; a grasp
+    that does not lift at the planned pose is not tried perturbed (score 0); grasps not tried (past ``enough`` or ``max_checked``)
+    keep their order after the tried ones that held ``check.mass`` every time. ``object_mesh``: the
     object's mesh; ``object_pose`` (4, 4): where the object is believed to be; ``scene``: the
     table. ``dof_names``: the order of the selection's hand values (GraspSet.dof_names;
     default the rig's hand's). ``preferred`` (K,) bool: grasps that go before all others
@@ -108,7 +116,7 @@ def rank_by_physics(selection, object_mesh, object_pose, scene, check: PhysicsCh
         return selection
     mesh = as_mesh(object_mesh)
     volume = validate_mesh(mesh).volume
-    obj = sim_object(mesh, "object", density=check.mass / volume, friction=check.friction)
+    obj = sim_object(mesh, "object", density=check.lift_mass / volume, friction=check.friction)
     rig = FloatingHandRig(obj, hand=hand, settings=PhysicsSettings(), table=scene.table)
     names = list(dof_names) if dof_names is not None else rig.dofs
     if sorted(names) != sorted(rig.dofs):
@@ -131,28 +139,29 @@ def rank_by_physics(selection, object_mesh, object_pose, scene, check: PhysicsCh
         pre, grasp = np.asarray(selection.pregrasp_poses[i]), np.asarray(selection.poses[i])
         open_q = np.asarray(selection.approach_hand_q[i], dtype=float)[order]
         closed_q = np.asarray(selection.hand_q[i], dtype=float)[order]
-        held = 0
+        held = 0.0
         shifts = _perturbations(grasp[:3, 3] - pre[:3, 3], check.position_error, check.rotation_error)
         for k, E in enumerate(shifts):
             # the arm's error turns the hand about the wrist, where the servo's marker is
             P, G = _perturbed(pre, E, pre[:3, 3]), _perturbed(grasp, E, grasp[:3, 3])
-            r = rig.approach_trial(T_obj, P, G, open_q, closed_q, squeeze=check.squeeze)
+            r = rig.approach_trial(T_obj, P, G, open_q, closed_q, squeeze=check.squeeze,
+                                   load=check.mass - check.lift_mass)
             if k == 0:
                 reasons[i] = r.reason
             if not r.held:
                 if k == 0:
                     break   # not even at the planned pose: no need for the shifts
                 continue
-            held += 1
+            held += (check.lift_mass + r.held_load) / check.mass
         score[i] = held
-        full += held == len(shifts)
+        full += held >= len(shifts) - 1e-9
     # lifted at every shift > untried (after ``enough``) > partly > never
     best = len(_perturbations(np.array([1.0, 0, 0]), check.position_error, check.rotation_error))
     key = np.where(np.isnan(score), best - 0.5, score)
     perm = np.lexsort((-key, ~first))
     out = _permuted(selection, perm)
     out.info = dict(out.info, physics_check={
-        "scores": [None if np.isnan(score[j]) else int(score[j]) for j in perm],
+        "scores": [None if np.isnan(score[j]) else round(float(score[j]), 3) for j in perm],
         "preferred": [bool(first[j]) for j in perm],
         "of": best, "reasons": [reasons.get(int(j), "not_tried") for j in perm],
         "seconds": time.perf_counter() - t0, "mass": check.mass, "friction": check.friction,

@@ -138,7 +138,7 @@ def select_for_execution(grasp_set, object_pose, robot, options: "ExecutionOptio
     out = ranked(selection, check)
     result = out.info["physics_check"]
     if len(selection) >= options.max_grasps and not (result["preferred"][0] and result["scores"][0] == result["of"]):
-        # no seen grasp lifted every time: look further down the ranking (penguin lying
+        # no seen grasp held the check's mass every time: look further down the ranking (penguin lying
         # down: none of the first 20 lifted even at the planned pose)
         wider = select(WIDER_SELECTION * options.max_grasps)
         if len(wider) > len(selection):

@@ -59,7 +59,7 @@ class Trial:
     select_seconds: float = 0.0
     pose_error: float = float("nan")      # perception: estimated vs true object position (m)
     rotation_error: float = float("nan")  # perception: the same for orientation (rad, modulo symmetry)
-    physics_check: str = ""               # the executed grasp's physics check: "lifted k of n", "not tried"
+    physics_check: str = ""               # the executed grasp's physics check: "held x of n", "not tried"
 
 
 def unstarted(condition: str, count: int, first: int = 0, reason: str = "no_force_closure_grasp"):
@@ -252,7 +252,7 @@ def _physics_score(selection, grasp: int) -> str:
         return ""
     rows = np.flatnonzero(np.asarray(selection.index) == grasp)
     score = check["scores"][int(rows[0])] if len(rows) else None
-    return "not tried" if score is None else f"lifted {score} of {check['of']}"
+    return "not tried" if score is None else f"held {score:.2f} of {check['of']}"
 
 
 def _model_error(chain, at_close: dict, offsets) -> float:

@@ -46,6 +46,7 @@ class HoldResult:
     shake_held: Optional[bool] # stayed within max_slip of the hand under m g along 6 directions
     shake_slip: float          # largest displacement relative to the hand during the shake
     reason: str                # "held", "no_contact", "dropped", "slipped", "knocked_away"
+    held_load: float = float("nan")  # approach_trial with ``load``: the extra weight (kg) still held
 
 
 def _pose_qpos(pose):
@@ -215,7 +216,8 @@ class FloatingHandRig:
     def approach_trial(self, object_pose, pregrasp_pose, grasp_pose, approach_values, joint_values,
                        squeeze: float = SQUEEZE, settle_time: float = 0.3, approach_time: float = 1.0,
                        close_time: float = 1.2, hand_speed: float = 2.0, lift: float = 0.10, lift_time: float = 1.0,
-                       hold_time: float = 0.5, min_rise: float = 0.08, max_slip: float = 0.02) -> HoldResult:
+                       hold_time: float = 0.5, min_rise: float = 0.08, max_slip: float = 0.02,
+                       load: float = 0.0, load_time: float = 1.0) -> HoldResult:
         """Run one grasp as the arm executes it (needs the table): the object at
         ``object_pose`` (4, 4, the rig's frame: the table's) settles on the table; the hand base
         goes from ``pregrasp_pose`` to ``grasp_pose`` (4, 4 each) at constant speed with the
@@ -223,7 +225,10 @@ class FloatingHandRig:
         command ramped at ``hand_speed`` rad/s for ``close_time`` s (as SimulatedArmar closes
         the hand: the DoFs with less to travel arrive first, which decides what touches
         first; closing all DoFs in proportion instead lifted a box the arm then dropped),
-        then lifts ``lift`` m. closing_shift is here the object's displacement
+        then lifts ``lift`` m. With ``load`` (kg), a held object is then pulled down by a
+        weight growing from 0 to ``load`` g in ``load_time``; held_load is the weight it had
+        when the object had slipped ``max_slip`` in the hand (``load`` if never): one trial
+        tells how heavy an object the grasp holds. closing_shift is here the object's displacement
         from where it settled to where it was when the fingers had closed (the approach's push
         included). DoFs in ``self.dofs`` order."""
         if not self.has_table:
@@ -279,7 +284,18 @@ class FloatingHandRig:
             reason = "dropped"
         else:
             reason = "slipped"
-        return HoldResult(bool(held), rise, slip, closing_shift, end_touch, None, float("nan"), reason)
+        held_load = float("nan")
+        if held and load > 0:
+            held_load = load
+            n = max(1, int(round(load_time / m.opt.timestep)))
+            for i in range(n):
+                d.xfrc_applied[self._obj_body, 2] = -9.81 * load * (i + 1) / n
+                mujoco.mj_step(m, d)
+                if i % 10 == 0 and np.linalg.norm(self._object_in_hand() - in_hand0) > max_slip:
+                    held_load = load * i / n
+                    break
+            d.xfrc_applied[self._obj_body] = 0.0
+        return HoldResult(bool(held), rise, slip, closing_shift, end_touch, None, float("nan"), reason, held_load)
 
 
 class _Assets:

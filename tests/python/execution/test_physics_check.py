@@ -47,7 +47,7 @@ def test_a_grasp_at_thin_air_goes_after_grasps_that_lift(bottle):
     assert check["of"] == 5                              # the planned pose and four shifts
     assert list(ranked.index) == [selection.index[1], selection.index[2], selection.index[0]]
     assert check["scores"][-1] == 0 and check["reasons"][-1] == "no_contact"
-    # both real grasps lift the assumed 0.3 kg at mu 0.5 at every 4 mm shift
+    # both real grasps hold the check's 0.5 kg at mu 0.5 at every perturbation
     assert check["scores"][:2] == [5, 5] and check["reasons"][:2] == ["held", "held"]
     # every row moved with its grasp
     for k, g in enumerate(ranked.index):
@@ -74,6 +74,12 @@ def test_approach_trial_lifts_the_bottle_from_the_table(bottle):
     assert r.held and r.reason == "held"
     assert 0.08 <= r.rise <= 0.105      # lifted 0.10 m with the hand (soft contacts sag < 5 mm)
     assert r.closing_shift < 0.01       # the approach and the closing moved it less than 1 cm
+    # a weight hung on it: 0.3 kg more is held, 20 kg (200 N against 2 N m fingers) is not
+    args = (pose, selection.pregrasp_poses[0], selection.poses[0], selection.approach_hand_q[0][order],
+            selection.hand_q[0][order])
+    assert rig.approach_trial(*args, load=0.3).held_load == pytest.approx(0.3)
+    heavy = rig.approach_trial(*args, load=20.0)
+    assert heavy.held and 0.0 <= heavy.held_load < 20.0
 
 
 def test_bad_input_is_refused(bottle):
@@ -82,6 +88,8 @@ def test_bad_input_is_refused(bottle):
                      (dict(position_error=float("nan")), "position_error")):
         with pytest.raises(ValueError, match=f"PhysicsCheck.{name}"):
             PhysicsCheck(**kw)
+    with pytest.raises(ValueError, match="PhysicsCheck.lift_mass"):
+        PhysicsCheck(lift_mass=0.6)
     with pytest.raises(ValueError, match="max_checked >= 1"):
         PhysicsCheck(max_checked=0)
     no_table = FloatingHandRig(sim_object(mesh, "bottle"))
