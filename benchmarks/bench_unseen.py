@@ -8,7 +8,7 @@ test: random 500-999, even shared meshes; the bundled objects, tuned on, reporte
 [0.5, 1.0] and mass in [0.05, 0.5] kg (seeded).
 
     PYTHONPATH=python .venv/bin/python benchmarks/bench_unseen.py --split test [--per-source 20]
-        [--drops 2] [--top 150] [--condition servo_error] [--quick]
+        [--drops 2] [--top 1000] [--condition servo_error] [--quick]
 
 Prints one row per object, then per source and in all: success with its 95 % Wilson interval,
 failures by stage and reason, objects with force-closure grasps, time per attempt; the header
@@ -78,9 +78,10 @@ def main(argv=None):
     ap.add_argument("--per-source", type=int, default=20, help="objects drawn from each source (seeded)")
     ap.add_argument("--drops", type=int, default=2, help="placements per object, each a resting pose drawn")
     ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--top", type=int, default=150,
+    ap.add_argument("--top", type=int, default=1000,
                     help="execute from the N force-closure grasps of largest epsilon per table (selection runs IK on "
-                         "each until one is reachable: thousands of unreachable grasps cost minutes)")
+                         "each until enough are reachable: thousands of unreachable grasps cost minutes; with 150, "
+                         "the bundled bottle lying down had none reachable where 5 of its 308 were)")
     ap.add_argument("--condition", default="servo_error", choices=list(CONDITIONS),
                     help="servo_error_perception: the pose from the head cameras, with a view database of every "
                          "object of the run (trained first, minutes)")
