@@ -46,6 +46,9 @@ def add_execute_command(subparsers, parents=()) -> argparse.ArgumentParser:
     p.add_argument("--grasps", default=None,
                    help="execute this saved grasp set (matgrasp plan -o ...) instead of planning: it must belong to "
                         "the mesh, and the object is put down on the table it was planned for")
+    p.add_argument("--no-physics-check", action="store_true",
+                   help="execute the selected grasps in the selection's order, without first trying them in physics "
+                        "(the hand alone on the table: matgrasp.execution.physics_check)")
     p.add_argument("--output", default=None, help="folder for the attempt records (JSON) and frames (PNG)")
     p.set_defaults(func=run_execute)
     return p
@@ -78,6 +81,8 @@ def run_execute(args, out=print) -> int:
     target_size = getattr(args, "target_size", None)
     database = (_perception_database(paths, args.units, out, target_size) if condition.endswith("perception")
                 else None)
+    from matgrasp.execution.sequence import ExecutionOptions
+    options = ExecutionOptions(physics_check=None) if getattr(args, "no_physics_check", False) else ExecutionOptions()
     rows, all_trials = [], []
     for path in paths:
         name = Path(path).stem
@@ -93,7 +98,7 @@ def run_execute(args, out=print) -> int:
                 continue
             got = run_trials(mesh, gs, name=name, trials=count, seed=seed, conditions=(condition,),
                              pictures=output, progress=lambda t: out(trial_line(t)), database=database,
-                             placement=placement, first=len(trials))
+                             placement=placement, first=len(trials), options=options)
             trials += got
         if output is not None:
             _write_records(output / f"execution_{name}.json", trials)
