@@ -109,13 +109,16 @@ def select_for_execution(grasp_set, object_pose, robot, options: "ExecutionOptio
     chain = robot.chain(CHAIN)
 
     def on_the_line(q_grasp, q_pre, T_grasp, T_pre):
+        if _lift_q(chain, q_grasp, options.lift) is None:   # the arm could not lift it from there
+            return "lift_unreachable"
         return _pregrasp_on_the_approach_line(chain, T_pre, T_grasp, q_pre, q_grasp, options.approach_waypoints)
 
     def select(count):
         kw = dict(scene=scene, object_mesh=object_mesh, max_selected=count, approach_check=on_the_line)
         selection = select_grasps(grasp_set, object_pose, robot, pregrasp_distance=options.pregrasp_distance, **kw)
         if len(selection) == 0 and options.pregrasp_fallbacks and \
-                any(selection.dropped().get(r, 0) for r in ("pregrasp_unreachable", "approach_unreachable")):
+                any(selection.dropped().get(r, 0) for r in ("pregrasp_unreachable", "approach_unreachable",
+                                                        "lift_unreachable")):
             selection = select_grasps(grasp_set, object_pose, robot, pregrasp_distance=options.pregrasp_fallbacks, **kw)
         return selection
 

@@ -102,8 +102,9 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = T
     the reason "not_needed"): a GraspSet of hundreds of force-closure grasps then costs the
     IK of a few dozen. approach_check(q, q_pre, grasp_pose, pregrasp_pose): the joints to use
     at the pre-grasp for the straight approach from there (execution passes one that follows
-    the line by local IK), or None where there are none: that pre-grasp distance is then
-    passed over, and a grasp with none left is dropped as "approach_unreachable".
+    the line by local IK), or None where there are none, or a reason (str) the grasp cannot be
+    executed from there: that pre-grasp distance is then passed over, and a grasp with none
+    left is dropped as "approach_unreachable" (or the reason the check gave).
     """
     from matgrasp.robot.scene import standard_scene
     T_obj = check_pose(object_pose, "object_pose")
@@ -176,7 +177,7 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = T
                 reasons[g] = "collision" if r.reason == "collision" else "ik_failed"
                 open_[g] = False
                 continue
-            q_line, line_failed = None, False
+            q_line, refused = None, None
             for d in distances:          # the first pre-grasp distance whose pose is reachable
                 pre[g, :3, 3] = hand[g, :3, 3] - d * approach[g]
                 rp = solve_ik(kc, pre[g], frame="hand_base", q0=r.q, collision=checker, timeout=ik_timeout,
@@ -184,11 +185,14 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = T
                 if not rp.success:
                     continue
                 q_line = rp.q if approach_check is None else approach_check(r.q, rp.q, hand[g], pre[g])
+                if isinstance(q_line, str):
+                    refused, q_line = q_line, None
+                    continue
                 if q_line is not None and (checker is None or q_line is rp.q or not checker.in_collision(q_line)):
                     break
-                q_line, line_failed = None, True
+                q_line, refused = None, "approach_unreachable"
             if q_line is None:
-                reasons[g] = "approach_unreachable" if line_failed else "pregrasp_unreachable"
+                reasons[g] = refused or "pregrasp_unreachable"
                 open_[g] = False
                 continue
             q[g], q_pre[g] = r.q, q_line

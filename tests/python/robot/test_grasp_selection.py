@@ -289,3 +289,10 @@ def test_approach_check_replaces_or_drops_the_pregrasp_joints(robot, constructed
     assert len(sel) == 0 and sel.dropped() == {"approach_unreachable": 4, "ik_failed": 1, "not_force_closure": 1}
     # both distances asked for every grasp whose pre-grasp IK succeeded at both
     assert len(calls) >= 4 and set(np.round(calls, 6)) <= {0.1, 0.05}
+
+
+def test_approach_check_may_name_the_reason(robot, constructed):
+    gs, T_obj, world, approach_world = constructed
+    sel = select_grasps(gs, T_obj, robot, collision=False, ik_restarts=200, ik_timeout=1.0,
+                        approach_check=lambda q, q_pre, T, P: "lift_unreachable")
+    assert len(sel) == 0 and sel.dropped() == {"lift_unreachable": 4, "ik_failed": 1, "not_force_closure": 1}
