@@ -104,7 +104,7 @@ def main(argv=None):
     for c in conditions:
         ts = [t for _, tt in rows for t in tt if t.condition == c]
         ok = sum(t.success for t in ts)
-        picked = [t for t in ts if t.record.grasp >= 0 or t.reason == "all_paths_collide"]
+        picked = [t for t in ts if t.record.grasp >= 0 or t.record.tried]  # a grasp was selected
         shake = sum(bool(t.shake_held) for t in ts)
         per = ", ".join(f"{name} {sum(t.success for t in tt if t.condition == c)}" for name, tt in rows)
         print(f"| {c} | {ok}/{len(ts)} ({100 * ok / max(1, len(ts)):.0f} %) | {ok}/{len(picked)} "
