@@ -97,9 +97,9 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = T
     ik_restarts: random restarts per IK (the budget that keeps the result deterministic);
     ik_timeout (s): a cap per IK besides, measured by ik_clock (default this thread's CPU
     time, so a busy machine does not turn reachable grasps into "ik_failed"); 20 restarts
-    take ~20 ms. max_selected: stop once this many grasps passed, trying them by descending
-    epsilon (the best ones are the same as without the cap, up to ties; the untried ones get
-    the reason "not_needed"): a GraspSet of hundreds of force-closure grasps then costs the
+    take ~20 ms. max_selected: stop once this many grasps passed, trying them in rank order
+    (robustness when the set has it, then epsilon; the best ones are the same as without the
+    cap, up to ties; the untried ones get the reason "not_needed"): a GraspSet of hundreds of force-closure grasps then costs the
     IK of a few dozen. approach_check(q, q_pre, grasp_pose, pregrasp_pose): the joints to use
     at the pre-grasp for the straight approach from there (execution passes one that follows
     the line by local IK), or None where there are none, or a reason (str) the grasp cannot be
