@@ -97,7 +97,8 @@ def _perturbed(pose: np.ndarray, E: np.ndarray, centre: np.ndarray) -> np.ndarra
 
 
 def rank_by_physics(selection, object_mesh, object_pose, scene, check: PhysicsCheck = PhysicsCheck(),
-                    hand: str = "armar3_right", dof_names: Optional[List[str]] = None, preferred=None):
+                    hand: str = "armar3_right", dof_names: Optional[List[str]] = None, preferred=None,
+                    base=None):
     """``selection`` (SelectedGrasps, robot frame) re-ordered by score, the selection's own
     order within a tie: per trial (the planned pose and four perturbed), the share of
     ``check.mass`` it held (0 where it did not lift ``check.lift_mass``), summed; a grasp
@@ -107,7 +108,9 @@ def rank_by_physics(selection, object_mesh, object_pose, scene, check: PhysicsCh
     table. ``dof_names``: the order of the selection's hand values (GraspSet.dof_names;
     default the rig's hand's). ``preferred`` (K,) bool: grasps that go before all others
     whatever their score (execution: those whose wrist marker the head will see), tried first.
-    The scores go to ``info["physics_check"]``."""
+    ``base``: the plate fixed under the object (Placement.base_box(); without it the moon
+    wired upright onto cardboard fell over in every trial). The scores go to
+    ``info["physics_check"]``."""
     from matgrasp.planning.mesh import as_mesh, validate_mesh
     from matgrasp.sim import PhysicsSettings, sim_object
     from matgrasp.sim.floating_hand import FloatingHandRig
@@ -116,7 +119,7 @@ def rank_by_physics(selection, object_mesh, object_pose, scene, check: PhysicsCh
         return selection
     mesh = as_mesh(object_mesh)
     volume = validate_mesh(mesh).volume
-    obj = sim_object(mesh, "object", density=check.lift_mass / volume, friction=check.friction)
+    obj = sim_object(mesh, "object", density=check.lift_mass / volume, friction=check.friction, base=base)
     rig = FloatingHandRig(obj, hand=hand, settings=PhysicsSettings(), table=scene.table)
     names = list(dof_names) if dof_names is not None else rig.dofs
     if sorted(names) != sorted(rig.dofs):

@@ -96,7 +96,8 @@ class ExecutionOptions:
             raise ValueError("ExecutionOptions: max_grasps >= 1, path_samples >= 2, approach_waypoints >= 1")
 
 
-def select_for_execution(grasp_set, object_pose, robot, options: "ExecutionOptions", scene=None, object_mesh=None):
+def select_for_execution(grasp_set, object_pose, robot, options: "ExecutionOptions", scene=None, object_mesh=None,
+                         base=None):
     """select_grasps with the options' pre-grasp distance; when that leaves no grasp, again
     with the shorter ``options.pregrasp_fallbacks`` (each grasp at the first of them whose
     pre-grasp is reachable and whose straight approach stays in one arm configuration). Grasps
@@ -104,7 +105,7 @@ def select_for_execution(grasp_set, object_pose, robot, options: "ExecutionOptio
     yaws, but grasps 5-7 cm back. With ``options.physics_check``
     and the object's mesh, the selected grasps are then ranked: those whose wrist marker the
     head will see at the pre-grasp (marker_in_view) first, each group by trying them in
-    physics (rank_by_physics)."""
+    physics (rank_by_physics; ``base``: the plate fixed under the object, if any)."""
     from matgrasp.robot.selection import select_grasps
     chain = robot.chain(CHAIN)
 
@@ -136,7 +137,7 @@ def select_for_execution(grasp_set, object_pose, robot, options: "ExecutionOptio
                                         (selection.pregrasp_poses[k][:3, 3] + selection.poses[k][:3, 3]) / 2,
                                         scene.head_q, object_mesh, object_pose) for k in range(len(selection))])
         return rank_by_physics(selection, object_mesh, object_pose, scene, check,
-                               dof_names=list(grasp_set.dof_names), preferred=seen)
+                               dof_names=list(grasp_set.dof_names), preferred=seen, base=base)
 
     out = ranked(selection, check)
     result = out.info["physics_check"]

@@ -159,7 +159,8 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
             if selection is None:
                 settled = sim.object_pose()
                 t = time.perf_counter()
-                selection = select_for_execution(grasp_set, settled, robot, options, scene=scene, object_mesh=mesh)
+                selection = select_for_execution(grasp_set, settled, robot, options, scene=scene, object_mesh=mesh,
+                                                 base=placement.base_box())
                 select_s = time.perf_counter() - t
             monitor = HoldMonitor(sim)
             frames: Dict[str, np.ndarray] = {}
@@ -208,7 +209,8 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
                         progress(trial)
                     continue
                 t_select = time.perf_counter()
-                chosen = select_for_execution(grasp_set, believed, robot, options, scene=scene, object_mesh=mesh)
+                chosen = select_for_execution(grasp_set, believed, robot, options, scene=scene, object_mesh=mesh,
+                                              base=placement.base_box())
                 chosen_s = time.perf_counter() - t_select
             if calibration is None:
                 t = time.perf_counter()
