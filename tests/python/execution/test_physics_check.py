@@ -129,3 +129,26 @@ def test_marker_in_view_is_blocked_by_an_object_between_marker_and_camera(bottle
     assert not marker_in_view(robot, chain, q, look, scene.head_q, cube, at, min_facing=-1.0)
     at[:3, 3] = middle + [0.0, 0.0, 0.5]      # the same cube half a metre above the line
     assert marker_in_view(robot, chain, q, look, scene.head_q, cube, at, min_facing=-1.0)
+
+
+def test_the_check_stands_the_moon_on_its_base_plate():
+    """The paper wired the moon upright onto cardboard: on the rig's table it stands with the
+    placement's base plate and falls over without it (why rank_by_physics takes ``base``:
+    without the plate every grasp of the upright moon scored 0)."""
+    from matgrasp.execution.placement import placement_for
+    mesh = matgrasp.load_mesh(bundled_objects()["moon"])
+    placement = placement_for(mesh, "moon")
+    assert placement.base > 0
+    scene = standard_scene()
+    pose = placement.object_pose(scene.object_xy, 0.0, scene.table_top_height)
+    far = np.eye(4)
+    far[:3, 3] = pose[:3, 3] + [0.0, 0.0, 0.5]          # the hand half a metre above: it touches nothing
+    up = placement.pose.normal                          # the placement's up axis in the object frame
+    tilts = {}
+    for base in (placement.base_box(), None):
+        rig = FloatingHandRig(sim_object(mesh, "moon", base=base), table=scene.table)
+        r = rig.approach_trial(pose, far, far, np.zeros(len(rig.dofs)), np.zeros(len(rig.dofs)))
+        assert r.reason == "no_contact"
+        world_up = rig.object_pose()[:3, :3] @ np.asarray(up)
+        tilts[base is None] = np.degrees(np.arccos(np.clip(world_up[2], -1, 1)))
+    assert tilts[False] < 5.0 and tilts[True] > 30.0, tilts
