@@ -188,17 +188,7 @@ class FloatingHandRig:
         rise = float(self.object_pose()[2, 3] - z0)
         slip = float(np.linalg.norm(self._object_in_hand() - in_hand0))
         end_touch = self.fingers_in_contact()
-        held = rise >= min_rise and slip < max_slip and len(end_touch) >= 2
-        if held:
-            reason = "held"
-        elif len(touching) == 0:
-            reason = "no_contact"
-        elif closing_shift > max_slip and len(touching) < 2:
-            reason = "knocked_away"
-        elif rise < min_rise:
-            reason = "dropped"
-        else:
-            reason = "slipped"
+        held, reason = _outcome(rise, slip, closing_shift, touching, end_touch, min_rise, max_slip)
         shake_held, shake_slip = None, float("nan")
         if shake and held:
             shake_slip = 0.0
@@ -273,17 +263,7 @@ class FloatingHandRig:
         rise = float(self.object_pose()[2, 3] - z0)
         slip = float(np.linalg.norm(self._object_in_hand() - in_hand0))
         end_touch = self.fingers_in_contact()
-        held = rise >= min_rise and slip < max_slip and len(end_touch) >= 2
-        if held:
-            reason = "held"
-        elif len(touching) == 0:
-            reason = "no_contact"
-        elif closing_shift > max_slip and len(touching) < 2:
-            reason = "knocked_away"
-        elif rise < min_rise:
-            reason = "dropped"
-        else:
-            reason = "slipped"
+        held, reason = _outcome(rise, slip, closing_shift, touching, end_touch, min_rise, max_slip)
         held_load = float("nan")
         if held and load > 0:
             held_load = load
@@ -296,6 +276,18 @@ class FloatingHandRig:
                     break
             d.xfrc_applied[self._obj_body] = 0.0
         return HoldResult(bool(held), rise, slip, closing_shift, end_touch, None, float("nan"), reason, held_load)
+
+
+def _outcome(rise, slip, closing_shift, touching, end_touch, min_rise, max_slip):
+    """(held, reason) of one trial from what was measured: rise and slip during lift and hold,
+    the object's shift while closing, the hand parts touching it after closing and at the end."""
+    if rise >= min_rise and slip < max_slip and len(end_touch) >= 2:
+        return True, "held"
+    if len(touching) == 0:
+        return False, "no_contact"
+    if closing_shift > max_slip and len(touching) < 2:
+        return False, "knocked_away"
+    return False, "dropped" if rise < min_rise else "slipped"
 
 
 class _Assets:
