@@ -103,68 +103,122 @@ class CalibratedDriver:
 class OffsetEstimate:
     """offsets, std (rad, per chain joint): the estimate and its standard deviation (from the
     linearised least squares); residuals (m): per observation used, seen minus modelled marker
-    after the fit; used: which observations were kept (outliers dropped)."""
+    after the fit; used: which observations were kept (outliers dropped); translations (m,
+    (J + 1, 3)): the estimated shifts of the path's joint origins, each in its parent's frame,
+    and last of the marker on its link (zeros when ``link_prior_std`` was 0)."""
 
     offsets: np.ndarray
     std: np.ndarray
     residuals: np.ndarray
     used: np.ndarray
+    translations: np.ndarray
 
 
 #: An observation this far (m) from the fitted model is a wrong blob or a bad triangulation.
 OUTLIER = 0.01
+#: Prior on each joint origin's (and the marker's) shift on its link (m, standard deviation
+#: per axis): link lengths and mounting as built. Twice the simulator's REALISTIC_ERRORS.
+#: Why they are estimated at all: fitted with joint offsets alone, the shifts are explained
+#: by turning joints, mostly the wrists the marker is 7 cm from; with 2 mm shifts that turned
+#: the modelled hand 3 deg (median of 6 seeds, up to 7.3 deg) against 0.25 deg without them.
+LINK_PRIOR_STD = 0.004
+
+
+def _rotation(axis: np.ndarray, angle: float) -> np.ndarray:
+    """Rodrigues: the rotation by ``angle`` about the unit ``axis``."""
+    K = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
+    return np.eye(3) + np.sin(angle) * K + (1.0 - np.cos(angle)) * (K @ K)
+
+
+def marker_model(path, q: np.ndarray, shifts: np.ndarray):
+    """The marker's position along the serial ``path`` (KinematicChain.serial_path) at chain
+    angles ``q``, with joint origins (and last the marker) shifted by ``shifts`` (J + 1, 3),
+    each in its parent's frame; with its Jacobians (3, dofs) in q and (3, 3 (J + 1)) in the
+    shifts. A shift moves everything after it rigidly, so its Jacobian is the parent's
+    rotation."""
+    R, p = np.eye(3), np.zeros(3)
+    Jq = np.zeros((3, len(q)))
+    Js = np.zeros((3, 3 * len(shifts)))
+    joints = []
+    for j, (M, axis, k) in enumerate(zip(path.placements, path.axes, path.q_index)):
+        Js[:, 3 * j:3 * j + 3] = R
+        p = p + R @ (M[:3, 3] + shifts[j])
+        R = R @ M[:3, :3]
+        joints.append((R @ axis, p.copy(), k))
+        if k >= 0:
+            R = R @ _rotation(axis, q[k])
+    Js[:, -3:] = R
+    marker = p + R @ (path.tip[:3, 3] + shifts[-1])
+    for axis_w, origin, k in joints:
+        if k >= 0:
+            Jq[:, k] = np.cross(axis_w, marker - origin)
+    return marker, Jq, Js
 
 
 def estimate_joint_offsets(chain, qs, markers, *, prior_std: float = PRIOR_STD, marker_std: float = MARKER_STD,
-                           iterations: int = 10) -> OffsetEstimate:
-    """Joint offsets d (chain order) that minimise sum_k |fk_marker(q_k + d) - m_k|^2 / marker_std^2
-    + |d|^2 / prior_std^2 (Gauss-Newton; qs (K, dofs) encoder angles, markers (K, 3) seen
-    marker centres, robot frame). While an observation is more than OUTLIER m from the fit,
-    the one worst predicted by the fit of the others is dropped (at least three stay)."""
+                           link_prior_std: float = LINK_PRIOR_STD, iterations: int = 10) -> OffsetEstimate:
+    """Joint offsets d (chain order) and joint-origin shifts s that minimise
+    sum_k |marker(q_k + d, s) - m_k|^2 / marker_std^2 + |d|^2 / prior_std^2
+    + |s|^2 / link_prior_std^2 (Gauss-Newton; qs (K, dofs) encoder angles, markers (K, 3) seen
+    marker centres, robot frame; ``link_prior_std`` 0 fits the offsets alone). The shifts are
+    estimated so that they do not show up as offsets: the servo corrects the hand's position,
+    only the offsets turn it. While an observation is more than OUTLIER m from the fit of the
+    offsets alone, the one worst predicted by the fit of the others is dropped (at least three
+    stay)."""
     qs = chain.check_q(np.atleast_2d(np.asarray(qs, dtype=float)), "qs")
     markers = np.asarray(markers, dtype=float).reshape(-1, 3)
     if len(qs) != len(markers) or len(qs) == 0 or not np.all(np.isfinite(markers)):
         raise ValueError(f"estimate_joint_offsets: expected as many finite marker positions as joint vectors "
                          f"(>= 1), got {len(markers)} and {len(qs)}")
-    if not (prior_std > 0 and marker_std > 0):
-        raise ValueError("estimate_joint_offsets: prior_std and marker_std must be > 0")
+    if not (prior_std > 0 and marker_std > 0 and link_prior_std >= 0):
+        raise ValueError("estimate_joint_offsets: prior_std and marker_std must be > 0, link_prior_std >= 0")
+    path = chain.serial_path(MARKER_FRAME)
     n = chain.num_dofs
+    no_shifts = np.zeros((len(path.placements) + 1, 3))
 
-    def fit(rows):
-        d = np.zeros(n)
+    def fit(rows, shifted):
+        m = no_shifts.size if shifted else 0
+        prior = np.concatenate([np.full(n, prior_std ** -2.0), np.full(m, link_prior_std ** -2.0 if m else 1.0)])
+        x = np.zeros(n + m)
+
+        def predicted(k):
+            return marker_model(path, qs[k] + x[:n], x[n:].reshape(-1, 3) if m else no_shifts)
+
         for _ in range(iterations):
-            A = np.eye(n) / prior_std ** 2
-            b = -d / prior_std ** 2
+            A = np.diag(prior)
+            b = -prior * x
             for k in rows:
-                q = qs[k] + d
-                r = markers[k] - chain.fk(q, MARKER_FRAME)[:3, 3]
-                J = chain.jacobian(q, MARKER_FRAME)[:3]
+                at, Jq, Js = predicted(k)
+                J = np.hstack([Jq, Js]) if m else Jq
                 A += J.T @ J / marker_std ** 2
-                b += J.T @ r / marker_std ** 2
+                b += J.T @ (markers[k] - at) / marker_std ** 2
             step = np.linalg.solve(A, b)
-            d = d + step
+            x = x + step
             if np.max(np.abs(step)) < 1e-7:
                 break
-        res = np.array([np.linalg.norm(markers[k] - chain.fk(qs[k] + d, MARKER_FRAME)[:3, 3]) for k in range(len(qs))])
-        return d, np.linalg.inv(A), res
-
-    def predicted_error(k, d):
-        return float(np.linalg.norm(markers[k] - chain.fk(qs[k] + d, MARKER_FRAME)[:3, 3]))
+        res = np.array([np.linalg.norm(markers[k] - predicted(k)[0]) for k in range(len(qs))])
+        return x, np.linalg.inv(A), res
 
     rows = list(range(len(qs)))
-    d, cov, res = fit(rows)
-    # a wrong observation pulls the fit toward itself and can make good ones look off: test
-    # each against the fit of the others and drop the worst, while one is > OUTLIER away
+    # outliers are found with the offsets alone, whose fit of the others predicts a good
+    # observation to a few mm (with the shifts free a 5 cm wrong blob is fitted to 1 cm and
+    # good observations are predicted 1 cm off): a wrong observation pulls the fit toward
+    # itself and can make good ones look off, so test each against the fit of the others and
+    # drop the worst, while one is more than OUTLIER off
+    x, cov, res = fit(rows, False)
     while np.max(res[rows]) > OUTLIER and len(rows) > 3:
-        errors = {k: predicted_error(k, fit([r for r in rows if r != k])[0]) for k in rows}
+        errors = {k: fit([r for r in rows if r != k], False)[2][k] for k in rows}
         worst = max(errors, key=errors.__getitem__)
         if errors[worst] <= OUTLIER:
             break
         rows.remove(worst)
-        d, cov, res = fit(rows)
+        x, cov, res = fit(rows, False)
+    if link_prior_std > 0:
+        x, cov, res = fit(rows, True)
     used = np.zeros(len(qs), bool)
     used[rows] = True
-    return OffsetEstimate(d, np.sqrt(np.diag(cov)), res[rows], used)
+    d, shifts = x[:n], (x[n:].reshape(-1, 3) if link_prior_std > 0 else no_shifts)
+    return OffsetEstimate(d, np.sqrt(np.diag(cov)[:n]), res[rows], used, shifts)
 
 
 @dataclasses.dataclass
@@ -173,7 +227,8 @@ class ArmCalibration:
     poses the marker was seen at (of ``poses``); skipped: poses left out because the way there
     collides; residual_rms (m) of the fit; sim_seconds: robot time taken; camera_rotation,
     camera_rotation_std (3,) rad: the head cameras' estimated turn on their mount, a rotation
-    vector in the optical frame (zeros when not estimated, ``head_views_per_pose=0``)."""
+    vector in the optical frame (zeros when not estimated, ``head_views_per_pose=0``);
+    link_shifts: the joint origins' estimated shifts (estimate_joint_offsets)."""
 
     offsets: Dict[str, float]
     std: Dict[str, float]
@@ -184,6 +239,9 @@ class ArmCalibration:
     sim_seconds: float
     camera_rotation: List[float] = dataclasses.field(default_factory=lambda: [0.0, 0.0, 0.0])
     camera_rotation_std: List[float] = dataclasses.field(default_factory=lambda: [0.0, 0.0, 0.0])
+    #: (J + 1, 3) m: the estimated shifts of the marker path's joint origins, and last of the
+    #: marker (OffsetEstimate.translations); not applied by CalibratedDriver
+    link_shifts: List[List[float]] = dataclasses.field(default_factory=list)
 
     def as_dict(self) -> dict:
         return dataclasses.asdict(self)
@@ -209,15 +267,16 @@ def calibrate_arm(driver: ArmarDriver, robot, *, scene=None, object_mesh=None, o
                   poses: Optional[Sequence[Sequence[float]]] = None, joint_speed: float = 0.8,
                   min_move_time: float = 0.6, settle: float = 0.3,
                   thresholds: MarkerThresholds = MarkerThresholds(), prior_std: float = PRIOR_STD,
-                  marker_std: float = MARKER_STD, head_views_per_pose: int = HEAD_VIEWS,
-                  head_turn: float = HEAD_TURN) -> ArmCalibration:
+                  marker_std: float = MARKER_STD, link_prior_std: float = LINK_PRIOR_STD,
+                  head_views_per_pose: int = HEAD_VIEWS, head_turn: float = HEAD_TURN) -> ArmCalibration:
     """Show the wrist marker to the head cameras at each calibration pose (default the robot's
     shipped ones), triangulate it, and estimate the torso / arm joint offsets. A pose whose
     straight joint-space way from the previous one collides with the table, the object (arm and
     open hand, when ``object_mesh`` and ``object_pose`` are given) or the robot itself is
     skipped. With no
     marker seen the offsets are zero (and ``shown`` says 0). The arm ends at the last pose
-    reached.
+    reached. The joint origins' shifts are estimated beside the offsets (``link_prior_std``;
+    estimate_joint_offsets) and not applied: the servo corrects the hand's position.
 
     At each pose the head also sees the marker from ``head_views_per_pose`` more head poses,
     rolled or looking past it by ``head_turn`` rad (``head_views``): the marker has not moved, so where it seems to, the cameras' mount is
@@ -287,11 +346,12 @@ def calibrate_arm(driver: ArmarDriver, robot, *, scene=None, object_mesh=None, o
         mount = estimate_mount_rotation(views)
         w, w_std = mount.rotation, mount.std
         seen = list(mount.points)
-    est = estimate_joint_offsets(chain, np.array(qs), np.array(seen), prior_std=prior_std, marker_std=marker_std)
+    est = estimate_joint_offsets(chain, np.array(qs), np.array(seen), prior_std=prior_std, marker_std=marker_std,
+                                 link_prior_std=link_prior_std)
     return ArmCalibration(dict(zip(names, est.offsets.tolist())), dict(zip(names, est.std.tolist())),
                           int(est.used.sum()), len(P), skipped, float(np.sqrt(np.mean(est.residuals ** 2))),
-                          driver.time() - t0, w.tolist(), w_std.tolist())
+                          driver.time() - t0, w.tolist(), w_std.tolist(), est.translations.tolist())
 
 
 __all__ = ["HEAD_VIEWS", "HEAD_TURN", "CalibratedDriver", "OffsetEstimate", "ArmCalibration", "estimate_joint_offsets", "calibration_poses",
-           "calibrate_arm", "PRIOR_STD", "MARKER_STD", "OUTLIER"]
+           "calibrate_arm", "marker_model", "PRIOR_STD", "MARKER_STD", "LINK_PRIOR_STD", "OUTLIER"]

@@ -10,7 +10,7 @@ import pytest
 pytest.importorskip("pinocchio")
 
 from matgrasp.execution.calibration import (CalibratedDriver, calibration_poses, estimate_joint_offsets,
-                                            MARKER_FRAME)
+                                            MARKER_FRAME, marker_model)
 from matgrasp.robot import load_robot, standard_scene
 from matgrasp.robot.driver import HandState, JointState, StereoImages
 from matgrasp.resources import data_dir
@@ -30,7 +30,8 @@ def _observed(chain, poses, offsets, noise, seed=0):
 def test_offsets_recovered_from_marker_positions(chain):
     poses = calibration_poses(load_robot())
     truth = np.random.default_rng(3).normal(0.0, 0.03, chain.num_dofs)
-    est = estimate_joint_offsets(chain, poses, _observed(chain, poses, truth, 0.0003))
+    # offsets alone, the error this model describes exactly (link shifts: the test below)
+    est = estimate_joint_offsets(chain, poses, _observed(chain, poses, truth, 0.0003), link_prior_std=0.0)
     err = est.offsets - truth
     # the six joints before the wrist move the marker by 10-60 cm per rad: within 3 of the
     # fit's own standard deviations (assumed 1 mm noise, 0.3 mm given) and 5 mrad
@@ -43,6 +44,44 @@ def test_offsets_recovered_from_marker_positions(chain):
     before = np.linalg.norm(chain.fk(q + truth, "hand_base")[:3, 3] - chain.fk(q, "hand_base")[:3, 3])
     after = np.linalg.norm(chain.fk(q + truth, "hand_base")[:3, 3] - chain.fk(q + est.offsets, "hand_base")[:3, 3])
     assert before > 0.005 and after < 0.001
+
+
+def test_marker_model_is_the_chains_kinematics_and_its_jacobians(chain):
+    path = chain.serial_path(MARKER_FRAME)
+    q = chain.random_q(1, 3)[0]
+    zero = np.zeros((len(path.placements) + 1, 3))
+    m, Jq, Js = marker_model(path, q, zero)
+    assert np.allclose(m, chain.fk(q, MARKER_FRAME)[:3, 3], atol=1e-12)
+    assert np.allclose(Jq, chain.jacobian(q, MARKER_FRAME)[:3], atol=1e-12)
+    # the shifts enter linearly: a finite difference is the Jacobian to rounding
+    shifted = zero.copy()
+    shifted[3, 1] = 1e-4
+    assert np.allclose((marker_model(path, q, shifted)[0] - m) / 1e-4, Js[:, 10], atol=1e-9)
+
+
+def test_link_shifts_are_not_taken_for_joint_offsets(chain):
+    # joint origins 2 mm off (the simulator's REALISTIC_ERRORS): fitted with offsets alone,
+    # the wrists the marker is 7 cm from turn to explain the shifts and the modelled hand is
+    # turned more than it was; estimated beside the offsets, they leave it about half
+    robot = load_robot()
+    poses = calibration_poses(robot)
+    path = chain.serial_path(MARKER_FRAME)
+    angle = lambda R: np.degrees(np.arccos(np.clip((np.trace(R) - 1) / 2, -1, 1)))
+    turned = {"shifts": [], "offsets alone": []}
+    for seed in range(10):
+        rng = np.random.default_rng(seed)
+        truth = rng.normal(0.0, 0.03, chain.num_dofs)
+        shifts = rng.normal(0.0, 0.002, (len(path.placements) + 1, 3))
+        shifts[-1] = 0.0
+        seen = np.array([marker_model(path, q + truth, shifts)[0] for q in poses])
+        seen += rng.normal(0.0, 0.0003, seen.shape)
+        q = poses[0] + 0.1
+        true_hand = chain.fk(q + truth, "hand_base")[:3, :3]
+        for key, link_prior_std in (("shifts", 0.004), ("offsets alone", 0.0)):
+            est = estimate_joint_offsets(chain, poses, seen, link_prior_std=link_prior_std)
+            turned[key].append(angle(true_hand.T @ chain.fk(q + est.offsets, "hand_base")[:3, :3]))
+    # measured medians 1.5 and 3.5 deg
+    assert np.median(turned["shifts"]) < 2.0 < 3.0 < np.median(turned["offsets alone"])
 
 
 def test_a_wrong_observation_is_dropped(chain):
@@ -146,21 +185,55 @@ def test_calibration_in_the_simulator_corrects_the_hand():
     robot = load_robot()
     chain = robot.chain("torso_right_arm")
     sim = SimulatedArmar(None, joint_offset_std=DEFAULT_JOINT_OFFSET_STD, seed=3, settle=0.0)
-    cal = calibrate_arm(sim, robot)
+    # joint offsets alone, fitted by the model that describes exactly them
+    cal = calibrate_arm(sim, robot, link_prior_std=0.0)
     truth = np.array([sim.joint_offsets[sim.body_joints.index(n)] for n in chain.joint_names])
     est = np.array([cal.offsets[n] for n in chain.joint_names])
     # seed 3 is the largest error of seeds 0-9 (4 cm): one view of the ball is partly hidden
     assert cal.shown == cal.poses and cal.skipped == 0 and cal.residual_rms < 0.003
     q = calibration_poses(robot)[0]
     true_hand = chain.fk(q + truth, "hand_base")
-    angle = lambda R: np.degrees(np.arccos(np.clip((np.trace(R) - 1) / 2, -1, 1)))
     # seed 3: the uncorrected model puts the hand 4 cm and several degrees off
     before = chain.fk(q, "hand_base")
     after = chain.fk(q + est, "hand_base")
     assert np.linalg.norm(before[:3, 3] - true_hand[:3, 3]) > 0.02
     assert np.linalg.norm(after[:3, 3] - true_hand[:3, 3]) < 0.002
-    assert angle(after[:3, :3].T @ true_hand[:3, :3]) < 1.5 < angle(before[:3, :3].T @ true_hand[:3, :3])
+    assert _angle(after[:3, :3].T @ true_hand[:3, :3]) < 1.5 < _angle(before[:3, :3].T @ true_hand[:3, :3])
     sim.close()
+
+
+def _angle(R):
+    return np.degrees(np.arccos(np.clip((np.trace(R) - 1) / 2, -1, 1)))
+
+
+def test_calibration_with_link_errors_turns_the_hand_right():
+    # joint origins 2 mm off and the cameras 0.6 deg turned besides the offsets (the
+    # simulator's REALISTIC_ERRORS): with the shifts estimated, the modelled hand's turn
+    # (median over six poses) falls from 2.5-7.0 deg to 0.6-1.3 deg on these seeds; offsets
+    # alone left 1.9-3.1 deg
+    pytest.importorskip("mujoco", reason="the sim extra (mujoco) is not installed")
+    import matgrasp.sim  # noqa: F401
+    pytest.importorskip("cv2")
+    from matgrasp.execution.calibration import calibrate_arm
+    from matgrasp.sim.armar import DEFAULT_JOINT_OFFSET_STD, REALISTIC_ERRORS, SimulatedArmar
+    robot = load_robot()
+    chain = robot.chain("torso_right_arm")
+    path = chain.serial_path(MARKER_FRAME)
+    tests = calibration_poses(robot) + 0.1
+    for seed in (1, 2, 4):
+        sim = SimulatedArmar(None, joint_offset_std=DEFAULT_JOINT_OFFSET_STD, seed=seed, settle=0.0,
+                             **REALISTIC_ERRORS)
+        cal = calibrate_arm(sim, robot)
+        est = np.array([cal.offsets[n] for n in chain.joint_names])
+        assert cal.shown == cal.poses and np.shape(cal.link_shifts) == (len(path.placements) + 1, 3)
+        before, after = [], []
+        for q in tests:
+            sim.teleport(dict(zip(chain.joint_names, q)))
+            true_hand = sim.hand_pose()[:3, :3]
+            before.append(_angle(chain.fk(q, "hand_base")[:3, :3].T @ true_hand))
+            after.append(_angle(chain.fk(q + est, "hand_base")[:3, :3].T @ true_hand))
+        sim.close()
+        assert np.median(after) < 2.0 and np.median(after) < 0.6 * np.median(before), (seed, before, after)
 
 
 def test_marker_located_to_a_fraction_of_a_millimetre_at_the_calibration_poses():
