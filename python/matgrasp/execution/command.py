@@ -49,6 +49,9 @@ def add_execute_command(subparsers, parents=()) -> argparse.ArgumentParser:
     p.add_argument("--no-physics-check", action="store_true",
                    help="execute the selected grasps in the selection's order, without first trying them in physics "
                         "(the hand alone on the table: matgrasp.execution.physics_check)")
+    p.add_argument("--fixed-platform", action="store_true",
+                   help="keep the robot's platform where it stands instead of turning it beside the table to where "
+                        "the most grasps are reachable (matgrasp.execution.platform)")
     p.add_argument("--output", default=None, help="folder for the attempt records (JSON) and frames (PNG)")
     p.set_defaults(func=run_execute)
     return p
@@ -82,7 +85,9 @@ def run_execute(args, out=print) -> int:
     database = (_perception_database(paths, args.units, out, target_size) if condition.endswith("perception")
                 else None)
     from matgrasp.execution.sequence import ExecutionOptions
-    options = ExecutionOptions(physics_check=None) if getattr(args, "no_physics_check", False) else ExecutionOptions()
+    options = ExecutionOptions(
+        physics_check=None if getattr(args, "no_physics_check", False) else ExecutionOptions().physics_check,
+        move_platform=not getattr(args, "fixed_platform", False))
     rows, all_trials = [], []
     for path in paths:
         name = Path(path).stem
@@ -165,7 +170,7 @@ def _write_records(path: Path, trials) -> None:
                     rise=t.rise, slip=t.slip, contacts=list(t.contacts), shake_held=t.shake_held,
                     hand_error=t.hand_error, calibrated_hand_error=t.calibrated_hand_error,
                     grasp_error=t.grasp_error, object_pose=t.object_pose.tolist(),
-                    pose_error=t.pose_error, rotation_error=t.rotation_error,
+                    pose_error=t.pose_error, rotation_error=t.rotation_error, platform_turn=t.platform_turn,
                     record=t.record.as_dict())
                for t in trials]
     path.write_text(json.dumps(records, indent=1, default=float))

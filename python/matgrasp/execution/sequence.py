@@ -80,6 +80,10 @@ class ExecutionOptions:
     #: try the selected grasps in physics first, on the table, and execute those that lift
     #: first (execution/physics_check; needs MuJoCo and the object's mesh); None: skip
     physics_check: Optional[PhysicsCheck] = PhysicsCheck()
+    #: before selecting, move the platform to the stand beside the table from which the most
+    #: of the best grasps are reachable (execution/platform: a lying object's top-down grasps
+    #: are reachable over ~30 deg of its yaw); run_trials applies it
+    move_platform: bool = True
 
     def __post_init__(self):
         for name in ("servo_threshold", "joint_speed", "min_move_time", "approach_time", "hand_effort",

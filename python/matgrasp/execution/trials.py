@@ -21,6 +21,7 @@ from typing import Any, Dict, Optional
 
 import numpy as np
 
+from matgrasp.execution.platform import choose_stand
 from matgrasp.execution.records import AttemptRecord
 from matgrasp.execution.sequence import CHAIN, ExecutionOptions, execute_grasp, select_for_execution
 from matgrasp.execution.servo import chain_q, move_chain
@@ -60,6 +61,7 @@ class Trial:
     pose_error: float = float("nan")      # perception: estimated vs true object position (m)
     rotation_error: float = float("nan")  # perception: the same for orientation (rad, modulo symmetry)
     physics_check: str = ""               # the executed grasp's physics check: "held x of n", "not tried"
+    platform_turn: float = 0.0            # the table's turn in the robot's view after its platform moved (rad)
 
 
 def unstarted(condition: str, count: int, first: int = 0, reason: str = "no_force_closure_grasp"):
@@ -151,17 +153,35 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
         probe = SimulatedArmar(obj, pose, scene=scene, settle=0.0)
         rest = probe.settle_object()
         probe.close()
-        selection, settled = None, None
+        selections: Dict[float, tuple] = {}   # per platform stand: selection, settled pose, seconds
         for c in conditions:
             cfg = CONDITIONS[c]
-            sim = SimulatedArmar(obj, rest, scene=scene, joint_offset_std=std if cfg["error"] else 0.0,
-                                 seed=seed * 1000 + p, **(extra if cfg["error"] else {}))
-            if selection is None:
+
+            def robot_at(stand_scene, pose, cfg=cfg, p=p):
+                return SimulatedArmar(obj, pose, scene=stand_scene, joint_offset_std=std if cfg["error"] else 0.0,
+                                      seed=seed * 1000 + p, **(extra if cfg["error"] else {}))
+
+            sim, here, turn, stand_s = robot_at(scene, rest), scene, 0.0, 0.0
+            if options.move_platform:
+                # where the object is, as this condition knows it: the truth, or a first look
+                t = time.perf_counter()
+                known = sim.object_pose() if not cfg.get("perception") else \
+                    _perceive(sim, database, name, sim.object_pose(), robot, scene, placement, mesh)[0]
+                if known is not None:
+                    stand = choose_stand(grasp_set, known, robot, scene, object_mesh=mesh)
+                    if stand.turn:
+                        sim.close()
+                        turn, here = stand.turn, scene.moved(stand.world_change)
+                        sim = robot_at(here, stand.world_change @ rest)
+                stand_s = time.perf_counter() - t
+            if turn not in selections:
                 settled = sim.object_pose()
                 t = time.perf_counter()
-                selection = select_for_execution(grasp_set, settled, robot, options, scene=scene, object_mesh=mesh,
-                                                 base=placement.base_box())
-                select_s = time.perf_counter() - t
+                selections[turn] = (select_for_execution(grasp_set, settled, robot, options, scene=here,
+                                                         object_mesh=mesh, base=placement.base_box()),
+                                    settled, time.perf_counter() - t)
+            selection, settled, select_s = selections[turn]
+            select_s += stand_s
             monitor = HoldMonitor(sim)
             frames: Dict[str, np.ndarray] = {}
             want_pictures = pictures is not None and p == 0 and (picture_conditions is None or c in picture_conditions)
@@ -184,7 +204,7 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
             calibration = None
             t = time.perf_counter()
             if cfg.get("perception"):
-                believed, pose_error, rotation_error = _perceive(sim, database, name, settled, robot, scene, placement,
+                believed, pose_error, rotation_error = _perceive(sim, database, name, settled, robot, here, placement,
                                                                  mesh)
                 if believed is not None and cfg["servo"] and cfg.get("calibrate", True):
                     # the self-calibration finds the cameras' turn on their mount: look again
@@ -192,34 +212,35 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
                     # turned ones put it while the servo puts the hand where it is (the first
                     # look keeps the calibration's arm off the object)
                     from matgrasp.execution.calibration import CalibratedDriver, calibrate_arm
-                    calibration = calibrate_arm(sim, robot, scene=scene, object_mesh=mesh, object_pose=believed)
+                    calibration = calibrate_arm(sim, robot, scene=here, object_mesh=mesh, object_pose=believed)
                     calibrated_at = chain_q(sim, chain)
                     believed, pose_error, rotation_error = _perceive(
                         CalibratedDriver(sim, calibration.offsets, calibration.camera_rotation), database, name,
-                        settled, robot, scene, placement, mesh)
+                        settled, robot, here, placement, mesh)
                     # back where the calibration left the arm, high over the table: the paths to
                     # the pre-grasp start there, as without perception (from out of view they
                     # collided more often)
                     move_chain(sim, chain, calibrated_at, options.joint_speed, options.min_move_time)
                 if believed is None:
-                    trial = Trial(p, c, settled, AttemptRecord(), False, "not_recognized")
+                    trial = Trial(p, c, settled, AttemptRecord(), False, "not_recognized", platform_turn=turn)
                     out.append(trial)
                     sim.close()
                     if progress:
                         progress(trial)
                     continue
                 t_select = time.perf_counter()
-                chosen = select_for_execution(grasp_set, believed, robot, options, scene=scene, object_mesh=mesh,
+                chosen = select_for_execution(grasp_set, believed, robot, options, scene=here, object_mesh=mesh,
                                               base=placement.base_box())
                 chosen_s = time.perf_counter() - t_select
             if calibration is None:
                 t = time.perf_counter()
-            rec = execute_grasp(sim, grasp_set, believed, robot, scene=scene, object_mesh=mesh, selection=chosen,
+            rec = execute_grasp(sim, grasp_set, believed, robot, scene=here, object_mesh=mesh, selection=chosen,
                                 options=dataclasses.replace(options, visual_servoing=cfg["servo"],
                                                             self_calibration=cfg.get("calibrate", True)),
                                 calibration=calibration, on_stage=on_stage)
             trial = Trial(p, c, settled, rec, False, rec.reason or "incomplete",
-                          select_seconds=chosen_s, pose_error=pose_error, rotation_error=rotation_error)
+                          select_seconds=chosen_s, pose_error=pose_error, rotation_error=rotation_error,
+                          platform_turn=turn)
             trial.physics_check = _physics_score(chosen, rec.grasp)
             if "q_close" in at_grasp:
                 trial.hand_error = _model_error(chain, at_grasp, None)
@@ -326,7 +347,8 @@ def trial_line(t: Trial) -> str:
     r = t.record
     if r.grasp < 0 and r.stage == "select":  # nothing moved: no measurements to print
         return (f"placement {t.placement} {t.condition}: FAIL ({t.reason}) before any motion: no grasp selected"
-                + (f" ({len(r.tried)} passed over)" if r.tried else ""))
+                + (f" ({len(r.tried)} passed over)" if r.tried else "")
+                + (f", platform turned the table {np.degrees(t.platform_turn):+.0f} deg" if t.platform_turn else ""))
     servo = (f" servo {1000 * r.servo_errors[0]:.1f}->{1000 * r.servo_errors[-1]:.1f} mm" if r.servo_errors else
              " servo: marker not seen" if t.condition.startswith("servo") else "")
     return (f"placement {t.placement} {t.condition}: {'success' if t.success else 'FAIL'} ({t.reason}) grasp {r.grasp} "
@@ -337,6 +359,7 @@ def trial_line(t: Trial) -> str:
             f"{1000 * t.grasp_error:.1f} mm {np.degrees(t.grasp_rotation_error):.1f} deg{servo} sim {r.total_sim_seconds:.1f} s "
             f"wall {t.wall_seconds:.1f} s (+ select {t.select_seconds:.1f} s)"
             + (f", physics check {t.physics_check}" if t.physics_check else "")
+            + (f", platform turned the table {np.degrees(t.platform_turn):+.0f} deg" if t.platform_turn else "")
             + (f" perceived pose off by {1000 * t.pose_error:.1f} mm, {np.degrees(t.rotation_error):.1f} deg"
                if np.isfinite(t.pose_error) else ""))
 

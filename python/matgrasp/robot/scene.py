@@ -31,6 +31,9 @@ class Scene:
     table_centre_xy: Tuple[float, float] = (0.0, 0.78)
     object_xy: Tuple[float, float] = (0.25, float(HIP[1] + 0.50))
     object_yaw: float = 0.0
+    #: the table's turn about the vertical (rad): 0 with its edge square to the robot; the
+    #: platform turned beside it (Scene.moved) turns it the other way
+    table_yaw: float = 0.0
     # Head joints (neck_pitch, neck_roll, neck_yaw, head_tilt, eye_tilt, left/right_eye_pan)
     # that look down at the table: +q of the pitch-like joints looks down.
     head_q: Tuple[float, ...] = (0.35, 0.0, 0.0, 0.35, 0.0, 0.0, 0.0)
@@ -42,16 +45,22 @@ class Scene:
         if not (np.isfinite(self.table_top_height) and self.table_top_height > size[2]):
             raise ValueError(f"table_top_height: expected more than the thickness {size[2]}, "
                              f"got {self.table_top_height}")
+        if not np.isfinite(self.table_yaw):
+            raise ValueError(f"table_yaw: expected a finite angle, got {self.table_yaw!r}")
         x, y = self.object_xy
         cx, cy = self.table_centre_xy
-        if abs(x - cx) > size[0] / 2 or abs(y - cy) > size[1] / 2:
+        c, s_ = math.cos(self.table_yaw), math.sin(self.table_yaw)
+        u, v = c * (x - cx) + s_ * (y - cy), -s_ * (x - cx) + c * (y - cy)   # in the table's axes
+        if abs(u) > size[0] / 2 or abs(v) > size[1] / 2:
             raise ValueError(f"object_xy: {self.object_xy} is not on the table "
                              f"(centre {self.table_centre_xy}, size {size[:2]})")
 
     @property
     def table_pose(self) -> np.ndarray:
-        """(4, 4) pose of the table box's centre in the robot frame (axes aligned)."""
+        """(4, 4) pose of the table box's centre in the robot frame (turned by table_yaw)."""
+        c, s = math.cos(self.table_yaw), math.sin(self.table_yaw)
         T = np.eye(4)
+        T[:2, :2] = [[c, -s], [s, c]]
         T[:3, 3] = (*self.table_centre_xy, self.table_top_height - self.table_size[2] / 2)
         return T
 
@@ -62,7 +71,22 @@ class Scene:
 
     @property
     def table_front_edge(self) -> float:
+        """The near edge's distance ahead of the platform origin, along the table's own axis."""
         return self.table_centre_xy[1] - self.table_size[1] / 2
+
+    def moved(self, world_change) -> "Scene":
+        """The scene as the robot sees it after its platform moved: ``world_change`` (4, 4)
+        maps points of the old robot frame to the new one (a turn about the vertical and a
+        shift); the table and the object's spot move with it."""
+        W = np.asarray(world_change, dtype=float)
+        if W.shape != (4, 4) or not np.all(np.isfinite(W)) or abs(W[2, 2] - 1) > 1e-9 or abs(W[2, 3]) > 1e-9:
+            raise ValueError("world_change: expected a (4, 4) turn about the vertical and a horizontal shift")
+        centre = W[:2, :2] @ np.asarray(self.table_centre_xy) + W[:2, 3]
+        spot = W[:2, :2] @ np.asarray(self.object_xy) + W[:2, 3]
+        turn = math.atan2(W[1, 0], W[0, 0])
+        return dataclasses.replace(self, table_centre_xy=(float(centre[0]), float(centre[1])),
+                                   object_xy=(float(spot[0]), float(spot[1])), table_yaw=self.table_yaw + turn,
+                                   object_yaw=self.object_yaw + turn)
 
     def object_pose(self, xy: Optional[Tuple[float, float]] = None, yaw: Optional[float] = None) -> np.ndarray:
         """(4, 4) pose in the robot frame of an object resting on the table top at ``xy``

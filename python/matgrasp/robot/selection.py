@@ -72,6 +72,13 @@ def _robustness(grasp_set) -> np.ndarray:
     return np.zeros(len(grasp_set.epsilon)) if r is None else np.nan_to_num(np.asarray(r, dtype=float), nan=0.0)
 
 
+def rank_order(grasp_set, rows) -> np.ndarray:
+    """Positions in ``rows`` (grasp indices) best first, as select_grasps tries them:
+    robustness to pose error (when the set has it), then epsilon."""
+    rows = np.asarray(rows, dtype=int)
+    return np.lexsort((-np.asarray(grasp_set.epsilon, dtype=float)[rows], -_robustness(grasp_set)[rows]))
+
+
 def hand_joints(dof_names, values, robot) -> Dict[str, float]:
     """{robot joint: value} of hand DoF ``values`` named ``dof_names`` (DoFs the robot lacks
     are left out): what CollisionChecker.set_hand takes."""
@@ -161,7 +168,7 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = T
         t_ik = time.perf_counter()
         todo = np.flatnonzero(open_)
         if max_selected is not None:
-            todo = todo[np.lexsort((-np.asarray(grasp_set.epsilon, dtype=float)[todo], -_robustness(grasp_set)[todo]))]
+            todo = todo[rank_order(grasp_set, todo)]
         found = 0
         for n_done, g in enumerate(todo):
             if max_selected is not None and found >= max_selected:

@@ -207,7 +207,7 @@ class SimulatedArmar:
 <light pos="0.6 0.2 2.6" dir="-0.2 0.3 -1" diffuse="0.6 0.6 0.6" specular="0.1 0.1 0.1"/>
 <light pos="-0.8 1.6 2.2" dir="0.3 -0.4 -1" diffuse="0.3 0.3 0.3" specular="0 0 0"/>
 <geom name="floor" type="plane" size="3 3 0.1" material="floor" contype="{WORLD_CONTYPE}" conaffinity="{WORLD_CONAFFINITY}"/>
-<geom name="table" type="box" size="{fmt(np.asarray(tsize) / 2)}" pos="{fmt(tpose[:3, 3])}" rgba="0.62 0.5 0.38 1"
+<geom name="table" type="box" size="{fmt(np.asarray(tsize) / 2)}" pos="{fmt(tpose[:3, 3])}" quat="{fmt(matrix_quat(tpose[:3, :3]))}" rgba="0.62 0.5 0.38 1"
       contype="{WORLD_CONTYPE}" conaffinity="{WORLD_CONAFFINITY}"/>
 <camera name="external" mode="targetbody" target="external_target" pos="{fmt(target + [0.75, 0.3, 0.35])}"/>
 <body name="external_target" pos="{fmt(target + 0.3 * (hip - target) + [0, 0, 0.08])}"/>

@@ -32,6 +32,7 @@ def test_parser_defaults_and_options():
     with pytest.raises(SystemExit):
         parser().parse_args(["execute", "mug.obj", "--condition", "telepathy"])
     assert not args.no_physics_check and parser().parse_args(["execute", "mug.obj", "--no-physics-check"]).no_physics_check
+    assert not args.fixed_platform and parser().parse_args(["execute", "mug.obj", "--fixed-platform"]).fixed_platform
 
 
 def test_one_attempt_on_the_bottle(tmp_path):
@@ -41,7 +42,7 @@ def test_one_attempt_on_the_bottle(tmp_path):
     assert run_execute(args, out=lines.append) == 0
     assert re.fullmatch(r"success 1/1", lines[-1]), lines
     assert lines[1].startswith("placement 0 open_loop: success (held)")
-    assert re.search(r"physics check held [0-5]\.\d\d of 5$", lines[1]), lines[1]   # the executed grasp's score
+    assert re.search(r"physics check held [0-5]\.\d\d of 5(,|$)", lines[1]), lines[1]   # the executed grasp's score
     records = json.loads((tmp_path / "execution_bottle.json").read_text())
     assert len(records) == 1 and records[0]["success"] and records[0]["rise"] > 0.08
     assert records[0]["record"]["stage"] == "done"

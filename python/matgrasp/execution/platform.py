@@ -1,0 +1,117 @@
+"""Where the platform stands: ARMAR-IIIb's holonomic platform turns beside the table so that
+the grasps of the object lying there come within the right arm's reach.
+
+Why: a top-down grasp of an object lying on the table is reachable over a narrow window of the
+hand's turn about the vertical: four grasps of the YCB banana at the object spot, the object
+turned in 10 deg steps, IK with and without the table: reachable at 30 of 360 deg. An object
+put down as it falls lies at any yaw, so from a fixed stand most placements had no reachable
+grasp: on the held-out split (commit a6e1544) 4 of the 6 attempts that selected no grasp had
+every force-closure grasp ``ik_failed``.
+
+How: the robot knows the object's pose (ground truth, or its perception's estimate) and its
+grasps. It turns its platform about the hip axis and slides along the table's edge, keeping its
+distance to the edge (what the torso needs: its corners sweep 0.23 m about the hip axis), so
+that the object comes back in front of the right arm, turned by the platform's turn. From
+candidate turns, the stand where the most of the best grasps are reachable by IK, with the
+table and the object in the way, is taken; the robot stays where it is when that stand is as
+good. Vahrenkamp, Asfour and Dillmann ("Robot placement based on reachability inversion",
+ICRA 2013) place ARMAR-III's platform from its inverted reachability; here the candidates are
+few and IK counts.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import time
+from typing import Dict, Optional, Sequence
+
+import numpy as np
+
+from matgrasp.robot.ik import solve_ik
+from matgrasp.robot.scene import HIP
+from matgrasp.robot.selection import hand_joints, rank_order
+
+#: Candidate turns of the table in the robot's view (rad), the robot's preference first: the
+#: platform turns the other way.
+TURNS = tuple(math.radians(a) for a in (0, -15, 15, -30, 30, -45, 45, -60, 60))
+#: Grasps tried per stand, the best first (select_grasps' order).
+CHECKED = 30
+#: The robot stays where it stands while this many of the checked grasps are reachable there
+#: (a move costs time, and a real platform's odometry error).
+ENOUGH = 10
+#: Random IK restarts per grasp and stand: a count, so that the choice does not depend on the
+#: machine's load (a top-down grasp out of the window fails every restart).
+IK_RESTARTS = 5
+
+
+@dataclasses.dataclass(frozen=True)
+class PlatformStand:
+    """turn (rad): how the table turned in the robot's view (the platform turned by -turn);
+    world_change (4, 4): old robot frame -> new robot frame (Scene.moved takes it);
+    reachable {turn in degrees: grasps reachable of ``checked``}; seconds: wall time."""
+
+    turn: float
+    world_change: np.ndarray
+    reachable: Dict[float, int]
+    checked: int
+    seconds: float
+
+
+def stand_change(turn: float, object_xy, target_x: float) -> np.ndarray:
+    """(4, 4) world change for the platform turned by -``turn`` about the hip axis and slid
+    along the (turned) table edge until the object at ``object_xy`` is ``target_x`` to the
+    robot's right: both keep the table edge's distance to the hip axis."""
+    c, s = math.cos(turn), math.sin(turn)
+    R = np.array([[c, -s], [s, c]])
+    hip = HIP[:2]
+    turned = R @ (np.asarray(object_xy, dtype=float) - hip) + hip
+    slide = (target_x - turned[0]) / c        # along the edge: the turned x axis (c, s)
+    W = np.eye(4)
+    W[:2, :2] = R
+    W[:2, 3] = hip - R @ hip + slide * np.array([c, s])
+    return W
+
+
+def choose_stand(grasp_set, object_pose, robot, scene, *, object_mesh=None, chain: str = "torso_right_arm",
+                 turns: Sequence[float] = TURNS, checked: int = CHECKED, enough: int = ENOUGH,
+                 ik_restarts: int = IK_RESTARTS, target_x: Optional[float] = None) -> PlatformStand:
+    """The platform stand (one of ``turns``) from which the most of the ``checked`` best
+    force-closure grasps of ``grasp_set`` are reachable for the object at ``object_pose`` (4,
+    4, robot frame) on ``scene``'s table; the current stand (turn 0) while ``enough`` of them
+    are reachable there or no other stand reaches more (the turns are tried in order and the
+    first of the most taken). ``target_x``: where the object comes to lie to the robot's right (default the
+    scene's object spot)."""
+    from matgrasp.robot.ik import check_pose
+    T_obj = check_pose(object_pose, "object_pose")
+    if checked < 1 or ik_restarts < 0 or not len(turns):
+        raise ValueError("choose_stand: expected checked >= 1, ik_restarts >= 0 and at least one turn")
+    t0 = time.perf_counter()
+    kc = robot.chain(chain)
+    target_x = scene.object_xy[0] if target_x is None else float(target_x)
+    fc = np.flatnonzero(np.asarray(grasp_set.force_closure, dtype=bool))
+    best = fc[rank_order(grasp_set, fc)][:checked]
+    reachable: Dict[float, int] = {}
+    choice, most = 0.0, -1
+    for turn in turns:
+        W = stand_change(turn, T_obj[:2, 3], target_x) if turn else np.eye(4)
+        moved = scene.moved(W)
+        T = W @ T_obj
+        checker = moved.collision_checker(kc, object_mesh=object_mesh, object_pose=T) if object_mesh is not None \
+            else moved.collision_checker(kc)
+        count = 0
+        for g in best:
+            checker.set_hand(hand_joints(grasp_set.dof_names, grasp_set.approach_joint_values[g], robot))
+            r = solve_ik(kc, T @ grasp_set.poses[g], frame="hand_base", collision=checker, timeout=0.05,
+                         max_restarts=ik_restarts, seed=int(g))
+            count += bool(r.success)
+        reachable[round(math.degrees(turn), 3)] = count
+        if count > most:
+            choice, most = turn, count
+        if count == len(best) or (not turn and count >= min(enough, len(best))):
+            break
+    W = stand_change(choice, T_obj[:2, 3], target_x) if choice else np.eye(4)
+    return PlatformStand(float(choice), W, reachable, len(best), time.perf_counter() - t0)
+
+
+__all__ = ["PlatformStand", "choose_stand", "stand_change", "TURNS", "CHECKED", "ENOUGH", "IK_RESTARTS"]

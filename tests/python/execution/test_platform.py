@@ -1,0 +1,68 @@
+"""The platform's stand beside the table (execution/platform): the moves keep the table's edge
+where the torso needs it and bring the object back in front of the right arm, turned; from a
+stand where none of a lying bottle's grasps is reachable, choose_stand finds one where some
+are and selection then finds them."""
+
+import math
+
+import numpy as np
+import pytest
+
+pytest.importorskip("pinocchio")
+
+import matgrasp
+from matgrasp.execution.placement import by_resting_pose, dropped_placements, plan_for_placement
+from matgrasp.execution.platform import choose_stand, stand_change
+from matgrasp.resources import bundled_objects
+from matgrasp.robot import load_robot, standard_scene
+from matgrasp.robot.scene import HIP
+from matgrasp.robot.selection import select_grasps
+
+
+def _edge_distance(scene):
+    # the hip axis to the table's near edge line, along the table's own normal
+    T = scene.table_pose
+    normal = T[:3, 1]
+    return float(normal[:2] @ (T[:2, 3] - HIP[:2])) - scene.table_size[1] / 2
+
+
+@pytest.mark.parametrize("turn_deg", [-60, -30, 15, 45])
+def test_a_stand_keeps_the_edge_distance_and_turns_the_object(turn_deg):
+    scene = standard_scene()
+    turn = math.radians(turn_deg)
+    spot = np.array([0.27, 0.66])
+    W = stand_change(turn, spot, target_x=0.25)
+    moved = scene.moved(W)
+    # a rigid turn about the vertical: the table turns by the same angle, its near edge stays
+    # as far from the hip axis (0.272 m: the torso's corners sweep 0.233 m)
+    assert np.allclose(W[:3, :3] @ W[:3, :3].T, np.eye(3)) and math.isclose(W[2, 3], 0.0)
+    assert math.isclose(moved.table_yaw, turn)
+    assert math.isclose(_edge_distance(moved), _edge_distance(scene), abs_tol=1e-12)
+    assert math.isclose(_edge_distance(scene), 0.272, abs_tol=1e-9)
+    # the object lands 0.25 m to the robot's right, turned with the table
+    at = W @ np.r_[spot, 0.95, 1.0]
+    assert math.isclose(at[0], 0.25, abs_tol=1e-12) and math.isclose(at[2], 0.95)
+    assert np.allclose(moved.table_pose[:3, :3], W[:3, :3] @ scene.table_pose[:3, :3])
+
+
+def test_moved_scene_refuses_a_tilt():
+    W = np.eye(4)
+    W[:3, :3] = [[1, 0, 0], [0, 0, -1], [0, 1, 0]]
+    with pytest.raises(ValueError, match="turn about the vertical"):
+        standard_scene().moved(W)
+
+
+def test_turned_platform_reaches_a_lying_bottle_the_fixed_one_cannot():
+    mesh = matgrasp.load_mesh(bundled_objects()["bottle"])
+    placement = list(by_resting_pose(dropped_placements(mesh, 1, seed=0)))[0][0]
+    gs = plan_for_placement(mesh, placement, seed=0, max_seeds=8)
+    robot, scene = load_robot(), standard_scene()
+    pose = placement.object_pose(scene.object_xy, math.pi, scene.table_top_height)
+    before = select_grasps(gs, pose, robot, scene=scene, object_mesh=mesh)
+    assert len(before) == 0 and gs.force_closure.sum() >= 5     # lying, turned away: out of reach
+    stand = choose_stand(gs, pose, robot, scene, object_mesh=mesh, checked=10)
+    assert stand.turn != 0 and stand.reachable[0.0] == 0
+    assert stand.reachable[round(math.degrees(stand.turn), 3)] == max(stand.reachable.values()) > 0
+    after = select_grasps(gs, stand.world_change @ pose, robot, scene=scene.moved(stand.world_change),
+                          object_mesh=mesh)
+    assert len(after) > 0
