@@ -29,6 +29,7 @@ from typing import Dict, Optional, Sequence
 import numpy as np
 
 from matgrasp.robot.ik import solve_ik
+from matgrasp.robot.model import ARM_CHAIN
 from matgrasp.robot.scene import HIP
 from matgrasp.robot.selection import hand_joints, rank_order
 
@@ -73,7 +74,7 @@ def stand_change(turn: float, object_xy, target_x: float) -> np.ndarray:
     return W
 
 
-def choose_stand(grasp_set, object_pose, robot, scene, *, object_mesh=None, chain: str = "torso_right_arm",
+def choose_stand(grasp_set, object_pose, robot, scene, *, object_mesh=None, chain: str = ARM_CHAIN,
                  turns: Sequence[float] = TURNS, checked: int = CHECKED, enough: int = ENOUGH,
                  ik_restarts: int = IK_RESTARTS, target_x: Optional[float] = None) -> PlatformStand:
     """The platform stand (one of ``turns``) from which the most of the ``checked`` best
