@@ -31,10 +31,12 @@ import unseen_objects  # noqa: E402
 
 import matgrasp  # noqa: E402
 from matgrasp.execution.placement import by_resting_pose, dropped_placements, plan_for_placement  # noqa: E402
+from matgrasp.execution.sequence import ExecutionOptions  # noqa: E402
 from matgrasp.execution.trials import CONDITIONS, run_trials, trial_line, unstarted  # noqa: E402
 
 
-def run_object(obj, drops: int, seed: int, condition: str, robot, log, top=None, database=None):
+def run_object(obj, drops: int, seed: int, condition: str, robot, log, top=None, database=None,
+               options: ExecutionOptions = ExecutionOptions()):
     """Trials of one object (list of Trial), force-closure counts per drawn pose, the repair."""
     t0 = time.perf_counter()
     try:
@@ -52,7 +54,7 @@ def run_object(obj, drops: int, seed: int, condition: str, robot, log, top=None,
             continue
         trials += run_trials(mesh, gs, name=obj.name, trials=count, seed=seed * 100 + g, conditions=(condition,),
                              robot=robot, placement=placement, first=len(trials), mass=mass, friction=friction,
-                             database=database,
+                             database=database, options=options,
                              progress=(lambda t: log(f"    {obj.name} {trial_line(t)}")))
     repair = mesh.report.repair_method or "-"
     return trials, fc, repair, time.perf_counter() - t0
@@ -85,6 +87,8 @@ def main(argv=None):
     ap.add_argument("--condition", default="servo_error", choices=list(CONDITIONS),
                     help="servo_error_perception: the pose from the head cameras, with a view database of every "
                          "object of the run (trained first, minutes)")
+    ap.add_argument("--fixed-platform", action="store_true",
+                    help="the robot's platform stays where it stands (the baseline of execution/platform's stand)")
     ap.add_argument("--quick", action="store_true", help="one bundled object, one drop, open loop (seconds): a smoke test")
     args = ap.parse_args(argv)
     if args.quick:
@@ -96,7 +100,8 @@ def main(argv=None):
     print(f"commit {commit}; load average {open('/proc/loadavg').read().split()[0]}; split {args.split} "
           f"({'tuned on' if args.split == 'dev' else 'never tuned on'}); sources {', '.join(args.sources)}"
           + (f" (absent here: {', '.join(missing)})" if missing else "")
-          + f"; {len(objs)} objects x {args.drops} drops; condition {args.condition}; top {args.top}; seed {args.seed}",
+          + f"; {len(objs)} objects x {args.drops} drops; condition {args.condition}; top {args.top}; seed {args.seed}"
+          + ("; fixed platform" if args.fixed_platform else ""),
           flush=True)
     from matgrasp.robot import load_robot
     robot = load_robot()
@@ -117,7 +122,8 @@ def main(argv=None):
     rows = []
     for i, obj in enumerate(objs):
         trials, fc, repair, secs = run_object(obj, args.drops, args.seed * 1000 + i, args.condition, robot,
-                                              log=lambda s: print(s, flush=True), top=args.top, database=database)
+                                              log=lambda s: print(s, flush=True), top=args.top, database=database,
+                                              options=ExecutionOptions(move_platform=not args.fixed_platform))
         rows.append(dict(obj=obj, trials=trials, fc=fc, repair=repair, seconds=secs))
         ok = sum(t.success for t in trials)
         print(f"| {obj.name} | {obj.source} | {repair[:70]} | {fc} | {ok}/{len(trials)} | {secs:.0f} |", flush=True)
