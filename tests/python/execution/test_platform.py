@@ -66,3 +66,16 @@ def test_turned_platform_reaches_a_lying_bottle_the_fixed_one_cannot():
     after = select_grasps(gs, stand.world_change @ pose, robot, scene=scene.moved(stand.world_change),
                           object_mesh=mesh)
     assert len(after) > 0
+
+
+def test_the_platform_stays_where_enough_grasps_are_reachable():
+    # the same bottle turned the other way: 5 of its 9 force-closure grasps reachable where the
+    # robot stands, so no other stand is tried
+    mesh = matgrasp.load_mesh(bundled_objects()["bottle"])
+    placement = list(by_resting_pose(dropped_placements(mesh, 1, seed=0)))[0][0]
+    gs = plan_for_placement(mesh, placement, seed=0, max_seeds=8)
+    robot, scene = load_robot(), standard_scene()
+    pose = placement.object_pose(scene.object_xy, 1.5 * math.pi, scene.table_top_height)
+    stand = choose_stand(gs, pose, robot, scene, object_mesh=mesh, checked=10, enough=3)
+    assert stand.turn == 0 and list(stand.reachable) == [0.0] and stand.reachable[0.0] >= 3
+    assert np.array_equal(stand.world_change, np.eye(4))
