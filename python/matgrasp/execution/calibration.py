@@ -28,7 +28,7 @@ from matgrasp.execution.gaze import gaze_angles
 from matgrasp.execution.marker import MarkerThresholds, marker_pixels
 from matgrasp.execution.servo import CHAIN, MARKER_FRAME, chain_q, move_chain
 from matgrasp.execution.sweep import HandSweep
-from matgrasp.robot.camera import turned_cameras
+from matgrasp.robot.camera import rotation_from_vector, turned_cameras
 from matgrasp.robot.driver import ArmarDriver, JointState
 
 #: Prior on each offset (rad, standard deviation): the regulariser that keeps offsets the
@@ -119,15 +119,9 @@ OUTLIER = 0.01
 #: Prior on each joint origin's (and the marker's) shift on its link (m, standard deviation
 #: per axis): link lengths and mounting as built. Twice the simulator's REALISTIC_ERRORS.
 #: Why they are estimated at all: fitted with joint offsets alone, the shifts are explained
-#: by turning joints, mostly the wrists the marker is 7 cm from; with 2 mm shifts that turned
-#: the modelled hand 3 deg (median of 6 seeds, up to 7.3 deg) against 0.25 deg without them.
+#: by turning joints, mostly the wrists the marker is 7 cm from; with 2 mm shifts that left
+#: the modelled hand 4.9 deg off (median, near-table poses, 8 seeds), 1.2 deg with them.
 LINK_PRIOR_STD = 0.004
-
-
-def _rotation(axis: np.ndarray, angle: float) -> np.ndarray:
-    """Rodrigues: the rotation by ``angle`` about the unit ``axis``."""
-    K = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
-    return np.eye(3) + np.sin(angle) * K + (1.0 - np.cos(angle)) * (K @ K)
 
 
 def marker_model(path, q: np.ndarray, shifts: np.ndarray):
@@ -146,7 +140,7 @@ def marker_model(path, q: np.ndarray, shifts: np.ndarray):
         R = R @ M[:3, :3]
         joints.append((R @ axis, p.copy(), k))
         if k >= 0:
-            R = R @ _rotation(axis, q[k])
+            R = R @ rotation_from_vector(q[k] * axis)
     Js[:, -3:] = R
     marker = p + R @ (path.tip[:3, 3] + shifts[-1])
     for axis_w, origin, k in joints:

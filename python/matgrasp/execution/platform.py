@@ -28,7 +28,7 @@ from typing import Dict, Optional, Sequence
 
 import numpy as np
 
-from matgrasp.robot.ik import solve_ik
+from matgrasp.robot.ik import check_pose, solve_ik
 from matgrasp.robot.model import ARM_CHAIN
 from matgrasp.robot.scene import HIP
 from matgrasp.robot.selection import hand_joints, rank_order
@@ -83,7 +83,6 @@ def choose_stand(grasp_set, object_pose, robot, scene, *, object_mesh=None, chai
     are reachable there or no other stand reaches more (the turns are tried in order and the
     first of the most taken). ``target_x``: where the object comes to lie to the robot's right (default the
     scene's object spot)."""
-    from matgrasp.robot.ik import check_pose
     T_obj = check_pose(object_pose, "object_pose")
     if checked < 1 or ik_restarts < 0 or not len(turns):
         raise ValueError("choose_stand: expected checked >= 1, ik_restarts >= 0 and at least one turn")
@@ -93,9 +92,9 @@ def choose_stand(grasp_set, object_pose, robot, scene, *, object_mesh=None, chai
     fc = np.flatnonzero(np.asarray(grasp_set.force_closure, dtype=bool))
     best = fc[rank_order(grasp_set, fc)][:checked]
     reachable: Dict[float, int] = {}
-    choice, most = 0.0, -1
+    choice, chosen_W, most = 0.0, np.eye(4), -1
     for turn in turns:
-        W = stand_change(turn, T_obj[:2, 3], target_x) if turn else np.eye(4)
+        W = stand_change(turn, T_obj[:2, 3], target_x) if turn else np.eye(4)   # 0: stay
         moved = scene.moved(W)
         T = W @ T_obj
         checker = moved.collision_checker(kc, object_mesh=object_mesh, object_pose=T) if object_mesh is not None \
@@ -108,11 +107,10 @@ def choose_stand(grasp_set, object_pose, robot, scene, *, object_mesh=None, chai
             count += bool(r.success)
         reachable[round(math.degrees(turn), 3)] = count
         if count > most:
-            choice, most = turn, count
+            choice, chosen_W, most = turn, W, count
         if count == len(best) or (not turn and count >= min(enough, len(best))):
             break
-    W = stand_change(choice, T_obj[:2, 3], target_x) if choice else np.eye(4)
-    return PlatformStand(float(choice), W, reachable, len(best), time.perf_counter() - t0)
+    return PlatformStand(float(choice), chosen_W, reachable, len(best), time.perf_counter() - t0)
 
 
 __all__ = ["PlatformStand", "choose_stand", "stand_change", "TURNS", "CHECKED", "ENOUGH", "IK_RESTARTS"]

@@ -162,16 +162,18 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
                                       seed=seed * 1000 + p, **(extra if cfg["error"] else {}))
 
             sim, here, turn, stand_s = robot_at(scene, rest), scene, 0.0, 0.0
+            first_look = None   # perception's look from where the robot stood, kept while it stays
             if options.move_platform:
                 # where the object is, as this condition knows it: the truth, or a first look
                 t = time.perf_counter()
-                known = sim.object_pose() if not cfg.get("perception") else \
-                    _perceive(sim, database, name, sim.object_pose(), robot, scene, placement, mesh)[0]
+                if cfg.get("perception"):
+                    first_look = _perceive(sim, database, name, sim.object_pose(), robot, scene, placement, mesh)
+                known = first_look[0] if first_look is not None else sim.object_pose()
                 if known is not None:
                     stand = choose_stand(grasp_set, known, robot, scene, object_mesh=mesh)
                     if stand.turn:
                         sim.close()
-                        turn, here = stand.turn, scene.moved(stand.world_change)
+                        turn, here, first_look = stand.turn, scene.moved(stand.world_change), None
                         sim = robot_at(here, stand.world_change @ rest)
                 stand_s = time.perf_counter() - t
             if turn not in selections:
@@ -204,8 +206,8 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
             calibration = None
             t = time.perf_counter()
             if cfg.get("perception"):
-                believed, pose_error, rotation_error = _perceive(sim, database, name, settled, robot, here, placement,
-                                                                 mesh)
+                believed, pose_error, rotation_error = first_look if first_look is not None else \
+                    _perceive(sim, database, name, settled, robot, here, placement, mesh)
                 if believed is not None and cfg["servo"] and cfg.get("calibrate", True):
                     # the self-calibration finds the cameras' turn on their mount: look again
                     # through the corrected cameras, or the object would stay where the

@@ -69,11 +69,6 @@ class Scene:
         """(size (3,), pose (4, 4)): the table box as CollisionChecker takes it."""
         return np.asarray(self.table_size, dtype=float), self.table_pose
 
-    @property
-    def table_front_edge(self) -> float:
-        """The near edge's distance ahead of the platform origin, along the table's own axis."""
-        return self.table_centre_xy[1] - self.table_size[1] / 2
-
     def moved(self, world_change) -> "Scene":
         """The scene as the robot sees it after its platform moved: ``world_change`` (4, 4)
         maps points of the old robot frame to the new one (a turn about the vertical and a
