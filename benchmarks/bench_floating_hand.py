@@ -10,9 +10,15 @@ headline, and 1.0). Within the drawn force-closure sample, the half of larger ep
 half of smaller epsilon are counted apart, so whether epsilon ranks grasps shows without
 choosing grasps by it. Prints one table row per object and friction.
 
+--force-test adds DexGraspBench's six-force test (FloatingHandRig.force_test, after BODex's
+DexGraspBench ``fc_mocap`` evaluator: per direction the rig is reset, the grasp closed with the
+squeeze in zero gravity, then 10 N per kg of the object pushes it along +-x, +-y, +-z for 2 s;
+held if under every force it moved < 5 cm and turned < 15 degrees). DexGraspBench sets every
+object's mass to 0.1 kg and friction 0.6; here each object keeps its mass (sim_object's).
+
     PYTHONPATH=python .venv/bin/python benchmarks/bench_floating_hand.py [--objects mug box]
         [--friction 0.5 1.0] [--squeeze 0.15] [--per-object 40] [--non-fc 20] [--close planned|full]
-        [--meshes ../shared/meshes/banana.obj ...] [--decomposition auto|vhacd|coacd]
+        [--meshes ../shared/meshes/banana.obj ...] [--decomposition auto|vhacd|coacd] [--force-test]
 
 --close full drives every finger DoF toward its upper limit with the force limit instead of
 to the planned values, so each joint stops only where it meets the object (distal joints go on
@@ -78,10 +84,13 @@ def main(argv=None):
                     help="a bundled hand in matgrasp's conventions (armar3_right, barrett_bh8_282, robotiq_2f85, "
                          "parallel_jaw) or such a URDF path")
     ap.add_argument("--patch-grid", type=int, default=0, help="plan with patch contacts (flat pads: 3)")
+    ap.add_argument("--force-test", action="store_true",
+                    help="also run DexGraspBench's six-force test on each drawn grasp (FloatingHandRig.force_test: "
+                         "10 N/kg along +-x, +-y, +-z, 2 s each, held if it moved < 5 cm and turned < 15 degrees)")
     ap.add_argument("--quick", action="store_true", help="tiny inputs (seconds): a smoke test that the benchmark still runs, no figure")
     args = ap.parse_args(argv)
     if args.quick:
-        args.objects, args.per_object, args.non_fc = ["bottle"], 2, 1
+        args.objects, args.per_object, args.non_fc, args.force_test = ["bottle"], 2, 1, True
     objects = dict(bundled_objects())
     if args.meshes:
         objects = {pathlib.Path(m).stem: pathlib.Path(m) for m in args.meshes}
@@ -93,8 +102,8 @@ def main(argv=None):
           f"hand kp {s0.hand_kp} N m/rad, max torque {s0.hand_max_torque} N m; per object {args.per_object} "
           f"force-closure and {args.non_fc} other grasps drawn at random (seed {args.seed})")
     print("| object | friction | mass kg | parts | FC held | larger-eps half held | smaller-eps half held | "
-          "FC shake ok | non-FC held | wall s/trial | sim s/trial | failures (FC) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "FC shake ok | FC six-force ok | non-FC six-force ok | non-FC held | wall s/trial | sim s/trial | failures (FC) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     totals = {f: collections.Counter() for f in frictions}
     for name in names:
         rng = np.random.default_rng(args.seed)
@@ -109,7 +118,7 @@ def main(argv=None):
             obj = sim_object(mesh, name, friction=friction, decomposition=args.decomposition)
             rig = FloatingHandRig(obj, hand=args.hand, settings=settings[friction])
             order = [list(gs.dof_names).index(d) for d in rig.dofs]   # the planner's DoFs in the rig's order
-            results = {}
+            results, forced = {}, {}
             sim_seconds = 0.0
             t0 = time.perf_counter()
             for g in np.concatenate([fc, others]).astype(int):
@@ -118,21 +127,29 @@ def main(argv=None):
                     q = np.where([d != "palm_flexion" for d in rig.dofs], rig.model.actuator_ctrlrange[:, 1], q)
                 results[g] = rig.trial(gs.poses[g], q, squeeze=args.squeeze)
                 sim_seconds += float(rig.data.time)  # each trial starts from time 0 (mj_resetData)
+                if args.force_test:
+                    forced[g] = rig.force_test(gs.poses[g], q, squeeze=args.squeeze).held()
+                    sim_seconds += 6 * float(rig.data.time)  # six runs of the same length
             wall = (time.perf_counter() - t0) / max(1, len(results))
             sim_t = sim_seconds / max(1, len(results))  # measured: simulated seconds per trial
             held = lambda ids: sum(results[int(g)].held for g in ids)
             shake = sum(bool(results[int(g)].shake_held) for g in fc)
+            six = lambda ids: f"{sum(forced[int(g)] for g in ids)}/{len(ids)}" if args.force_test else "-"
             fails = collections.Counter(results[int(g)].reason for g in fc if not results[int(g)].held)
             print(f"| {name} | {float(friction)!r} | {obj.mass:.3f} | {len(obj.decomposition)} | {held(fc)}/{len(fc)} | "
                   f"{held(larger)}/{len(larger)} | {held(smaller)}/{len(smaller)} | {shake}/{len(fc)} | "
-                  f"{held(others)}/{len(others)} | {wall:.2f} | {sim_t:.1f} | {dict(fails)} |", flush=True)
+                  f"{six(fc)} | {six(others)} | {held(others)}/{len(others)} | {wall:.2f} | {sim_t:.1f} | {dict(fails)} |", flush=True)
             totals[friction].update(fc_held=held(fc), fc=len(fc), larger=held(larger), nlarger=len(larger),
                                     smaller=held(smaller), nsmaller=len(smaller), shake=shake, other=held(others),
+                                    six_fc=sum(forced.get(int(g), False) for g in fc),
+                                    six_other=sum(forced.get(int(g), False) for g in others),
                                     nother=len(others))
     for friction in frictions:
         t = totals[friction]
         print(f"| all | {float(friction)!r} | | | {rate(t['fc_held'], t['fc'])} | {t['larger']}/{t['nlarger']} | "
-              f"{t['smaller']}/{t['nsmaller']} | {t['shake']}/{t['fc']} | {rate(t['other'], t['nother'])} | | | |")
+              f"{t['smaller']}/{t['nsmaller']} | {t['shake']}/{t['fc']} | "
+              f"{rate(t['six_fc'], t['fc']) if args.force_test else '-'} | "
+              f"{rate(t['six_other'], t['nother']) if args.force_test else '-'} | {rate(t['other'], t['nother'])} | | | |")
     t = totals[frictions[0]]
     label = " (the planner's mu)" if frictions[0] == PLANNER_MU else ""
     print(f"headline at friction {float(frictions[0])!r}{label}: {rate(t['fc_held'], t['fc'])} of the drawn "

@@ -9,8 +9,8 @@ Needs the ``sim`` extra: mujoco, vhacdx (or coacd), opencv-contrib-python-headle
 from matgrasp.sim._mujoco import mujoco  # noqa: F401  (sets the GL backend first)
 from matgrasp.sim.physics import PhysicsSettings
 from matgrasp.sim.objects import SimObject, sim_object, convex_decomposition, Decomposition
-from matgrasp.sim.floating_hand import FloatingHandRig, HoldResult
+from matgrasp.sim.floating_hand import FloatingHandRig, ForceResult, HoldResult
 from matgrasp.sim.armar import SimulatedArmar
 
 __all__ = ["PhysicsSettings", "SimObject", "sim_object", "convex_decomposition", "Decomposition",
-           "FloatingHandRig", "HoldResult", "SimulatedArmar"]
+           "FloatingHandRig", "ForceResult", "HoldResult", "SimulatedArmar"]

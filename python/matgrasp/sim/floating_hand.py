@@ -49,6 +49,21 @@ class HoldResult:
     held_load: float = float("nan")  # approach_trial with ``load``: the extra weight (kg) still held
 
 
+@dataclasses.dataclass
+class ForceResult:
+    """DexGraspBench's six-force test of one grasp: how far the object moved (m) and turned
+    (degrees) relative to the hand under each force, +x, -x, +y, -y, +z, -z in turn."""
+
+    moved: tuple
+    turned: tuple
+    fingers_in_contact: tuple  # hand parts touching the object after closing (the first time)
+
+    def held(self, max_move: float = 0.05, max_turn: float = 15.0) -> bool:
+        """Under every force the object moved less than ``max_move`` and turned less than
+        ``max_turn`` (DexGraspBench's trans_thre 0.05 m and angle_thre 15 degrees)."""
+        return max(self.moved) < max_move and max(self.turned) < max_turn
+
+
 def _pose_qpos(pose):
     return np.concatenate([pose[:3, 3], matrix_quat(pose[:3, :3])])
 
@@ -143,15 +158,9 @@ class FloatingHandRig:
 
     # -- one trial ------------------------------------------------------------------------
 
-    def trial(self, grasp_pose, joint_values, squeeze: float = SQUEEZE, close_time: float = 0.5,
-              settle_time: float = 0.5, lift: float = 0.10, lift_time: float = 1.0, hold_time: float = 1.0,
-              shake_time: float = 0.5, min_rise: float = 0.08, max_slip: float = 0.02, shake: bool = True,
-              on_stage=None) -> HoldResult:
-        """Run one grasp: ``grasp_pose`` (4, 4) hand base in the object frame (the object
-        starts at the world origin), ``joint_values`` (D,) the planned closed DoFs, ``squeeze``
-        rad added to every finger DoF (clipped to its limit). DoFs in ``self.dofs`` order (the
-        URDF's, which is HandModel.dof_names' and GraspSet.dof_names'). ``on_stage(name)`` is called at
-        "grasp", "closed" and "lifted" (for pictures)."""
+    def _close(self, grasp_pose, joint_values, squeeze, close_time, settle_time, on_stage=None) -> float:
+        """Reset, place the hand at ``grasp_pose`` around the object (gravity off), close to
+        ``joint_values`` plus ``squeeze`` and settle; returns how far the object moved meanwhile."""
         pose = np.asarray(grasp_pose, dtype=float)
         q = np.asarray(joint_values, dtype=float)
         if pose.shape != (4, 4) or not np.all(np.isfinite(pose)):
@@ -173,9 +182,49 @@ class FloatingHandRig:
         start = self.object_pose()[:3, 3].copy()
         self._run(close_time, ctrl_from=np.zeros(m.nu), ctrl_to=target)
         self._run(settle_time)
-        closing_shift = float(np.linalg.norm(self.object_pose()[:3, 3] - start))
         if on_stage:
             on_stage("closed")
+        return float(np.linalg.norm(self.object_pose()[:3, 3] - start))
+
+    def force_test(self, grasp_pose, joint_values, squeeze: float = SQUEEZE, force_per_kg: float = 10.0,
+                   force_time: float = 2.0, close_time: float = 0.5, settle_time: float = 0.5) -> ForceResult:
+        """DexGraspBench's force-closure test of one grasp (its ``fc_mocap`` evaluator and
+        ``config/task/eval.yaml``, read in Mingrui-Yu/DexGraspBench): for each of the six
+        directions +-x, +-y, +-z the rig is reset, the hand closed with the squeeze (gravity off,
+        as in ``trial``), then an external force of ``force_per_kg`` N per kg of the object's
+        mass (10: about m g; DexGraspBench writes ``10 * direction * obj_mass``) pushes the
+        object for ``force_time`` s. Records the object's displacement and turn relative to
+        the hand under each. DexGraspBench fixes every object's mass at 0.1 kg; here each keeps
+        its own (``self.mass``), so the test is as hard as its weight makes it."""
+        moved, turned = [], []
+        touching = None
+        for axis, sign in ((0, 1), (0, -1), (1, 1), (1, -1), (2, 1), (2, -1)):
+            self._close(grasp_pose, joint_values, squeeze, close_time, settle_time)
+            if touching is None:
+                touching = self.fingers_in_contact()
+            start = np.linalg.solve(self.hand_pose(), self.object_pose())
+            f = np.zeros(6)
+            f[axis] = sign * force_per_kg * self.mass
+            self.data.xfrc_applied[self._obj_body] = f
+            self._run(force_time)
+            self.data.xfrc_applied[self._obj_body] = 0.0
+            end = np.linalg.solve(self.hand_pose(), self.object_pose())
+            moved.append(float(np.linalg.norm(end[:3, 3] - start[:3, 3])))
+            cos = (np.trace(start[:3, :3].T @ end[:3, :3]) - 1.0) / 2.0
+            turned.append(float(np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))))
+        return ForceResult(tuple(moved), tuple(turned), touching)
+
+    def trial(self, grasp_pose, joint_values, squeeze: float = SQUEEZE, close_time: float = 0.5,
+              settle_time: float = 0.5, lift: float = 0.10, lift_time: float = 1.0, hold_time: float = 1.0,
+              shake_time: float = 0.5, min_rise: float = 0.08, max_slip: float = 0.02, shake: bool = True,
+              on_stage=None) -> HoldResult:
+        """Run one grasp: ``grasp_pose`` (4, 4) hand base in the object frame (the object
+        starts at the world origin), ``joint_values`` (D,) the planned closed DoFs, ``squeeze``
+        rad added to every finger DoF (clipped to its limit). DoFs in ``self.dofs`` order (the
+        URDF's, which is HandModel.dof_names' and GraspSet.dof_names'). ``on_stage(name)`` is called at
+        "grasp", "closed" and "lifted" (for pictures)."""
+        closing_shift = self._close(grasp_pose, joint_values, squeeze, close_time, settle_time, on_stage)
+        m, d = self.model, self.data
         touching = self.fingers_in_contact()
         in_hand0 = self._object_in_hand()
         z0 = self.object_pose()[2, 3]

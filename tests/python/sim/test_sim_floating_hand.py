@@ -43,6 +43,27 @@ def test_grasp_at_thin_air_fails(box_rig):
     assert r.fingers_in_contact == () and r.shake_held is None
 
 
+def test_best_box_grasp_passes_the_six_force_test(box_rig):
+    rig, gs = box_rig
+    g = gs.best(1)[0]
+    r = rig.force_test(gs.poses[g], gs.joint_values[g])
+    assert r.held() and len(r.moved) == len(r.turned) == 6
+    assert max(r.moved) < 0.01               # 1 m g for 2 s moves a held box by millimetres (soft contacts)
+    assert "thumb" in r.fingers_in_contact
+
+
+def test_six_force_test_at_thin_air_pushes_the_object_freely(box_rig):
+    rig, gs = box_rig
+    g = gs.best(1)[0]
+    pose = gs.poses[g].copy()
+    pose[:3, 3] += [0.3, 0.3, 0.3]           # off every axis the box is pushed along
+    r = rig.force_test(pose, gs.joint_values[g], force_per_kg=10.0, force_time=2.0)
+    assert not r.held() and r.fingers_in_contact == ()
+    # free body, no gravity: 10 N/kg at the centre of mass for 2 s moves it a t^2 / 2 = 20 m
+    np.testing.assert_allclose(r.moved, 20.0, rtol=0.01)
+    assert max(r.turned) < 1.0               # a force through the centre of mass turns nothing
+
+
 def test_trial_rejects_bad_input(box_rig):
     rig, gs = box_rig
     with pytest.raises(ValueError, match="grasp_pose"):
