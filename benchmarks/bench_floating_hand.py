@@ -14,7 +14,8 @@ choosing grasps by it. Prints one table row per object and friction.
 DexGraspBench ``fc_mocap`` evaluator: per direction the rig is reset, the grasp closed with the
 squeeze in zero gravity, then 10 N per kg of the object pushes it along +-x, +-y, +-z for 2 s;
 held if under every force it moved < 5 cm and turned < 15 degrees). DexGraspBench sets every
-object's mass to 0.1 kg and friction 0.6; here each object keeps its mass (sim_object's).
+object's mass to 0.1 kg, friction 0.6 and torsional friction 0.02 m (MuJoCo condim 4: give
+--torsional 0.02); here each object keeps its mass (sim_object's).
 
     PYTHONPATH=python .venv/bin/python benchmarks/bench_floating_hand.py [--objects mug box]
         [--friction 0.5 1.0] [--squeeze 0.15] [--per-object 40] [--non-fc 20] [--close planned|full]
@@ -87,18 +88,24 @@ def main(argv=None):
     ap.add_argument("--force-test", action="store_true",
                     help="also run DexGraspBench's six-force test on each drawn grasp (FloatingHandRig.force_test: "
                          "10 N/kg along +-x, +-y, +-z, 2 s each, held if it moved < 5 cm and turned < 15 degrees)")
+    ap.add_argument("--torsional", type=float, default=None, metavar="M",
+                    help="contacts with torsional friction M m (condim 4; DexGraspBench's contact model: 0.02) "
+                         "instead of sliding friction alone (condim 3, the project's default)")
     ap.add_argument("--quick", action="store_true", help="tiny inputs (seconds): a smoke test that the benchmark still runs, no figure")
     args = ap.parse_args(argv)
     if args.quick:
         args.objects, args.per_object, args.non_fc, args.force_test = ["bottle"], 2, 1, True
+        args.torsional = 0.02 if args.torsional is None else args.torsional
     objects = dict(bundled_objects())
     if args.meshes:
         objects = {pathlib.Path(m).stem: pathlib.Path(m) for m in args.meshes}
     names = args.objects or list(objects)
     frictions = list(dict.fromkeys(args.friction))  # each once, in the order given
-    settings = {f: PhysicsSettings(friction=f) for f in frictions}
+    contact = {} if args.torsional is None else dict(condim=4, torsional=args.torsional)
+    settings = {f: PhysicsSettings(friction=f, **contact) for f in frictions}
     s0 = settings[frictions[0]]
-    print(f"hand {args.hand}, patch_grid {args.patch_grid}; close {args.close}, frictions {frictions} (planner's mu {PLANNER_MU:g}), squeeze {args.squeeze} rad, "
+    print(f"hand {args.hand}, patch_grid {args.patch_grid}; close {args.close}, frictions {frictions} (planner's mu {PLANNER_MU:g}), "
+          f"contacts condim {s0.condim}" + (f" torsional {s0.torsional:g} m" if s0.condim == 4 else "") + f", squeeze {args.squeeze} rad, "
           f"hand kp {s0.hand_kp} N m/rad, max torque {s0.hand_max_torque} N m; per object {args.per_object} "
           f"force-closure and {args.non_fc} other grasps drawn at random (seed {args.seed})")
     print("| object | friction | mass kg | parts | FC held | larger-eps half held | smaller-eps half held | "

@@ -33,11 +33,15 @@ import matgrasp  # noqa: E402
 from matgrasp.execution.placement import by_resting_pose, dropped_placements, plan_for_placement  # noqa: E402
 from matgrasp.execution.sequence import ExecutionOptions  # noqa: E402
 from matgrasp.execution.trials import CONDITIONS, run_trials, trial_line, unstarted  # noqa: E402
+from matgrasp.execution.command import ARMAR_HAND  # noqa: E402
+from matgrasp.execution.floating import attempt_line, run_floating_trials  # noqa: E402
 
 
 def run_object(obj, drops: int, seed: int, condition: str, robot, log, top=None, database=None,
-               options: ExecutionOptions = ExecutionOptions(), neighbours: bool = False):
-    """Trials of one object (list of Trial), force-closure counts per drawn pose, the repair."""
+               options: ExecutionOptions = ExecutionOptions(), neighbours: bool = False, hand: str = ARMAR_HAND,
+               patch_grid=None):
+    """Trials of one object (list of Trial, or of FloatingAttempt with another ``hand``),
+    force-closure counts per drawn pose, the repair."""
     t0 = time.perf_counter()
     try:
         mesh = matgrasp.load_mesh(obj.path, units=obj.units, target_size=obj.target_size)
@@ -47,7 +51,8 @@ def run_object(obj, drops: int, seed: int, condition: str, robot, log, top=None,
     friction, mass = float(rng.uniform(0.5, 1.0)), float(rng.uniform(0.05, 0.5))
     trials, fc = [], []
     for g, (placement, count) in enumerate(by_resting_pose(dropped_placements(mesh, drops, seed=seed))):
-        gs = plan_for_placement(mesh, placement, seed=0, top=top, neighbours=neighbours)
+        extra = {} if patch_grid is None else {"patch_grid": patch_grid}
+        gs = plan_for_placement(mesh, placement, hand=hand, seed=0, top=top, neighbours=neighbours, **extra)
         fc.append(int(gs.force_closure.sum()))
         if "neighbours" in gs.info:
             nb = gs.info["neighbours"]
@@ -55,6 +60,11 @@ def run_object(obj, drops: int, seed: int, condition: str, robot, log, top=None,
                 f"+{nb['force_closure']} of their neighbours ({nb['tried']} tried)")
         if not gs.force_closure.any():
             trials += unstarted(condition, count, first=len(trials))
+            continue
+        if hand != ARMAR_HAND:
+            trials += run_floating_trials(mesh, gs, hand, placement, trials=count, seed=seed * 100 + g,
+                                          first=len(trials), name=obj.name, mass=mass, friction=friction,
+                                          progress=(lambda a: log(f"    {obj.name} {attempt_line(a).strip()}")))
             continue
         trials += run_trials(mesh, gs, name=obj.name, trials=count, seed=seed * 100 + g, conditions=(condition,),
                              robot=robot, placement=placement, first=len(trials), mass=mass, friction=friction,
@@ -70,7 +80,9 @@ def summary(label, rows):
     lo, hi = unseen_objects.wilson(k, n)
     with_fc = sum(1 for r in rows if any(r["fc"]))
     refused = sum(1 for r in rows if str(r["repair"]).startswith("refused"))
-    fails = collections.Counter((t.record.stage, t.reason) for t in trials if not t.success)
+    # a floating hand's attempts have no arm stages: "floating/<reason>"
+    fails = collections.Counter((t.record.stage if hasattr(t, "record") else "floating", t.reason)
+                                for t in trials if not t.success)
     secs = sum(r["seconds"] for r in rows) / max(1, n)
     fail_txt = ", ".join(f"{s}/{why} {c}" for (s, why), c in fails.most_common())
     return (f"| {label} | {len(rows)} | {refused} | {with_fc}/{len(rows)} | {k}/{n} "
@@ -98,6 +110,10 @@ def main(argv=None):
     ap.add_argument("--neighbours", action="store_true",
                     help="add the force-closure neighbours where a table leaves fewer than 100 force-closure grasps "
                          "(planning/neighbours; off by default, as in plan_for_placement)")
+    ap.add_argument("--hand", default=ARMAR_HAND,
+                    help="another bundled hand or URDF: executed floating (matgrasp.execution.floating; no arm, "
+                         "so --condition does not apply)")
+    ap.add_argument("--patch-grid", type=int, default=None, help="plan with patch contacts (the grippers: 3)")
     ap.add_argument("--quick", action="store_true", help="one bundled object, one drop, open loop (seconds): a smoke test")
     args = ap.parse_args(argv)
     if args.quick:
@@ -113,7 +129,9 @@ def main(argv=None):
           f"({'tuned on' if args.split == 'dev' else 'never tuned on'}); sources {', '.join(args.sources)}"
           + (f" (absent here: {', '.join(missing)})" if missing else "")
           + f"; {len(objs)} objects x {args.drops} drops; condition {args.condition}; top {args.top}; seed {args.seed}"
-          + ("; fixed platform" if args.fixed_platform else "") + ("; neighbours" if args.neighbours else ""),
+          + ("; fixed platform" if args.fixed_platform else "") + ("; neighbours" if args.neighbours else "")
+          + (f"; hand {args.hand} floating" if args.hand != ARMAR_HAND else "")
+          + (f"; patch_grid {args.patch_grid}" if args.patch_grid is not None else ""),
           flush=True)
     from matgrasp.robot import load_robot
     robot = load_robot()
@@ -138,7 +156,8 @@ def main(argv=None):
         trials, fc, repair, secs = run_object(obj, args.drops, args.seed * 1000 + i, args.condition, robot,
                                               log=lambda s: print(s, flush=True), top=args.top, database=database,
                                               options=ExecutionOptions(move_platform=not args.fixed_platform),
-                                              neighbours=args.neighbours)
+                                              neighbours=args.neighbours, hand=args.hand,
+                                              patch_grid=args.patch_grid)
         rows.append(dict(obj=obj, trials=trials, fc=fc, repair=repair, seconds=secs))
         ok = sum(t.success for t in trials)
         print(f"| {obj.name} | {obj.source} | {repair[:70]} | {fc} | {ok}/{len(trials)} | {secs:.0f} |", flush=True)

@@ -16,6 +16,8 @@ import argparse
 import json
 from pathlib import Path
 
+#: The hand the simulated ARMAR-IIIb carries (data/hands/armar3_right.urdf); others run floating.
+ARMAR_HAND = "armar3_right"
 
 
 def add_execute_command(subparsers, parents=()) -> argparse.ArgumentParser:
@@ -53,6 +55,14 @@ def add_execute_command(subparsers, parents=()) -> argparse.ArgumentParser:
                    help="keep the robot's platform where it stands instead of turning it beside the table to where "
                         "a grasp that passes the physics check is reachable, when none is from where it stands "
                         "(matgrasp.execution.platform)")
+    p.add_argument("--hand", default=ARMAR_HAND,
+                   help=f"the hand: {ARMAR_HAND} (default) is executed on the simulated ARMAR-IIIb's arm; any other "
+                        "bundled hand or URDF path is executed floating, the hand alone moved in along the approach "
+                        "(no arm, so no IK, calibration error or servo: matgrasp.execution.floating)")
+    p.add_argument("--hand-config", default=None, metavar="PATH.toml",
+                   help="hand file for a --hand URDF written to other conventions (docs/hands.md)")
+    p.add_argument("--patch-grid", type=int, default=None, metavar="N",
+                   help="plan with N x N contact points per flat pad (the grippers need 3; default the planner's)")
     p.add_argument("--output", default=None, help="folder for the attempt records (JSON) and frames (PNG)")
     p.set_defaults(func=run_execute)
     return p
@@ -79,6 +89,11 @@ def run_execute(args, out=print) -> int:
         if not Path(path).is_file():
             raise ValueError(f"mesh: {args.mesh!r} is neither a file nor a bundled object ({', '.join(bundled)})")
         paths = [path]
+    hand = getattr(args, "hand", ARMAR_HAND) or ARMAR_HAND
+    if hand != ARMAR_HAND or getattr(args, "hand_config", None):
+        return _run_floating(args, paths, out)
+    if getattr(args, "patch_grid", None):
+        raise ValueError(f"--patch-grid: the {ARMAR_HAND} hand's fingertips are round; it applies to a floating --hand")
     saved = _saved_grasps(args, paths)
     output = Path(args.output) if args.output else None
     condition = "servo_error_perception" if getattr(args, "perception", False) else args.condition
@@ -124,6 +139,58 @@ def run_execute(args, out=print) -> int:
     return 0
 
 
+def _run_floating(args, paths, out) -> int:
+    """``matgrasp execute --hand H``: every placement executed by the hand floating
+    (execution.floating), planned for its table with that hand; prints as the arm's run."""
+    import collections
+    import dataclasses
+
+    import matgrasp
+    from matgrasp.execution.floating import attempt_line, run_floating_trials
+    from matgrasp.planning.hand import load_hand
+    for flag, value in (("--perception", getattr(args, "perception", False)), ("--grasps", getattr(args, "grasps", None)),
+                        ("--fixed-platform", getattr(args, "fixed_platform", False))):
+        if value:
+            raise ValueError(f"{flag}: needs the arm-mounted {ARMAR_HAND} hand; a floating --hand has no robot")
+    if args.condition != "servo_error":
+        raise ValueError(f"--condition {args.condition}: the conditions are the arm's; a floating --hand is exact")
+    if args.hand.endswith(".urdf") or "/" in args.hand:
+        hand = load_hand(args.hand, config=getattr(args, "hand_config", None) or None)
+        # the rig reads a URDF in matgrasp's conventions itself, one with a hand file as loaded
+        hand_ref = hand if getattr(args, "hand_config", None) else args.hand
+    elif getattr(args, "hand_config", None):
+        raise ValueError(f"--hand-config describes a URDF file: give --hand PATH.urdf, not {args.hand!r}")
+    else:
+        hand = hand_ref = args.hand
+    hand_name = getattr(hand, "name", hand)
+    top = getattr(args, "top", None)
+    extra = {} if getattr(args, "patch_grid", None) is None else {"patch_grid": args.patch_grid}
+    output = Path(args.output) if args.output else None
+    rows, attempts = [], []
+    for path in paths:
+        name = Path(path).stem
+        mesh = matgrasp.load_mesh(str(path), units=args.units, target_size=getattr(args, "target_size", None))
+        got: list = []
+        for placement, count, seed, gs in _plans(mesh, name, args, top, None, out, hand=hand, **extra):
+            got += run_floating_trials(mesh, gs, hand_ref, placement, trials=count, seed=seed, first=len(got), name=name,
+                                       physics_check=not getattr(args, "no_physics_check", False),
+                                       progress=lambda a: out(attempt_line(a)))
+        if output is not None:
+            _write_json(output / f"execution_{name}_{hand_name}.json", [dataclasses.asdict(a) for a in got])
+        rows.append((name, sum(a.success for a in got), len(got)))
+        attempts += got
+    if len(rows) > 1:
+        out(f"| object | success ({hand_name}, floating) |")
+        out("|---|---|")
+        for name, ok, n in rows:
+            out(f"| {name} | {ok}/{n} |")
+    failures = collections.Counter(a.reason for a in attempts if not a.success)
+    if failures:
+        out("failures by reason: " + ", ".join(f"{r} {n}" for r, n in failures.most_common()))
+    out(f"success {sum(a.success for a in attempts)}/{len(attempts)} (hand {hand_name}, floating)")
+    return 0
+
+
 def _saved_grasps(args, paths):
     """The grasp set of --grasps (None without it), checked to belong to the one mesh given."""
     import matgrasp
@@ -141,7 +208,7 @@ def _saved_grasps(args, paths):
     return gs
 
 
-def _plans(mesh, name, args, top, saved, out):
+def _plans(mesh, name, args, top, saved, out, hand=ARMAR_HAND, **options):
     """(placement, attempts, seed, grasp set) for each table the object is put on: one per
     resting pose drawn (--placement dropped), the paper's placement, or the saved set's table."""
     from matgrasp.execution.placement import (Placement, by_resting_pose, dropped_placements, placement_for,
@@ -159,14 +226,14 @@ def _plans(mesh, name, args, top, saved, out):
     else:
         drawn = dropped_placements(mesh, args.trials, seed=args.seed)
     for g, (placement, count) in enumerate(by_resting_pose(drawn)):
-        gs = plan_for_placement(mesh, placement, seed=args.seed, top=top)
+        gs = plan_for_placement(mesh, placement, hand=hand, seed=args.seed, top=top, **options)
         out(f"{name}: placed {placement.note}; {len(gs)} grasps planned for that table, "
-            f"{int(gs.force_closure.sum())} force closure; {count} placement(s), condition {args.condition}")
+            f"{int(gs.force_closure.sum())} force closure; {count} placement(s), "
+            + (f"condition {args.condition}" if hand == ARMAR_HAND else f"hand {getattr(hand, 'name', hand)} floating"))
         yield placement, count, args.seed * 1000 + g, gs
 
 
 def _write_records(path: Path, trials) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
     records = [dict(placement=t.placement, condition=t.condition, success=t.success, reason=t.reason,
                     rise=t.rise, slip=t.slip, contacts=list(t.contacts), shake_held=t.shake_held,
                     hand_error=t.hand_error, calibrated_hand_error=t.calibrated_hand_error,
@@ -175,7 +242,15 @@ def _write_records(path: Path, trials) -> None:
                     stands={str(k): list(v) for k, v in t.stands.items()},
                     record=t.record.as_dict())
                for t in trials]
-    path.write_text(json.dumps(records, indent=1, default=float))
+    _write_json(path, records)
+
+
+def _write_json(path: Path, records) -> None:
+    """Write whole or not at all: a partial file never stays behind."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".part")
+    tmp.write_text(json.dumps(records, indent=1, default=float))
+    tmp.replace(path)
 
 
 def _perception_database(paths, units, out, target_size=None):

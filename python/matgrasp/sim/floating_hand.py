@@ -70,10 +70,11 @@ def _pose_qpos(pose):
 
 class FloatingHandRig:
     """One object (free) and the free-floating hand, compiled once; ``trial`` resets and runs
-    one grasp. ``hand`` names a URDF in data/hands or is a path; ``table``: (size (3,), pose
+    one grasp. ``hand`` names a URDF in data/hands, is a path, or a HandModel loaded with a
+    hand file; ``table``: (size (3,), pose
     (4, 4)) of a table box (Scene.table) for ``approach_trial``, or None."""
 
-    def __init__(self, obj: SimObject, hand: str = "armar3_right", settings: PhysicsSettings = PhysicsSettings(),
+    def __init__(self, obj: SimObject, hand="armar3_right", settings: PhysicsSettings = PhysicsSettings(),
                  table=None):
         self.urdf = _hand_urdf(hand)
         self.settings = settings
@@ -252,6 +253,27 @@ class FloatingHandRig:
         return HoldResult(bool(held), rise, slip, closing_shift, end_touch, shake_held, shake_slip, reason)
 
 
+    def settle(self, object_pose, seconds: float = 1.0) -> np.ndarray:
+        """Where the object comes to rest on the table from ``object_pose`` (4, 4), under
+        gravity, with the hand 1 m above the table out of the way (needs the table)."""
+        if not self.has_table:
+            raise ValueError("settle: this rig has no table (FloatingHandRig(..., table=scene.table))")
+        T = np.asarray(object_pose, dtype=float)
+        if T.shape != (4, 4) or not np.all(np.isfinite(T)):
+            raise ValueError(f"settle: object_pose must be a finite (4, 4) matrix, got shape {T.shape}")
+        m, d = self.model, self.data
+        mujoco.mj_resetData(m, d)
+        m.opt.gravity[:] = (0, 0, -9.81)
+        away = np.eye(4)
+        away[:3, 3] = T[:3, 3] + [0.0, 0.0, 1.0]
+        d.qpos[self._obj_qadr:self._obj_qadr + 7] = _pose_qpos(T)
+        d.qpos[self._hand_qadr:self._hand_qadr + 7] = _pose_qpos(away)
+        d.mocap_pos[0] = away[:3, 3]
+        d.mocap_quat[0] = [1.0, 0.0, 0.0, 0.0]
+        mujoco.mj_forward(m, d)
+        self._run(seconds)
+        return self.object_pose()
+
     def approach_trial(self, object_pose, pregrasp_pose, grasp_pose, approach_values, joint_values,
                        squeeze: float = SQUEEZE, settle_time: float = 0.3, approach_time: float = 1.0,
                        close_time: float = 1.2, hand_speed: float = 2.0, lift: float = 0.10, lift_time: float = 1.0,
@@ -327,21 +349,30 @@ class FloatingHandRig:
         return HoldResult(bool(held), rise, slip, closing_shift, end_touch, None, float("nan"), reason, held_load)
 
 
-def _hand_urdf(hand: str):
-    """The UrdfModel the rig simulates: a URDF path, or a bundled hand by name; a bundled hand
-    with a hand file (allegro_right) is simulated as load_hand rewrites it (held joints fixed,
-    +q closing), so the rig's DoFs are the planner's."""
+def _hand_urdf(hand):
+    """The UrdfModel the rig simulates: a URDF path, a bundled hand by name, or a HandModel
+    loaded with a hand file (load_hand(path, config=...)); a hand with a hand file (a bundled
+    one such as allegro_right, or the HandModel's) is simulated as load_hand rewrites it (held
+    joints fixed, +q closing, mesh paths resolved), so the rig's DoFs are the planner's."""
     import os
     import tempfile
-    if str(hand).endswith(".urdf"):
-        return read_urdf(hand)
-    if not (data_dir() / "hands" / f"{hand}.toml").is_file():
-        return read_urdf(data_dir() / "hands" / f"{hand}.urdf")
     from matgrasp.planning.hand import hand_description, load_hand
-    description = hand_description(load_hand(hand))
-    assert description is not None   # a bundled hand with a hand file is loaded with it
+    if isinstance(hand, (str, os.PathLike)):
+        hand = os.fspath(hand)
+        if hand.endswith(".urdf"):
+            return read_urdf(hand)
+        if not (data_dir() / "hands" / f"{hand}.toml").is_file():
+            return read_urdf(data_dir() / "hands" / f"{hand}.urdf")
+        name, description = hand, hand_description(load_hand(hand))
+        assert description is not None   # a bundled hand with a hand file is loaded with it
+    else:
+        description = hand_description(hand)
+        if description is None:
+            raise ValueError(f"FloatingHandRig: hand {getattr(hand, 'name', hand)!r} was loaded without a hand file; "
+                             "give its URDF path or bundled name instead")
+        name = hand.name
     with tempfile.TemporaryDirectory() as folder:
-        path = os.path.join(folder, f"{hand}.urdf")
+        path = os.path.join(folder, f"{name}.urdf")
         with open(path, "w") as f:
             f.write(description.normalised_urdf)
         return read_urdf(path)

@@ -30,6 +30,14 @@ class PhysicsSettings:
     noslip_iterations: int = 0
     #: sliding friction of hand and robot geoms (objects carry their own; MuJoCo uses the max)
     friction: float = 1.0
+    #: contact dimensionality: 3 (sliding friction only) or 4 (adds torsional friction,
+    #: ``torsional`` m: the torque about the normal a contact resists per newton of normal
+    #: force; DexGraspBench uses 4 with 0.02). Measured (bundled dog, 2F-85-sized gripper,
+    #: friction 0.6, six-force test): 2/10 held with 3, 10/10 with 4 and 0.02: one point
+    #: contact per pad lets a two-finger grasp turn freely about the line between the pads.
+    #: MuJoCo's multiccd flag (several contact points per convex pair) changed nothing there.
+    condim: int = 3
+    torsional: float = 0.005
     #: hand DoF position actuators: stiffness and torque limit (the pneumatic fingers are
     #: force-position controlled: they stop at the object and press with a bounded torque)
     hand_kp: float = 10.0
@@ -44,6 +52,10 @@ class PhysicsSettings:
             v = getattr(self, name)
             if not (v > 0):
                 raise ValueError(f"PhysicsSettings.{name}: expected > 0, got {v!r}")
+        if self.condim not in (3, 4):
+            raise ValueError(f"PhysicsSettings.condim: 3 or 4, got {self.condim!r}")
+        if not (self.torsional >= 0):
+            raise ValueError(f"PhysicsSettings.torsional: expected >= 0 m, got {self.torsional!r}")
         if self.cone not in ("elliptic", "pyramidal"):
             raise ValueError(f"PhysicsSettings.cone: 'elliptic' or 'pyramidal', got {self.cone!r}")
 
@@ -53,7 +65,7 @@ class PhysicsSettings:
 
     def defaults_xml(self) -> str:
         return ("<default>"
-                f'<geom friction="{self.friction} 0.005 0.0001" solref="0.004 1" solimp="0.95 0.99 0.001"/>'
+                f'<geom friction="{self.friction} {self.torsional:g} 0.0001" condim="{self.condim}" solref="0.004 1" solimp="0.95 0.99 0.001"/>'
                 f'<default class="object_collision"><geom contype="{WORLD_CONTYPE}" conaffinity="{WORLD_CONAFFINITY}" '
                 'group="3" rgba="0.2 0.6 0.9 0.4"/></default>'
                 "</default>")
