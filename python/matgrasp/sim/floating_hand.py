@@ -198,7 +198,7 @@ class FloatingHandRig:
         the hand under each. DexGraspBench fixes every object's mass at 0.1 kg; here each keeps
         its own (``self.mass``), so the test is as hard as its weight makes it."""
         moved, turned = [], []
-        touching = None
+        touching: Optional[tuple] = None
         for axis, sign in ((0, 1), (0, -1), (1, 1), (1, -1), (2, 1), (2, -1)):
             self._close(grasp_pose, joint_values, squeeze, close_time, settle_time)
             if touching is None:
@@ -213,7 +213,7 @@ class FloatingHandRig:
             moved.append(float(np.linalg.norm(end[:3, 3] - start[:3, 3])))
             cos = (np.trace(start[:3, :3].T @ end[:3, :3]) - 1.0) / 2.0
             turned.append(float(np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))))
-        return ForceResult(tuple(moved), tuple(turned), touching)
+        return ForceResult(tuple(moved), tuple(turned), touching or ())
 
     def trial(self, grasp_pose, joint_values, squeeze: float = SQUEEZE, close_time: float = 0.5,
               settle_time: float = 0.5, lift: float = 0.10, lift_time: float = 1.0, hold_time: float = 1.0,
