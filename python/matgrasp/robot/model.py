@@ -140,7 +140,7 @@ class RobotModel:
             return self._chains[name]
         return KinematicChain(self, name, self._check_q(reference_q))
 
-    def ik(self, target, chain: str = "torso_right_arm", frame: str = "gcp", q0=None, **options):
+    def ik(self, target, chain: str = ARM_CHAIN, frame: str = "gcp", q0=None, **options):
         """``self.chain(chain).ik(target, frame, q0, **options)``: joint values of that chain."""
         return self.chain(chain).ik(target, frame=frame, q0=q0, **options)
 

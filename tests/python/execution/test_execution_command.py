@@ -1,4 +1,4 @@
-"""``matgrasp execute``: the parser the lead wires into cli.py, and one seeded attempt on the
+"""``matgrasp execute``: the parser cli.py wires in, and one seeded attempt on the
 bundled bottle that ends with the ``success K/N`` line, writes its record and frames."""
 
 import argparse
