@@ -57,10 +57,30 @@ def test_parameter_sweep_shows_the_radius_filter_effect(tmp_path, monkeypatch):
     assert all((r["best"] > 0) == (r["closure"] > 0) and r["median"] <= r["best"] for r in rows)
 
 
+def test_hands_notebook_plans_and_tests_every_bundled_hand(tmp_path, monkeypatch):
+    pytest.importorskip("mujoco", reason="the sim extra (mujoco) is not installed")
+    import matgrasp
+    nb = run("hands.ipynb", tmp_path, monkeypatch)
+    (bars,) = figure_cells(nb, "ax.bar(")
+    assert has_image(bars)
+    out = json.loads((tmp_path / "hands_notebook.json").read_text())
+    hands = {r["hand"] for r in out["plans"]}
+    assert hands == set(matgrasp.bundled_hands())
+    # every bundled hand plans force-closure grasps of the bottle (docs/hands.md: 162-200 of 246 at
+    # the defaults), and the counts add up
+    assert all(r["force_closure"] > 0 for r in out["plans"] if r["object"] == "bottle")
+    assert all(0 <= r["force_closure"] <= r["tried"] for r in out["plans"])
+    # two drawn force-closure grasps per hand and object, each judged; the bottle's hold under
+    # the six forces for every hand (docs/hands.md: 10/10 per hand with this contact model)
+    assert all(len(v) == 2 for k, v in out["held"].items() if k.endswith("/bottle"))
+    assert all(all(v) for k, v in out["held"].items() if k.endswith("/bottle"))
+
+
 GENERATED = [("make_notebooks.py", "SWEEP", "parameter_sweep.ipynb"),
              ("make_notebooks.py", "QUICKSTART", "quickstart.ipynb"),
              ("make_robot_notebook.py", "CELLS", "robot.ipynb"),
-             ("make_perception_notebook.py", "CELLS", "perception.ipynb")]
+             ("make_perception_notebook.py", "CELLS", "perception.ipynb"),
+             ("make_hands_notebook.py", "CELLS", "hands.ipynb")]
 
 
 @pytest.mark.parametrize("generator, cells, name", GENERATED)
