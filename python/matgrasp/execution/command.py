@@ -173,6 +173,7 @@ def _run_floating(args, paths, out) -> int:
         got: list = []
         for placement, count, seed, gs in _plans(mesh, name, args, top, None, out, hand=hand, **extra):
             got += run_floating_trials(mesh, gs, hand_ref, placement, trials=count, seed=seed, first=len(got), name=name,
+                                       pictures=output,
                                        physics_check=not getattr(args, "no_physics_check", False),
                                        progress=lambda a: out(attempt_line(a)))
         if output is not None:

@@ -40,6 +40,10 @@ class FloatingAttempt:
     seconds: float
 
 
+#: the pictures of an attempt: stage -> panel label, in order
+FLOATING_STAGES = {"approached": "at the grasp", "closed": "closed", "lifted": "after the lift"}
+
+
 def floating_selection(grasp_set, object_pose, table_top: float, pregrasp_distance: float = 0.1):
     """The grasp set's force-closure grasps as SelectedGrasps in the table's frame (no arm, so
     no IK: q and pregrasp_q are empty), best first (robustness, then epsilon), leaving out
@@ -73,7 +77,7 @@ def floating_selection(grasp_set, object_pose, table_top: float, pregrasp_distan
 
 def run_floating_trials(mesh, grasp_set, hand, placement, *, trials: int = 5, seed: int = 0, first: int = 0,
                         scene=None, check=None, physics_check: bool = True, name: str = "object",
-                        mass: Optional[float] = None, friction: Optional[float] = None,
+                        mass: Optional[float] = None, friction: Optional[float] = None, pictures=None,
                         progress: Optional[Callable[[FloatingAttempt], None]] = None) -> List[FloatingAttempt]:
     """``trials`` seeded placements (trials.placements: the scene's spot +- 5 cm, any yaw) of
     ``mesh`` resting as ``placement`` says, each executed by ``hand`` (a name or URDF path
@@ -82,7 +86,8 @@ def run_floating_trials(mesh, grasp_set, hand, placement, *, trials: int = 5, se
     (``check``: a PhysicsCheck, default PhysicsCheck(); ``physics_check=False``: in the
     selection's order), and the first is executed (FloatingHandRig.approach_trial) with the
     check's squeeze. ``mass`` (kg) and ``friction``: the executed object's (default
-    sim_object's density and friction)."""
+    sim_object's density and friction). ``pictures``: a folder for one PNG per executed attempt
+    (``floating_{name}_{trial}.png``: the hand at the grasp, closed, after the lift)."""
     from matgrasp.execution.physics_check import PhysicsCheck, rank_by_physics
     from matgrasp.execution.trials import OBJECT_RGBA, placements
     from matgrasp.robot.scene import standard_scene
@@ -115,14 +120,27 @@ def run_floating_trials(mesh, grasp_set, hand, placement, *, trials: int = 5, se
                                             dof_names=list(grasp_set.dof_names), base=placement.base_box())
                 s = selection.info["physics_check"]["scores"][0]
                 score = f"{s:.2f}/{selection.info['physics_check']['of']}" if s is not None else "not tried"
+            frames: dict = {}
+            # one viewpoint for the three frames, above where the object rests: the lift shows
+            view = rest[:3, 3] + [0.0, 0.0, 0.05]
+            on_stage = None if pictures is None else (
+                lambda stage: frames.__setitem__(stage, rig.picture(lookat=view, distance=0.6)))
             r = rig.approach_trial(rest, selection.pregrasp_poses[0], selection.poses[0],
                                    np.asarray(selection.approach_hand_q[0])[order],
-                                   np.asarray(selection.hand_q[0])[order], squeeze=check.squeeze)
+                                   np.asarray(selection.hand_q[0])[order], squeeze=check.squeeze, on_stage=on_stage)
             attempt = FloatingAttempt(t, placement.note, bool(r.held), "lifted" if r.held else r.reason,
                                       int(selection.index[0]), score, r.rise, time.perf_counter() - t0)
+            if pictures is not None:
+                from pathlib import Path
+                from matgrasp.execution.trials import _save_frames
+                hand_name = getattr(hand, "name", hand)
+                _save_frames(Path(pictures) / f"floating_{name}_{t}.png", frames,
+                             f"{name}, attempt {t}, {hand_name} floating: {attempt.reason}; placed {placement.note}",
+                             labels=FLOATING_STAGES)
         out.append(attempt)
         if progress is not None:
             progress(attempt)
+    rig.close()
     return out
 
 

@@ -303,11 +303,17 @@ def _model_error(chain, at_close: dict, offsets) -> float:
     return float(np.linalg.norm(at_close["hand_close"][:3, 3] - chain.fk(q, "hand_base")[:3, 3]))
 
 
-def _save_frames(path: Path, frames: dict, title: str = "") -> None:
-    """The external camera at pre-grasp, close and hold side by side, each panel named and the
-    attempt (object, placement, condition, outcome) written above them."""
+#: the arm's pictures: stage -> panel label, in order
+ARM_STAGES = {"pregrasp": "pre-grasp", "close": "closed", "hold": "after the lift"}
+
+
+def _save_frames(path: Path, frames: dict, title: str = "", labels: Optional[Dict[str, str]] = None) -> None:
+    """The frames of ``labels``' stages (default the arm's: pre-grasp, close and hold) side by
+    side, each panel named and the attempt (object, placement, condition, outcome) written
+    above them."""
     from PIL import Image, ImageDraw
-    stages = [k for k in ("pregrasp", "close", "hold") if k in frames]
+    labels = ARM_STAGES if labels is None else labels
+    stages = [k for k in labels if k in frames]
     if not stages:
         return
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -319,10 +325,12 @@ def _save_frames(path: Path, frames: dict, title: str = "") -> None:
     draw.text((6, 5), title, fill="black")
     width = img.width // len(stages)
     for j, k in enumerate(stages):
-        label = {"pregrasp": "pre-grasp", "close": "closed", "hold": "after the lift"}[k]
+        label = labels[k]
         draw.rectangle([j * width + 4, 26, j * width + 8 + 7 * len(label), 40], fill="white")
         draw.text((j * width + 6, 27), label, fill="black")
-    out.save(path)
+    tmp = path.with_name(path.name + ".part")
+    out.save(tmp, format="PNG")   # whole or not at all: a partial PNG never stays behind
+    tmp.replace(path)
 
 
 def _perceive(sim, database, name, truth, robot, scene, placement=None, mesh=None):

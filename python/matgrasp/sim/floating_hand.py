@@ -20,7 +20,7 @@ pushed over or away on the way in, as on the robot.
 from __future__ import annotations
 
 import dataclasses
-from typing import Optional
+from typing import Any, Optional
 
 import numpy as np
 
@@ -122,8 +122,33 @@ class FloatingHandRig:
         self._body_finger = {b: parts.get(mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, b) or "", "palm")
                              for b in range(1, m.nbody) if b != self._obj_body}
         self.mass = float(m.body_subtreemass[self._obj_body])
+        self._renderer: Any = None                   # mujoco.Renderer of ``picture`` (made on first use)
+        self._renderer_key: Optional[tuple] = None   # its (height, width)
 
     # -- state queries --------------------------------------------------------------------
+
+    def picture(self, width: int = 480, height: int = 360, distance: float = 0.5, azimuth: float = 135.0,
+                elevation: float = -25.0, lookat=None) -> np.ndarray:
+        """(height, width, 3) uint8 RGB of the scene now, from a camera ``distance`` m from
+        ``lookat`` (3,) (default: the object where it is now) looking at it (azimuth and
+        elevation in degrees, MuJoCo's free camera)."""
+        key = (int(height), int(width))
+        if self._renderer_key != key:
+            self.close()
+            self._renderer = mujoco.Renderer(self.model, *key)
+            self._renderer_key = key
+        cam = mujoco.MjvCamera()
+        cam.type = mujoco.mjtCamera.mjCAMERA_FREE
+        cam.lookat[:] = self.data.xpos[self._obj_body] if lookat is None else np.asarray(lookat, dtype=float)
+        cam.distance, cam.azimuth, cam.elevation = distance, azimuth, elevation
+        self._renderer.update_scene(self.data, camera=cam)
+        return self._renderer.render().copy()
+
+    def close(self) -> None:
+        """Frees the renderer of ``picture`` (if one was made)."""
+        if self._renderer is not None:
+            self._renderer.close()
+        self._renderer, self._renderer_key = None, None
 
     def object_pose(self) -> np.ndarray:
         d = self.data
@@ -278,7 +303,7 @@ class FloatingHandRig:
                        squeeze: float = SQUEEZE, settle_time: float = 0.3, approach_time: float = 1.0,
                        close_time: float = 1.2, hand_speed: float = 2.0, lift: float = 0.10, lift_time: float = 1.0,
                        hold_time: float = 0.5, min_rise: float = 0.08, max_slip: float = 0.02,
-                       load: float = 0.0, load_time: float = 1.0) -> HoldResult:
+                       load: float = 0.0, load_time: float = 1.0, on_stage=None) -> HoldResult:
         """Run one grasp as the arm executes it (needs the table): the object at
         ``object_pose`` (4, 4, the rig's frame: the table's) settles on the table; the hand base
         goes from ``pregrasp_pose`` to ``grasp_pose`` (4, 4 each) at constant speed with the
@@ -291,7 +316,8 @@ class FloatingHandRig:
         when the object had slipped ``max_slip`` in the hand (``load`` if never): one trial
         tells how heavy an object the grasp holds. closing_shift is here the object's displacement
         from where it settled to where it was when the fingers had closed (the approach's push
-        included). DoFs in ``self.dofs`` order."""
+        included). DoFs in ``self.dofs`` order. ``on_stage(name)`` is called at "approached",
+        "closed" and "lifted" (for pictures)."""
         if not self.has_table:
             raise ValueError("approach_trial: this rig has no table (FloatingHandRig(..., table=scene.table))")
         poses = [np.asarray(p, dtype=float) for p in (object_pose, pregrasp_pose, grasp_pose)]
@@ -316,6 +342,8 @@ class FloatingHandRig:
         self._run(settle_time)
         start = self.object_pose()[:3, 3].copy()
         self._run(approach_time, mocap_from=T_pre[:3, 3].copy(), mocap_to=T_grasp[:3, 3].copy(), smooth=False)
+        if on_stage:
+            on_stage("approached")
         lo, hi = m.actuator_ctrlrange[:, 0], m.actuator_ctrlrange[:, 1]
         target = closing_targets(q, self.dofs, squeeze, lo, hi)
         step = hand_speed * m.opt.timestep
@@ -325,12 +353,16 @@ class FloatingHandRig:
             d.ctrl[:] = cmd
             mujoco.mj_step(m, d)
         closing_shift = float(np.linalg.norm(self.object_pose()[:3, 3] - start))
+        if on_stage:
+            on_stage("closed")
         touching = self.fingers_in_contact()
         in_hand0 = self._object_in_hand()
         z0 = self.object_pose()[2, 3]
         p0 = d.mocap_pos[0].copy()
         self._run(lift_time, mocap_from=p0, mocap_to=p0 + [0, 0, lift])
         self._run(hold_time)
+        if on_stage:
+            on_stage("lifted")
         rise = float(self.object_pose()[2, 3] - z0)
         slip = float(np.linalg.norm(self._object_in_hand() - in_hand0))
         end_touch = self.fingers_in_contact()

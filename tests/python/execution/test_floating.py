@@ -72,6 +72,10 @@ def test_execute_with_another_hand_runs_floating(tmp_path):
     records = json.loads((tmp_path / "execution_box_parallel_jaw.json").read_text())
     assert len(records) == 1 and records[0]["success"] and records[0]["rise"] > 0.08
     assert not list(tmp_path.glob("*.part"))
+    from PIL import Image
+    with Image.open(tmp_path / "floating_box_0.png") as img:   # three 480 x 360 frames, halved, and a title line
+        assert img.size == (3 * 240, 180 + 22)
+        assert len(np.unique(np.asarray(img.convert("L")))) > 50   # a rendered scene, not a blank panel
 
 
 @pytest.mark.parametrize("extra, message", [
