@@ -81,6 +81,7 @@ def test_execute_with_another_hand_runs_floating(tmp_path):
 @pytest.mark.parametrize("extra, message", [
     (["--perception"], "--perception: needs the arm-mounted armar3_right hand; a floating --hand has no robot"),
     (["--fixed-platform"], "--fixed-platform: needs the arm-mounted armar3_right hand"),
+    (["--grasps", "box.grasps.json"], "--grasps: needs the arm-mounted armar3_right hand"),
     (["--condition", "open_loop"], "--condition open_loop: the conditions are the arm's; a floating --hand is exact"),
     (["--hand-config", "x.toml"], "--hand-config describes a URDF file: give --hand PATH.urdf, not 'parallel_jaw'"),
 ])
