@@ -10,12 +10,10 @@ from __future__ import annotations
 
 import pathlib
 
-import numpy as np
-
 import matgrasp
 from matgrasp.resources import bundled_objects
 from matgrasp.sim import FloatingHandRig, PhysicsSettings, sim_object
-from matgrasp.viz.figures import _equal_axes, _shape_edges, draw_object, new_figure, save_figure
+from matgrasp.viz.figures import draw_grasp, new_figure, save_figure
 
 OUT = pathlib.Path(__file__).resolve().parent / "hands_compare.png"
 OBJECT = "bottle"
@@ -28,7 +26,6 @@ DEXGRASPBENCH = PhysicsSettings(friction=0.6, condim=4, torsional=0.02)
 
 def main():
     mesh = matgrasp.load_mesh(bundled_objects()[OBJECT])
-    V = np.asarray(mesh.vertices)
     fig = new_figure(13.5, 9.6)
     for n, (name, patch_grid, label) in enumerate(HANDS):
         hand = matgrasp.load_hand(name)
@@ -38,18 +35,7 @@ def main():
         order = [list(gs.dof_names).index(d) for d in rig.dofs]
         r = rig.force_test(gs.poses[g], gs.joint_values[g][order])
         ax = fig.add_subplot(2, 3, n + 1, projection="3d")
-        draw_object(ax, mesh, alpha=0.35)
-        pts = [V]
-        for shape, local in zip(hand.collision_shapes, hand.shape_poses(gs.joint_values[g])):
-            T = gs.poses[g] @ local
-            segs = _shape_edges(shape) @ T[:3, :3].T + T[:3, 3]
-            for s in segs:
-                ax.plot(*s.T, color="tab:blue", lw=0.6)
-            pts.append(segs.reshape(-1, 3))
-        p, _ = gs.contacts(g)
-        if len(p):
-            ax.scatter(*p.T, color="red", s=14, depthshade=False)
-        _equal_axes(ax, np.vstack(pts))
+        draw_grasp(ax, mesh, hand, gs, g, normals=False, lw=0.6)
         verdict = "held" if r.held() else "lost"
         ax.set_title(f"{label}\n{int(gs.force_closure.sum())} of {len(gs)} grasps force closure; best: "
                      f"epsilon {gs.epsilon[g]:.3f}\nsix forces: {verdict} (at most {100 * max(r.moved):.1f} cm moved, "

@@ -248,10 +248,10 @@ def _write_records(path: Path, trials) -> None:
 
 def _write_json(path: Path, records) -> None:
     """Write whole or not at all: a partial file never stays behind."""
+    from matgrasp.fileio import atomic_write
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".part")
-    tmp.write_text(json.dumps(records, indent=1, default=float))
-    tmp.replace(path)
+    with atomic_write(path, "w") as f:
+        f.write(json.dumps(records, indent=1, default=float))
 
 
 def _perception_database(paths, units, out, target_size=None):

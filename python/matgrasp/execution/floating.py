@@ -49,14 +49,9 @@ def floating_selection(grasp_set, object_pose, table_top: float, pregrasp_distan
     no IK: q and pregrasp_q are empty), best first (robustness, then epsilon), leaving out
     those whose pre-grasp (``pregrasp_distance`` m back along the approach) puts the hand
     base below ``table_top`` (m)."""
-    from matgrasp.robot.selection import SelectedGrasps, rank_order
-    T_obj = np.asarray(object_pose, dtype=float)
+    from matgrasp.robot.selection import SelectedGrasps, grasp_poses_in, rank_order
     fc = np.flatnonzero(np.asarray(grasp_set.force_closure, dtype=bool))
-    hand = T_obj @ np.asarray(grasp_set.poses, dtype=float)[fc]
-    approach = np.asarray(grasp_set.approaches, dtype=float)[fc] @ T_obj[:3, :3].T
-    approach /= np.maximum(np.linalg.norm(approach, axis=1, keepdims=True), 1e-12)
-    pre = hand.copy()
-    pre[:, :3, 3] -= pregrasp_distance * approach
+    hand, pre, _ = grasp_poses_in(grasp_set, object_pose, pregrasp_distance, rows=fc)
     clear = pre[:, 2, 3] > table_top
     reasons = np.full(len(grasp_set), "not_force_closure", dtype=object)
     reasons[fc[~clear]] = "pregrasp_below_table"
@@ -89,28 +84,24 @@ def run_floating_trials(mesh, grasp_set, hand, placement, *, trials: int = 5, se
     sim_object's density and friction). ``pictures``: a folder for one PNG per executed attempt
     (``floating_{name}_{trial}.png``: the hand at the grasp, closed, after the lift)."""
     from matgrasp.execution.physics_check import PhysicsCheck, rank_by_physics
-    from matgrasp.execution.trials import OBJECT_RGBA, placements
+    from matgrasp.execution.trials import OBJECT_RGBA, object_physics, placements
     from matgrasp.robot.scene import standard_scene
     from matgrasp.sim import sim_object
     from matgrasp.sim.floating_hand import FloatingHandRig
     scene = standard_scene() if scene is None else scene
     check = PhysicsCheck() if check is None else check
-    physics: dict = {}
-    if mass is not None:
-        from matgrasp.planning.mesh import as_mesh, validate_mesh
-        physics["density"] = float(mass) / validate_mesh(as_mesh(mesh)).volume
-    if friction is not None:
-        physics["friction"] = float(friction)
-    obj = sim_object(mesh, name, rgba=OBJECT_RGBA, base=placement.base_box(), **physics)
+    obj = sim_object(mesh, name, rgba=OBJECT_RGBA, base=placement.base_box(),
+                     **object_physics(mesh, mass, friction))
     rig = FloatingHandRig(obj, hand=hand, table=scene.table)
     order = [list(grasp_set.dof_names).index(d) for d in rig.dofs]
+    any_force_closure = bool(np.asarray(grasp_set.force_closure).any())
     out = []
     for t, pose in enumerate(placements(scene, trials, seed, placement=placement), start=first):
         t0 = time.perf_counter()
         rest = rig.settle(pose)
         selection = floating_selection(grasp_set, rest, scene.table_top_height)
-        if not np.asarray(grasp_set.force_closure).any() or len(selection) == 0:
-            reason = "no_force_closure_grasp" if not np.asarray(grasp_set.force_closure).any() else "no_candidate"
+        if not any_force_closure or len(selection) == 0:
+            reason = "no_candidate" if any_force_closure else "no_force_closure_grasp"
             attempt = FloatingAttempt(t, placement.note, False, reason, -1, None, float("nan"),
                                       time.perf_counter() - t0)
         else:

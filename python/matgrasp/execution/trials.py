@@ -21,6 +21,8 @@ from typing import Any, Dict, Optional
 
 import numpy as np
 
+from matgrasp.fileio import atomic_write
+
 from matgrasp.execution.platform import select_at_stand
 from matgrasp.execution.records import AttemptRecord
 from matgrasp.execution.sequence import CHAIN, ExecutionOptions, execute_grasp, select_for_execution
@@ -70,6 +72,18 @@ def unstarted(condition: str, count: int, first: int = 0, reason: str = "no_forc
     """``count`` attempts that never started (nothing to execute: no force-closure grasp, a
     mesh refused), numbered from ``first``: failures like any other, with ``reason``."""
     return [Trial(first + i, condition, np.eye(4), AttemptRecord(), False, reason) for i in range(count)]
+
+
+def object_physics(mesh, mass: Optional[float] = None, friction: Optional[float] = None) -> Dict[str, Any]:
+    """sim_object's keyword arguments for an object of ``mass`` kg (as a density over the
+    mesh's volume) and ``friction``; either left at sim_object's default when None."""
+    physics: Dict[str, Any] = {}
+    if mass is not None:
+        from matgrasp.planning.mesh import as_mesh, validate_mesh
+        physics["density"] = float(mass) / validate_mesh(as_mesh(mesh)).volume
+    if friction is not None:
+        physics["friction"] = float(friction)
+    return physics
 
 
 def placements(scene, n: int, seed: int, jitter: float = 0.05, placement=None):
@@ -141,13 +155,7 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
     extra = dict(REALISTIC_ERRORS if robot_errors is None else robot_errors)
     placement = placement_for(mesh, name) if placement is None else placement
     check_support(grasp_set, placement)
-    physics: Dict[str, Any] = {}
-    if mass is not None:
-        from matgrasp.planning.mesh import as_mesh, validate_mesh
-        physics["density"] = float(mass) / validate_mesh(as_mesh(mesh)).volume
-    if friction is not None:
-        physics["friction"] = float(friction)
-    obj = sim_object(mesh, name, rgba=OBJECT_RGBA, base=placement.base_box(), **physics)
+    obj = sim_object(mesh, name, rgba=OBJECT_RGBA, base=placement.base_box(), **object_physics(mesh, mass, friction))
     chain = robot.chain(CHAIN)
     out = []
     for p, pose in enumerate(placements(scene, trials, seed, placement=placement), start=first):
@@ -328,9 +336,8 @@ def _save_frames(path: Path, frames: dict, title: str = "", labels: Optional[Dic
         label = labels[k]
         draw.rectangle([j * width + 4, 26, j * width + 8 + 7 * len(label), 40], fill="white")
         draw.text((j * width + 6, 27), label, fill="black")
-    tmp = path.with_name(path.name + ".part")
-    out.save(tmp, format="PNG")   # whole or not at all: a partial PNG never stays behind
-    tmp.replace(path)
+    with atomic_write(path) as f:   # whole or not at all: a partial PNG never stays behind
+        out.save(f, format="PNG")
 
 
 def _perceive(sim, database, name, truth, robot, scene, placement=None, mesh=None):

@@ -72,6 +72,20 @@ def _robustness(grasp_set) -> np.ndarray:
     return np.zeros(len(grasp_set.epsilon)) if r is None else np.nan_to_num(np.asarray(r, dtype=float), nan=0.0)
 
 
+def grasp_poses_in(grasp_set, object_pose, pregrasp_distance: float, rows=None):
+    """(hand base poses (K, 4, 4), pre-grasp poses (K, 4, 4), unit approaches (K, 3)) of the
+    grasp set's ``rows`` (default all) for the object at ``object_pose`` (4, 4): the pre-grasp
+    is the grasp moved back ``pregrasp_distance`` m along its approach."""
+    T_obj = np.asarray(object_pose, dtype=float)
+    rows = slice(None) if rows is None else rows
+    hand = T_obj @ np.asarray(grasp_set.poses, dtype=float)[rows]
+    approach = np.asarray(grasp_set.approaches, dtype=float)[rows] @ T_obj[:3, :3].T
+    approach /= np.maximum(np.linalg.norm(approach, axis=1, keepdims=True), 1e-12)
+    pre = hand.copy()
+    pre[:, :3, 3] -= pregrasp_distance * approach
+    return hand, pre, approach
+
+
 def rank_order(grasp_set, rows) -> np.ndarray:
     """Positions in ``rows`` (grasp indices) best first, as select_grasps tries them:
     robustness to pose error (when the set has it), then epsilon."""
@@ -136,11 +150,7 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, ik: bool = T
     # Fixed offset of the GCP in the hand base frame (both on the wrist's body).
     q_ref = (kc.lower_limits + kc.upper_limits) / 2
     hand_to_gcp = np.linalg.inv(kc.fk(q_ref, "hand_base")) @ kc.fk(q_ref, "gcp")
-    hand = T_obj @ np.asarray(grasp_set.poses, dtype=float)
-    approach = np.asarray(grasp_set.approaches, dtype=float) @ T_obj[:3, :3].T
-    approach /= np.maximum(np.linalg.norm(approach, axis=1, keepdims=True), 1e-12)
-    pre = hand.copy()
-    pre[:, :3, 3] -= distances[0] * approach
+    hand, pre, approach = grasp_poses_in(grasp_set, T_obj, distances[0])
 
     open_ = np.ones(n, bool)
     if force_closure_only:

@@ -234,6 +234,31 @@ def _shape_edges(shape):
     return np.array(segs)
 
 
+def draw_grasp(ax, mesh, hand, grasps, g, normals: bool = True, lw: float = 0.7):
+    """Grasp ``g`` of ``grasps`` on a 3D axis: the object (grey), the hand's collision shapes at
+    the grasp's pose and joint values (blue wireframe), its contacts (red) with their inward
+    normals when ``normals``; the axes fitted to all of it. Returns the contact points (C, 3)."""
+    V = np.asarray(mesh.vertices)
+    draw_object(ax, mesh, alpha=0.35)
+    pose = grasps.poses[g]
+    pts = [V]
+    for shape, local in zip(hand.collision_shapes, hand.shape_poses(grasps.joint_values[g])):
+        T = pose @ local
+        segs = _shape_edges(shape) @ T[:3, :3].T + T[:3, 3]
+        for s in segs:
+            ax.plot(*s.T, color="tab:blue", lw=lw)
+        pts.append(segs.reshape(-1, 3))
+    p, nrm = grasps.contacts(g)
+    if len(p):
+        ax.scatter(*p.T, color="red", s=18 if normals else 14, depthshade=False)
+        if normals:
+            scale = 0.15 * np.ptp(V, axis=0).max()
+            for a, d in zip(p, nrm):
+                ax.plot(*np.stack([a, a + scale * d]).T, color="red", lw=1)
+    _equal_axes(ax, np.vstack(pts))
+    return p
+
+
 def grasp_figure(mesh, hand, grasps, indices=None, title="", path=None, columns=3):
     """Tried grasps: the object (grey), the hand's collision shapes at the final pose and
     joint values (blue wireframe), contacts (red) with inward normals; status and epsilon in
@@ -249,27 +274,9 @@ def grasp_figure(mesh, hand, grasps, indices=None, title="", path=None, columns=
     cols = max(1, min(columns, len(indices)))
     rows = max(1, -(-len(indices) // cols))
     fig = new_figure(4.6 * cols, 4.8 * rows)
-    V = np.asarray(mesh.vertices)
-    shapes = hand.collision_shapes
     for n, g in enumerate(indices):
         ax = fig.add_subplot(rows, cols, n + 1, projection="3d")
-        draw_object(ax, mesh, alpha=0.35)
-        pose = grasps.poses[g]
-        poses = hand.shape_poses(grasps.joint_values[g])
-        pts = [V]
-        for shape, local in zip(shapes, poses):
-            T = pose @ local
-            segs = _shape_edges(shape) @ T[:3, :3].T + T[:3, 3]
-            for s in segs:
-                ax.plot(*s.T, color="tab:blue", lw=0.7)
-            pts.append(segs.reshape(-1, 3))
-        p, nrm = grasps.contacts(g)
-        if len(p):
-            ax.scatter(*p.T, color="red", s=18, depthshade=False)
-            scale = 0.15 * np.ptp(V, axis=0).max()
-            for a, d in zip(p, nrm):
-                ax.plot(*np.stack([a, a + scale * d]).T, color="red", lw=1)
-        _equal_axes(ax, np.vstack(pts))
+        p = draw_grasp(ax, mesh, hand, grasps, g)
         ax.set_title(f"grasp {g}: {grasps.status[g]}\nepsilon {grasps.epsilon[g]:.4f}, {len(p)} contacts", fontsize=9)
     if indices:
         fig.axes[0].legend(handles=[Line2D([], [], color="tab:blue", label=f"{hand.name} collision shapes"),
