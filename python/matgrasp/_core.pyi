@@ -1310,6 +1310,14 @@ class GraspTrialOptions:
     def gap_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def lift_off_support(self) -> bool:
+        """
+        a grasp the support stopped is tried again with the hand lifted off it
+        """
+    @lift_off_support.setter
+    def lift_off_support(self, arg0: bool) -> None:
+        ...
+    @property
     def max_retract(self) -> float:
         """
         metres

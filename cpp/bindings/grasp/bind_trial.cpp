@@ -34,6 +34,8 @@ void expose_trial(py::module_& m) {
       .def_readwrite("cluster_radius", &GraspTrialOptions::cluster_radius, "metres")
       .def_readwrite("patch_grid", &GraspTrialOptions::patch_grid, "0 = point contacts; n = n x n grid per touching box face")
       .def_readwrite("self_collision", &GraspTrialOptions::self_collision, "closing DoFs also stop at hand-hand contact")
+      .def_readwrite("lift_off_support", &GraspTrialOptions::lift_off_support,
+                     "a grasp the support stopped is tried again with the hand lifted off it")
       .def_readwrite("support_normal", &GraspTrialOptions::support_normal,
                      "(3,) the table's plane normal in the object frame, pointing into the object's side; zero = no table")
       .def_readwrite("support_offset", &GraspTrialOptions::support_offset,

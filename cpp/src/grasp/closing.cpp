@@ -12,10 +12,11 @@ namespace matgrasp::detail {
 namespace {
 
 // Whether closing DoF k is blocked at these link poses: one of its shapes touches the object
-// or (self_collision) another shape of the hand.
+// (or crosses the support, with_support) or (self_collision) another shape of the hand.
 bool blocked(const TrialScene& scene, int k, const LinkPoses& links, const Eigen::Isometry3d& pose,
-             TrialWorkspace& w) {
-  if (scene.collides(scene.setup.dof_shapes[k], links, pose, w)) return true;
+             TrialWorkspace& w, bool with_support) {
+  const auto& ids = scene.setup.dof_shapes[k];
+  if (with_support ? scene.collides(ids, links, pose, w) : scene.collides_object(ids, links, pose, w)) return true;
   if (!scene.options.self_collision) return false;
   // Relative poses only: the hand frame will do.
   std::vector<char> placed(scene.setup.shapes.size(), 0);
@@ -93,7 +94,8 @@ bool curl_off_support(const TrialScene& scene, Vector& q, const Eigen::Isometry3
 // stops, bisected to gap_tolerance, when a shape it moves touches the object (or another
 // link, with self_collision). DoFs are
 // independent: a finger whose proximal link is blocked keeps closing its distal joint.
-void close_fingers(const TrialScene& scene, Vector& q, const Eigen::Isometry3d& pose, TrialWorkspace& w) {
+void close_fingers(const TrialScene& scene, Vector& q, const Eigen::Isometry3d& pose, TrialWorkspace& w,
+                   bool with_support) {
   const int nd = static_cast<int>(q.size());
   std::vector<bool> active(nd);
   for (int k = 0; k < nd; ++k)
@@ -109,11 +111,11 @@ void close_fingers(const TrialScene& scene, Vector& q, const Eigen::Isometry3d& 
       const double next = dir > 0 ? std::min(target, q[k] + step) : std::max(target, q[k] - step);
       Vector trial = q;
       trial[k] = next;
-      if (blocked(scene, k, scene.hand.link_poses(trial), pose, w)) {
+      if (blocked(scene, k, scene.hand.link_poses(trial), pose, w, with_support)) {
         double lo = q[k], hi = next;  // lo free, hi collides
         while (std::abs(hi - lo) * scene.setup.lever[k] > scene.options.gap_tolerance) {
           trial[k] = 0.5 * (lo + hi);
-          (blocked(scene, k, scene.hand.link_poses(trial), pose, w) ? hi : lo) = trial[k];
+          (blocked(scene, k, scene.hand.link_poses(trial), pose, w, with_support) ? hi : lo) = trial[k];
         }
         q[k] = lo;
         active[k] = false;

@@ -120,6 +120,60 @@ struct Trial {
   GraspStatus status = GraspStatus::no_contact;
 };
 
+// Closes the fingers from q at pose and rates the grasp: its contacts, quality and status.
+void close_and_rate(const detail::TrialScene& scene, Vector q, const Eigen::Isometry3d& pose,
+                    detail::TrialWorkspace& w, Trial& res) {
+  detail::close_fingers(scene, q, pose, w);
+  res.pose = pose.matrix();
+  res.dofs = q;
+  detail::collect_contacts(scene, scene.hand.link_poses(q), pose, w, res.contacts, res.normals);
+  if (res.contacts.rows() < 2) {
+    res.status = GraspStatus::no_contact;
+    return;
+  }
+  QualityOptions qo = scene.options.quality;
+  qo.center = scene.object.centroid();
+  qo.torque_scale = 1.0 / scene.object.max_radius();
+  const QualityResult qr = grasp_quality(res.contacts, res.normals, qo);
+  res.epsilon = qr.epsilon;
+  res.volume = qr.volume;
+  res.status = qr.epsilon > 0 ? GraspStatus::force_closure : GraspStatus::not_force_closure;
+}
+
+// A hand placed just off the table whose fingers sweep down as they close (a four-bar
+// gripper's pads, a Barrett finger's tip) is stopped by the table before it touches: the
+// posture it would close to against the object alone says how far the hand must rise for
+// that posture to clear the table. The hand is lifted that far along the table's normal (at
+// most max_lift, and only where the open hand stays off the object) and closed again from
+// q; a few rounds, since the lifted fingers meet the object elsewhere. False where no lift
+// was possible; else `res` holds the grasp closed at the last lift.
+bool lift_off_support(const detail::TrialScene& scene, const Vector& q, Eigen::Isometry3d pose, double max_lift,
+                      detail::TrialWorkspace& w, Trial& res) {
+  constexpr int kRounds = 3;
+  const Vec3 n = scene.support_normal;
+  const double margin = scene.options.gap_tolerance;
+  double lifted = 0;
+  bool moved = false;
+  for (int round = 0; round < kRounds; ++round) {
+    Vector free_close = q;
+    detail::close_fingers(scene, free_close, pose, w, false);
+    const double clearance =
+        scene.support_clearance(scene.setup.all_shapes, scene.hand.link_poses(free_close), pose);
+    if (clearance >= 0) break;  // the table no longer stops it
+    const double lift = margin - clearance;
+    if (lifted + lift > max_lift + 1e-12) break;
+    Eigen::Isometry3d up = pose;
+    up.translation() += lift * n;
+    if (scene.collides_object(scene.setup.all_shapes, scene.hand.link_poses(q), up, w)) break;
+    pose = up;
+    lifted += lift;
+    moved = true;
+    close_and_rate(scene, q, pose, w, res);
+    if (res.status == GraspStatus::force_closure) break;
+  }
+  return moved;
+}
+
 Trial run_trial(const detail::TrialScene& scene, const Candidates& c, Eigen::Index index, detail::TrialWorkspace& w) {
   const GraspTrialOptions& o = scene.options;
   const HandCollision& setup = scene.setup;
@@ -210,22 +264,18 @@ Trial run_trial(const detail::TrialScene& scene, const Candidates& c, Eigen::Ind
     return res;
   }
 
-  detail::close_fingers(scene, q, pose, w);
-  res.dofs = q;
-  links = scene.hand.link_poses(q);
-  detail::collect_contacts(scene, links, pose, w, res.contacts, res.normals);
-  if (res.contacts.rows() < 2) {
-    res.status = GraspStatus::no_contact;
-    return res;
+  // Closed where it stands; a grasp that is not force closure because the table stopped a
+  // finger is tried again lifted (lift_off_support).
+  Trial closed = res;
+  close_and_rate(scene, q, pose, w, closed);
+  if (closed.status != GraspStatus::force_closure && scene.has_support && o.lift_off_support) {
+    const double lifted_already = n.dot(pose.translation() - retracted(d).translation());
+    Trial lifted = res;
+    if (lift_off_support(scene, res.dofs, pose, max_lift - lifted_already, w, lifted) &&
+        lifted.status == GraspStatus::force_closure)
+      return lifted;
   }
-  QualityOptions qo = o.quality;
-  qo.center = scene.object.centroid();
-  qo.torque_scale = 1.0 / scene.object.max_radius();
-  const QualityResult qr = grasp_quality(res.contacts, res.normals, qo);
-  res.epsilon = qr.epsilon;
-  res.volume = qr.volume;
-  res.status = qr.epsilon > 0 ? GraspStatus::force_closure : GraspStatus::not_force_closure;
-  return res;
+  return closed;
 }
 
 // Rows of the per-candidate trials, contacts concatenated in candidate order.

@@ -32,7 +32,8 @@ def planner_options(r_n: float = _P.candidates.symmetry.r_n, k: float = _P.candi
                     max_extent: float = _P.max_extent, support=None,
                     plane_normal_approaches: bool = _P.candidates.plane_normal_approaches, top_down=None,
                     top_down_rolls: int = _P.candidates.top_down_rolls,
-                    patch_grid: int = _P.trial.patch_grid) -> _core.PlannerOptions:
+                    patch_grid: int = _P.trial.patch_grid,
+                    lift_off_support: bool = _P.trial.lift_off_support) -> _core.PlannerOptions:
     """A checked PlannerOptions from the keyword arguments of ``plan_grasps``."""
     o = _core.PlannerOptions()
     o.medial_axis = medial_axis_options(samples, seed, stage="plan_grasps")
@@ -42,7 +43,7 @@ def planner_options(r_n: float = _P.candidates.symmetry.r_n, k: float = _P.candi
     if max_seeds is None:
         o.candidates.max_seeds = 0  # every candidate
     o.trial = trial_options(mu, cone_edges, method=method, support=support, patch_grid=patch_grid,
-                            stage="plan_grasps")
+                            lift_off_support=lift_off_support, stage="plan_grasps")
     arguments.fill(o, "plan_grasps", threads=threads, min_extent=min_extent, max_extent=max_extent)
     return arguments.checked(o)
 
@@ -96,6 +97,8 @@ def plan_grasps(mesh: MeshLike, hand="armar3_right", r_n: float = _P.candidates.
     table's up in the object frame; None: off) at that many hand rolls over a half turn (see
     candidate_grasps). patch_grid n > 0: a touching box shape (a flat fingertip or jaw pad)
     contacts the object at n x n points over the touching area, not one (see try_grasps).
+    lift_off_support (default on, with a support): a grasp the table stopped is tried again
+    with the hand lifted off it (see try_grasps).
     progress: print a line of counts and timings. medial_axis: reuse a
     MedialAxis of this mesh (samples and seed then do not apply to it).
 
@@ -141,7 +144,8 @@ def grasp_set(plan: _core.Plan, mesh: _core.TriangleMesh, hand: _core.HandModel,
                            "top_down": (None if not np.any(o.candidates.top_down) else
                                         [float(x) for x in o.candidates.top_down]),
                            "top_down_rolls": int(o.candidates.top_down_rolls),
-                           "patch_grid": int(o.trial.patch_grid)},
+                           "patch_grid": int(o.trial.patch_grid),
+                           "lift_off_support": bool(o.trial.lift_off_support)},
             "counts": {"spheres": len(plan.medial_axis), "candidates_all": _all_candidates(plan, o),
                        "tried": len(cands), "candidates": len(cands),
                        "force_closure": int(np.sum(trials.force_closure)),

@@ -313,3 +313,36 @@ def test_approach_posture_clears_the_table_and_closing_starts_from_it(tmp_path):
     assert np.array_equal(free.approach_joint_values, np.tile(hand.open_preshape(), (len(free), 1)))
     back = GraspSet.load(gs.save(tmp_path / "g.npz"))
     assert np.array_equal(back.approach_joint_values, gs.approach_joint_values)
+
+
+def test_a_gripper_stopped_by_the_table_is_lifted_until_its_closed_pads_clear_it():
+    # A 10 x 4 x 2.5 cm bar lying flat, the table 2 mm under it, and the 2F-85-sized gripper
+    # from straight above: its four-bar swings the pads down toward the table as they close,
+    # so placed with the pads just off the table every closing stops on it. Lifted until the
+    # posture it closes to against the bar alone clears the table, each top-down grasp that is
+    # force closure without a table (4 of 96, measured) is force closure again, the hand
+    # higher than where it was placed and no shape below the table.
+    V, F = shapes.box(0.05, 0.02, 0.0125)
+    mesh = matgrasp.load_mesh((V, F))
+    hand = matgrasp.load_hand("robotiq_2f85")
+    kw = dict(top_down=[0, 0, 1], plane_normal_approaches=True, max_seeds=16, patch_grid=3, threads=1)
+    table = ([0, 0, 1], -0.0125 - 0.002)
+    free = matgrasp.plan_grasps(mesh, hand=hand, **kw)
+    stopped = matgrasp.plan_grasps(mesh, hand=hand, support=table, lift_off_support=False, **kw)
+    lifted = matgrasp.plan_grasps(mesh, hand=hand, support=table, **kw)
+    assert lifted.info["parameters"]["lift_off_support"] and not stopped.info["parameters"]["lift_off_support"]
+    down = np.flatnonzero((free.approaches[:, 2] < -0.99) & free.force_closure)
+    assert len(down) >= 2
+    assert not stopped.force_closure[down].any()
+    assert lifted.force_closure[down].all()
+    assert np.all(lifted.poses[down, 2, 3] > stopped.poses[down, 2, 3] + 0.005)
+    # grasps that were force closure where placed keep that pose
+    kept = np.flatnonzero(stopped.force_closure)
+    assert np.array_equal(lifted.poses[kept], stopped.poses[kept])
+    sizes = np.array([s.size for s in hand.collision_shapes])
+    corners = np.array([[sx, sy, sz] for sx in (-0.5, 0.5) for sy in (-0.5, 0.5) for sz in (-0.5, 0.5)])
+    for g in down:
+        S = hand.shape_poses(lifted.joint_values[g])
+        pts = np.einsum("sij,skj->ski", S[:, :3, :3], corners[None] * sizes[:, None]) + S[:, None, :3, 3]
+        world = pts.reshape(-1, 3) @ lifted.poses[g][:3, :3].T + lifted.poses[g][:3, 3]
+        assert world[:, 2].min() >= table[1] - 1e-9

@@ -48,6 +48,11 @@ struct GraspTrialOptions {
   // default) means no support: the paper's planner, which plans for the object alone.
   Vec3 support_normal = Vec3::Zero();
   double support_offset = 0.0;
+  // With a support: a grasp that is not force closure because the support stopped a closing
+  // finger is tried again with the hand lifted until the posture it closes to against the
+  // object alone clears the support (fingers that sweep down as they close: four-bar gripper
+  // pads, Barrett fingertips). Off: fingers stop on the support where the hand was placed.
+  bool lift_off_support = true;
   int threads = 0;  // 0 = all hardware threads; results do not depend on it
 };
 
