@@ -95,7 +95,11 @@ bool curl_off_support(const TrialScene& scene, Vector& q, const Eigen::Isometry3
 // link, with self_collision). DoFs are
 // independent: a finger whose proximal link is blocked keeps closing its distal joint.
 void close_fingers(const TrialScene& scene, Vector& q, const Eigen::Isometry3d& pose, TrialWorkspace& w,
-                   bool with_support) {
+                   bool with_support, double* lowest) {
+  auto track = [&] {
+    if (lowest) *lowest = std::min(*lowest, scene.support_clearance(scene.setup.all_shapes, scene.hand.link_poses(q), pose));
+  };
+  track();
   const int nd = static_cast<int>(q.size());
   std::vector<bool> active(nd);
   for (int k = 0; k < nd; ++k)
@@ -123,6 +127,7 @@ void close_fingers(const TrialScene& scene, Vector& q, const Eigen::Isometry3d& 
         q[k] = next;
         active[k] = next != target;
       }
+      track();
       any = any || active[k];
     }
   }

@@ -141,12 +141,12 @@ void close_and_rate(const detail::TrialScene& scene, Vector q, const Eigen::Isom
 }
 
 // A hand placed just off the table whose fingers sweep down as they close (a four-bar
-// gripper's pads, a Barrett finger's tip) is stopped by the table before it touches: the
-// posture it would close to against the object alone says how far the hand must rise for
-// that posture to clear the table. The hand is lifted that far along the table's normal (at
-// most max_lift, and only where the open hand stays off the object) and closed again from
-// q; a few rounds, since the lifted fingers meet the object elsewhere. False where no lift
-// was possible; else `res` holds the grasp closed at the last lift.
+// gripper's pads, a Barrett finger's tip) is stopped by the table before it touches. Closing
+// against the object alone says how far the hand must rise for every posture it passes
+// through to clear the table; the hand is lifted that far along the table's normal (at most
+// max_lift in all, and only where the hand in posture q stays off the object) and closed
+// again from q. A few rounds, since the lifted fingers meet the object elsewhere. False where
+// no lift was possible; else `res` holds the grasp closed at the last lift.
 bool lift_off_support(const detail::TrialScene& scene, const Vector& q, Eigen::Isometry3d pose, double max_lift,
                       detail::TrialWorkspace& w, Trial& res) {
   constexpr int kRounds = 3;
@@ -156,9 +156,8 @@ bool lift_off_support(const detail::TrialScene& scene, const Vector& q, Eigen::I
   bool moved = false;
   for (int round = 0; round < kRounds; ++round) {
     Vector free_close = q;
-    detail::close_fingers(scene, free_close, pose, w, false);
-    const double clearance =
-        scene.support_clearance(scene.setup.all_shapes, scene.hand.link_poses(free_close), pose);
+    double clearance = std::numeric_limits<double>::infinity();
+    detail::close_fingers(scene, free_close, pose, w, false, &clearance);
     if (clearance >= 0) break;  // the table no longer stops it
     const double lift = margin - clearance;
     if (lifted + lift > max_lift + 1e-12) break;
@@ -265,16 +264,15 @@ Trial run_trial(const detail::TrialScene& scene, const Candidates& c, Eigen::Ind
   }
 
   // Closed where it stands; a grasp that is not force closure because the table stopped a
-  // finger is tried again lifted (lift_off_support).
+  // finger is tried again lifted off it (lift_off_support). Also raising the open hand until it
+  // clears the table and closing from there added 2 force-closure grasps to ARMAR's 83 on the
+  // lying banana at 2.6x the planning time: not kept.
   Trial closed = res;
   close_and_rate(scene, q, pose, w, closed);
-  if (closed.status != GraspStatus::force_closure && scene.has_support && o.lift_off_support) {
-    const double lifted_already = n.dot(pose.translation() - retracted(d).translation());
-    Trial lifted = res;
-    if (lift_off_support(scene, res.dofs, pose, max_lift - lifted_already, w, lifted) &&
-        lifted.status == GraspStatus::force_closure)
-      return lifted;
-  }
+  if (closed.status == GraspStatus::force_closure || !scene.has_support || !o.lift_off_support) return closed;
+  Trial lifted = res;
+  if (lift_off_support(scene, q, pose, o.max_retract, w, lifted) && lifted.status == GraspStatus::force_closure)
+    return lifted;
   return closed;
 }
 

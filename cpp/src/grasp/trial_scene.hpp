@@ -65,9 +65,10 @@ TrialScene make_trial_scene(const PreparedObject& object, const HandModel& hand,
 bool curl_off_support(const TrialScene& scene, Vector& q, const Eigen::Isometry3d& pose, TrialWorkspace& w);
 
 // Closes every DoF from q toward the closed preshape until it touches the object, or crosses
-// the support with with_support (closing.cpp).
+// the support with with_support (closing.cpp). lowest, if given: lowered to the least support
+// clearance of the hand over the postures it passed through.
 void close_fingers(const TrialScene& scene, Vector& q, const Eigen::Isometry3d& pose, TrialWorkspace& w,
-                   bool with_support = true);
+                   bool with_support = true, double* lowest = nullptr);
 
 // The clustered object-side contacts of the hand at these link poses (contacts.cpp).
 void collect_contacts(const TrialScene& scene, const LinkPoses& links, const Eigen::Isometry3d& pose,
