@@ -457,3 +457,33 @@ TEST(GraspTrial, SupportPlaneNormalIsNormalised) {
   EXPECT_EQ(a.status, b.status);
   EXPECT_LE((a.dofs - b.dofs).cwiseAbs().maxCoeff(), 1e-12);
 }
+
+// The same flat box from the top, the hand turned so the fingers curl across its 6 cm width:
+// placed with the curled fingertips just off the table, the fingers meet the table before
+// the box and the grasp is not force closure. lift_off_support raises the hand until the
+// closing (made against the box alone) clears the table, and the grasp closes: force
+// closure, the hand higher, nothing below the table. The hand is not raised when off.
+TEST(GraspTrial, LiftOffSupportClosesWhereTheTableStoppedTheFingers) {
+  const auto hand = load_hand("armar3_right", kHandsDir);
+  const TriangleMesh box = test::box(0.05, 0.03, 0.02);
+  auto lowest = [&](const OneTrial& r) {
+    double low = 1e9;
+    for (const auto& b : shape_boxes(*hand, r)) low = std::min(low, b.min().z());
+    return low;
+  };
+  GraspTrialOptions lifted, stopped;
+  lifted.support_normal = stopped.support_normal = Vec3::UnitZ();
+  lifted.support_offset = stopped.support_offset = -0.02;
+  stopped.lift_off_support = false;
+  const Candidates top = one_candidate(Vec3::Zero(), -Vec3::UnitZ(), Vec3::UnitY());
+  const OneTrial before = run_trials(box, *hand, top, stopped)[0];
+  const OneTrial after = run_trials(box, *hand, top, lifted)[0];
+  EXPECT_NE(before.status, GraspStatus::force_closure);
+  EXPECT_EQ(after.status, GraspStatus::force_closure);
+  EXPECT_GT(after.pose(2, 3), before.pose(2, 3) + 1e-3);
+  // straight up: the orientation and the horizontal position are those placed
+  EXPECT_LE((after.pose.block<3, 3>(0, 0) - before.pose.block<3, 3>(0, 0)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LE((after.pose.block<2, 1>(0, 3) - before.pose.block<2, 1>(0, 3)).norm(), 1e-12);
+  EXPECT_GE(lowest(after), -0.02 - 1e-9);
+  EXPECT_GE(after.contacts.rows(), 3);
+}
