@@ -95,7 +95,7 @@ bool curl_off_support(const TrialScene& scene, Vector& q, const Eigen::Isometry3
 // link, with self_collision). DoFs are
 // independent: a finger whose proximal link is blocked keeps closing its distal joint.
 void close_fingers(const TrialScene& scene, Vector& q, const Eigen::Isometry3d& pose, TrialWorkspace& w,
-                   bool with_support, double* lowest) {
+                   bool with_support, double* lowest, bool* support_stopped) {
   auto track = [&] {
     if (lowest) *lowest = std::min(*lowest, scene.support_clearance(scene.setup.all_shapes, scene.hand.link_poses(q), pose));
   };
@@ -123,6 +123,11 @@ void close_fingers(const TrialScene& scene, Vector& q, const Eigen::Isometry3d& 
         }
         q[k] = lo;
         active[k] = false;
+        if (support_stopped && with_support) {
+          trial[k] = hi;
+          if (scene.support_clearance(scene.setup.dof_shapes[k], scene.hand.link_poses(trial), pose) < 0)
+            *support_stopped = true;
+        }
       } else {
         q[k] = next;
         active[k] = next != target;

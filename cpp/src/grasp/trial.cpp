@@ -120,10 +120,11 @@ struct Trial {
   GraspStatus status = GraspStatus::no_contact;
 };
 
-// Closes the fingers from q at pose and rates the grasp: its contacts, quality and status.
+// Closes the fingers from q at pose and rates the grasp: its contacts, quality and status;
+// support_stopped, if given: set when the support stopped a finger.
 void close_and_rate(const detail::TrialScene& scene, Vector q, const Eigen::Isometry3d& pose,
-                    detail::TrialWorkspace& w, Trial& res) {
-  detail::close_fingers(scene, q, pose, w);
+                    detail::TrialWorkspace& w, Trial& res, bool* support_stopped = nullptr) {
+  detail::close_fingers(scene, q, pose, w, true, nullptr, support_stopped);
   res.pose = pose.matrix();
   res.dofs = q;
   detail::collect_contacts(scene, scene.hand.link_poses(q), pose, w, res.contacts, res.normals);
@@ -268,8 +269,9 @@ Trial run_trial(const detail::TrialScene& scene, const Candidates& c, Eigen::Ind
   // clears the table and closing from there added 2 force-closure grasps to ARMAR's 83 on the
   // lying banana at 2.6x the planning time: not kept.
   Trial closed = res;
-  close_and_rate(scene, q, pose, w, closed);
-  if (closed.status == GraspStatus::force_closure || !scene.has_support || !o.lift_off_support) return closed;
+  bool support_stopped = false;
+  close_and_rate(scene, q, pose, w, closed, &support_stopped);
+  if (closed.status == GraspStatus::force_closure || !support_stopped || !o.lift_off_support) return closed;
   Trial lifted = res;
   if (lift_off_support(scene, q, pose, o.max_retract, w, lifted) && lifted.status == GraspStatus::force_closure)
     return lifted;

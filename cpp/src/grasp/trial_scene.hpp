@@ -66,9 +66,10 @@ bool curl_off_support(const TrialScene& scene, Vector& q, const Eigen::Isometry3
 
 // Closes every DoF from q toward the closed preshape until it touches the object, or crosses
 // the support with with_support (closing.cpp). lowest, if given: lowered to the least support
-// clearance of the hand over the postures it passed through.
+// clearance of the hand over the postures it passed through; support_stopped, if given: set
+// when the support stopped a DoF.
 void close_fingers(const TrialScene& scene, Vector& q, const Eigen::Isometry3d& pose, TrialWorkspace& w,
-                   bool with_support = true, double* lowest = nullptr);
+                   bool with_support = true, double* lowest = nullptr, bool* support_stopped = nullptr);
 
 // The clustered object-side contacts of the hand at these link poses (contacts.cpp).
 void collect_contacts(const TrialScene& scene, const LinkPoses& links, const Eigen::Isometry3d& pose,
