@@ -95,6 +95,13 @@ std::vector<Eigen::AlignedBox3d> shape_boxes(const HandModel& hand, const OneTri
   return out;
 }
 
+// The lowest z of any hand shape at the result's pose and DoFs (its boxes' corners).
+double lowest_z(const HandModel& hand, const OneTrial& r) {
+  double low = 1e9;
+  for (const auto& b : shape_boxes(hand, r)) low = std::min(low, b.min().z());
+  return low;
+}
+
 Points shape_centres(const HandModel& hand, const OneTrial& r) {
   const auto links = hand.link_poses(r.dofs);
   const Eigen::Isometry3d pose(r.pose);
@@ -405,20 +412,15 @@ TEST(GraspTrial, BadInputThrows) {
 TEST(GraspTrial, SupportPlaneKeepsTheHandAboveTheTable) {
   const auto hand = load_hand("armar3_right", kHandsDir);
   const TriangleMesh box = test::box(0.05, 0.03, 0.02);
-  auto lowest = [&](const OneTrial& r) {
-    double low = 1e9;
-    for (const auto& b : shape_boxes(*hand, r)) low = std::min(low, b.min().z());
-    return low;
-  };
   GraspTrialOptions on_table;
   on_table.support_normal = Vec3::UnitZ();
   on_table.support_offset = -0.02;
   const Candidates top = one_candidate(Vec3::Zero(), -Vec3::UnitZ(), Vec3::UnitX());
   const OneTrial free = run_trials(box, *hand, top)[0];
   const OneTrial held = run_trials(box, *hand, top, on_table)[0];
-  EXPECT_LT(lowest(free), -0.02 - 0.005);  // the fingertips end well below the table top
+  EXPECT_LT(lowest_z(*hand, free), -0.02 - 0.005);  // the fingertips end well below the table top
   EXPECT_NE(held.status, GraspStatus::support_collision);
-  EXPECT_GE(lowest(held), -0.02 - 1e-9);
+  EXPECT_GE(lowest_z(*hand, held), -0.02 - 1e-9);
   // Without the table the palm meets the box top; with it the open fingers, which reach
   // past the palm along the approach, hold the hand higher: it backs out until they clear
   // the table (bisected to the gap tolerance, as for the object).
@@ -466,11 +468,6 @@ TEST(GraspTrial, SupportPlaneNormalIsNormalised) {
 TEST(GraspTrial, LiftOffSupportClosesWhereTheTableStoppedTheFingers) {
   const auto hand = load_hand("armar3_right", kHandsDir);
   const TriangleMesh box = test::box(0.05, 0.03, 0.02);
-  auto lowest = [&](const OneTrial& r) {
-    double low = 1e9;
-    for (const auto& b : shape_boxes(*hand, r)) low = std::min(low, b.min().z());
-    return low;
-  };
   GraspTrialOptions lifted, stopped;
   lifted.support_normal = stopped.support_normal = Vec3::UnitZ();
   lifted.support_offset = stopped.support_offset = -0.02;
@@ -484,6 +481,6 @@ TEST(GraspTrial, LiftOffSupportClosesWhereTheTableStoppedTheFingers) {
   // straight up: the orientation and the horizontal position are those placed
   EXPECT_LE((after.pose.block<3, 3>(0, 0) - before.pose.block<3, 3>(0, 0)).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LE((after.pose.block<2, 1>(0, 3) - before.pose.block<2, 1>(0, 3)).norm(), 1e-12);
-  EXPECT_GE(lowest(after), -0.02 - 1e-9);
+  EXPECT_GE(lowest_z(*hand, after), -0.02 - 1e-9);
   EXPECT_GE(after.contacts.rows(), 3);
 }

@@ -18,6 +18,17 @@ def box_mesh(a=0.05, b=0.03, c=0.02):
     return matgrasp.load_mesh((V, F))
 
 
+def lowest_above(hand, pose, q, normal, offset) -> float:
+    """How far the lowest corner of any (box) shape of the hand at pose, in posture q, lies
+    above the plane normal . x = offset (negative: under it)."""
+    sizes = np.array([sh.size for sh in hand.collision_shapes])
+    corners = np.array([[sx, sy, sz] for sx in (-0.5, 0.5) for sy in (-0.5, 0.5) for sz in (-0.5, 0.5)])
+    S = hand.shape_poses(q)
+    pts = np.einsum("sij,skj->ski", S[:, :3, :3], corners[None] * sizes[:, None]) + S[:, None, :3, 3]
+    world = pts.reshape(-1, 3) @ pose[:3, :3].T + pose[:3, 3]
+    return float(np.min(world @ np.asarray(normal, float)) - offset)
+
+
 def test_box_resting_poses_known_answers():
     # A 10 x 6 x 4 cm box: six stable faces. On a face the centre of mass stands h above it
     # and the nearest edge is m away: it topples at atan(m / h).
@@ -95,14 +106,9 @@ def test_support_plane_keeps_every_grasp_above_the_table():
     mesh = matgrasp.load_mesh(bundled_objects()["box"])
     pl = placement_for(mesh, "box")
     hand = matgrasp.load_hand("armar3_right")
-    sizes = np.array([s.size for s in hand.collision_shapes])
-    corners = np.array([[sx, sy, sz] for sx in (-0.5, 0.5) for sy in (-0.5, 0.5) for sz in (-0.5, 0.5)])
 
     def lowest(gs, g):
-        S = hand.shape_poses(gs.joint_values[g])
-        pts = np.einsum("sij,skj->ski", S[:, :3, :3], corners[None] * sizes[:, None]) + S[:, None, :3, 3]
-        world = pts.reshape(-1, 3) @ gs.poses[g][:3, :3].T + gs.poses[g][:3, 3]
-        return float(np.min(world @ pl.pose.normal) - pl.pose.offset)
+        return lowest_above(hand, gs.poses[g], gs.joint_values[g], pl.pose.normal, pl.pose.offset)
 
     with_table = matgrasp.plan_grasps(mesh, support=pl.pose, seed=0)
     without = matgrasp.plan_grasps(mesh, seed=0)
@@ -291,14 +297,9 @@ def test_approach_posture_clears_the_table_and_closing_starts_from_it(tmp_path):
     mesh = matgrasp.load_mesh(bundled_objects()["bottle"])
     lying = min(resting_poses(mesh), key=lambda r: r.com_height)
     hand = matgrasp.load_hand("armar3_right")
-    sizes = np.array([s.size for s in hand.collision_shapes])
-    corners = np.array([[sx, sy, sz] for sx in (-0.5, 0.5) for sy in (-0.5, 0.5) for sz in (-0.5, 0.5)])
 
     def lowest(pose, q):
-        S = hand.shape_poses(q)
-        pts = np.einsum("sij,skj->ski", S[:, :3, :3], corners[None] * sizes[:, None]) + S[:, None, :3, 3]
-        world = pts.reshape(-1, 3) @ pose[:3, :3].T + pose[:3, 3]
-        return float(np.min(world @ lying.normal) - lying.offset)
+        return lowest_above(hand, pose, q, lying.normal, lying.offset)
 
     gs = matgrasp.plan_grasps(mesh, support=lying, seed=0, plane_normal_approaches=True)
     placed = np.flatnonzero(gs.status != "support_collision")
@@ -339,10 +340,5 @@ def test_a_gripper_stopped_by_the_table_is_lifted_until_its_closed_pads_clear_it
     # grasps that were force closure where placed keep that pose
     kept = np.flatnonzero(stopped.force_closure)
     assert np.array_equal(lifted.poses[kept], stopped.poses[kept])
-    sizes = np.array([s.size for s in hand.collision_shapes])
-    corners = np.array([[sx, sy, sz] for sx in (-0.5, 0.5) for sy in (-0.5, 0.5) for sz in (-0.5, 0.5)])
     for g in down:
-        S = hand.shape_poses(lifted.joint_values[g])
-        pts = np.einsum("sij,skj->ski", S[:, :3, :3], corners[None] * sizes[:, None]) + S[:, None, :3, 3]
-        world = pts.reshape(-1, 3) @ lifted.poses[g][:3, :3].T + lifted.poses[g][:3, 3]
-        assert world[:, 2].min() >= table[1] - 1e-9
+        assert lowest_above(hand, lifted.poses[g], lifted.joint_values[g], *table) >= -1e-9
