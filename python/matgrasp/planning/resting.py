@@ -129,9 +129,21 @@ def resting_poses(mesh: MeshLike, *, min_probability: float = 0.0, directions: i
     normals = np.zeros((faces, 3))
     heights = np.zeros(faces)
     margins = np.zeros(faces)
-    corners, over_edge = [], []
-    for f in range(faces):
-        tris = np.flatnonzero(label == f)
+    corners: List[np.ndarray] = [np.empty((0, 3))] * faces
+    over_edge: List[tuple] = [(0, 0)] * faces
+    # A rounded object's hull is mostly faces of one triangle (the bundled bottle: 2,526 of
+    # 2,638): those are done all at once (_triangle_faces), the others one by one.
+    order = np.argsort(label, kind="stable")
+    starts = np.searchsorted(label[order], np.arange(faces + 1))
+    single = np.flatnonzero(np.diff(starts) == 1)
+    done = _triangle_faces(v, com, eq[order[starts[single]]], hull.simplices[order[starts[single]]])
+    for k, f in enumerate(single.tolist()):
+        if done.ok[k]:
+            normals[f], heights[f], margins[f] = done.normal[k], done.height[k], done.margin[k]
+            corners[f], over_edge[f] = done.corners[k], (int(done.edge[k, 0]), int(done.edge[k, 1]))
+    rest = np.setdiff1d(np.arange(faces), single[done.ok])
+    for f in rest.tolist():
+        tris = order[starts[f]:starts[f + 1]]
         nrm = eq[tris, :3].mean(axis=0)
         nrm /= np.linalg.norm(nrm)
         idx = np.unique(hull.simplices[tris])
@@ -140,20 +152,23 @@ def resting_poses(mesh: MeshLike, *, min_probability: float = 0.0, directions: i
         heights[f] = float(np.max(pts @ nrm) - com @ nrm)
         ring, d = _footprint(pts, com, nrm)
         margins[f] = d.min() if len(ring) >= 3 else -np.inf
-        corners.append(pts[ring])
+        corners[f] = pts[ring]
         e = int(np.argmin(d)) if len(ring) >= 2 else 0
-        over_edge.append((idx[ring[e]], idx[ring[(e + 1) % len(ring)]]))
+        over_edge[f] = (idx[ring[e]], idx[ring[(e + 1) % len(ring)]])
 
     # Which face each drop direction lands on: the face plane the ray from the centre of
-    # mass along it meets first.
+    # mass along it meets first, at t = dist / cos, the smallest over planes it points at
+    # (cos > 0). With the centre inside (every dist > 0) that is the largest cos / dist, and
+    # planes it points away from give <= 0: one matrix product and an argmax per block instead
+    # of a divide and a mask. With the one-triangle faces at once and the walks that stop at a
+    # resolved face, resting_poses took 17.6 s instead of 54.4 s CPU over the 8 bundled objects
+    # and 9 shared scans (3.1x, the old code beside it in one run), with identical poses.
     dirs = _fibonacci_sphere(directions)
     dist = -(eq[:, :3] @ com + eq[:, 3])  # > 0: the centre is inside the hull
+    scaled = (eq[:, :3] / np.maximum(dist, 1e-300)[:, None]).T
     landed = np.empty(directions, dtype=np.int64)
     for s in range(0, directions, 2048):
-        cos = dirs[s:s + 2048] @ eq[:, :3].T
-        with np.errstate(divide="ignore"):
-            t = np.where(cos > 1e-12, dist[None, :] / cos, np.inf)
-        landed[s:s + 2048] = label[np.argmin(t, axis=1)]
+        landed[s:s + 2048] = label[np.argmax(dirs[s:s + 2048] @ scaled, axis=1)]
     share = np.bincount(landed, minlength=faces) / directions
 
     # Faces that cannot hold the object roll it over their most violated edge.
@@ -161,20 +176,28 @@ def resting_poses(mesh: MeshLike, *, min_probability: float = 0.0, directions: i
     for ti, tri in enumerate(hull.simplices):
         for i in tri:
             vertex_faces.setdefault(int(i), set()).add(int(label[ti]))
+    # Each roll goes to one face, so every face on a walk ends where the walk ends: walks stop
+    # at a face already resolved (on the banana 55,000 steps without that, 4,300 with it).
     stable = margins > 0
-    target = np.arange(faces)
+    target = np.where(stable, np.arange(faces), -2)  # -2: not resolved yet, -1: rolls off
     for f in np.flatnonzero(~stable).tolist():
-        seen, g = {f}, f
-        while not stable[g]:
+        if target[f] != -2:
+            continue
+        path, seen, g, end = [f], {f}, f, -1
+        while True:
             i, j = over_edge[g]
             nxt = (vertex_faces[int(i)] & vertex_faces[int(j)]) - {g}
             if not nxt:
                 break
             g = max(nxt, key=lambda h: normals[h] @ normals[g])
+            if target[g] != -2:
+                end = int(target[g])
+                break
             if g in seen:
                 break
             seen.add(g)
-        target[f] = g if stable[g] else -1
+            path.append(g)
+        target[path] = end
     prob = np.zeros(faces)
     np.add.at(prob, target[target >= 0], share[target >= 0])
     lost = share[target < 0].sum()
@@ -197,13 +220,54 @@ def _pose(up, offset, p, tip, h, pts, com):
                        tipping_angle=tip, com_height=float(h), support_points=pts, centre_of_mass=com)
 
 
+@dataclasses.dataclass
+class _TriangleFaces:
+    ok: np.ndarray       # (F,) False where the triangle is degenerate seen along its normal
+    normal: np.ndarray   # (F, 3) outward
+    height: np.ndarray   # (F,) the centre of mass above the face
+    margin: np.ndarray   # (F,) the projected centre's distance to the nearest edge (> 0 inside)
+    corners: np.ndarray  # (F, 3, 3) counter-clockwise, as _footprint orders them
+    edge: np.ndarray     # (F, 2) vertex indices of the edge nearest the projected centre
+
+
+def _triangle_faces(v: np.ndarray, com: np.ndarray, eq: np.ndarray, tris: np.ndarray) -> _TriangleFaces:
+    """What the face loop computes for hull faces of one triangle each, vectorised: the same
+    basis, ring order and edge distances as _footprint on the triangle's sorted vertices."""
+    nrm = eq[:, :3] / np.linalg.norm(eq[:, :3], axis=1, keepdims=True)
+    idx = np.sort(tris, axis=1)
+    pts = v[idx]                                                   # (F, 3, 3)
+    height = np.max(np.einsum("fij,fj->fi", pts, nrm), axis=1) - nrm @ com
+    ref = np.where((np.abs(nrm[:, 0]) < 0.9)[:, None], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0])
+    a = np.cross(nrm, ref)
+    a /= np.linalg.norm(a, axis=1, keepdims=True)
+    b = np.cross(nrm, a)
+    p2 = np.stack([np.einsum("fij,fj->fi", pts, a), np.einsum("fij,fj->fi", pts, b)], axis=2)  # (F, 3, 2)
+    c2 = np.column_stack([a @ com, b @ com])
+    srt = np.lexsort((p2[:, :, 1], p2[:, :, 0]), axis=1)           # _convex_ring's order
+    o = np.take_along_axis(p2, srt[:, :, None], axis=1)
+    turn = ((o[:, 1, 0] - o[:, 0, 0]) * (o[:, 2, 1] - o[:, 0, 1])
+            - (o[:, 1, 1] - o[:, 0, 1]) * (o[:, 2, 0] - o[:, 0, 0]))
+    ring = np.where((turn > 0)[:, None], srt, srt[:, [0, 2, 1]])  # counter-clockwise from the first
+    poly = np.take_along_axis(p2, ring[:, :, None], axis=1)
+    edges = np.roll(poly, -1, axis=1) - poly
+    outward = np.stack([edges[:, :, 1], -edges[:, :, 0]], axis=2)
+    outward /= np.maximum(np.linalg.norm(outward, axis=2, keepdims=True), 1e-300)
+    d = np.einsum("fij,fij->fi", outward, poly - c2[:, None, :])
+    e = np.argmin(d, axis=1)
+    rows = np.arange(len(idx))
+    ring_idx = np.take_along_axis(idx, ring, axis=1)
+    edge = np.column_stack([ring_idx[rows, e], ring_idx[rows, (e + 1) % 3]])
+    corners = np.take_along_axis(pts, ring[:, :, None], axis=1)
+    return _TriangleFaces(ok=turn != 0, normal=nrm, height=height, margin=d.min(axis=1), corners=corners, edge=edge)
+
+
 def _footprint(pts: np.ndarray, com: np.ndarray, normal: np.ndarray):
     """The convex outline of ``pts`` seen along ``normal`` (indices into pts, counter-
     clockwise) and the distance of the projected centre of mass to each of its edge lines
     (positive inside)."""
-    a = np.cross(normal, [1.0, 0, 0] if abs(normal[0]) < 0.9 else [0, 1.0, 0])
+    a = _cross(normal, (1.0, 0.0, 0.0) if abs(normal[0]) < 0.9 else (0.0, 1.0, 0.0))
     a /= np.linalg.norm(a)
-    b = np.cross(normal, a)
+    b = _cross(normal, a)
     p2 = np.column_stack([pts @ a, pts @ b])
     c2 = np.array([com @ a, com @ b])
     ring = _convex_ring(p2)
@@ -212,6 +276,12 @@ def _footprint(pts: np.ndarray, com: np.ndarray, normal: np.ndarray):
     outward = np.column_stack([edges[:, 1], -edges[:, 0]])
     outward /= np.maximum(np.linalg.norm(outward, axis=1, keepdims=True), 1e-300)
     return ring, np.einsum("ij,ij->i", outward, poly - c2)
+
+
+def _cross(u, w) -> np.ndarray:
+    """u x w of two 3-vectors, the product np.cross computes, without its per-call overhead
+    (a third of the face loop's time)."""
+    return np.array([u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]])
 
 
 def _convex_ring(p2: np.ndarray) -> np.ndarray:

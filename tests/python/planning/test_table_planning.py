@@ -70,6 +70,48 @@ def test_tetrahedron_lands_on_each_face_alike():
         assert p.tipping_angle == pytest.approx(math.atan2(incircle, inradius), rel=1e-9)
 
 
+def test_one_triangle_faces_done_at_once_match_the_face_by_face_footprint():
+    # The bundled bottle's hull is mostly faces of one triangle, which resting_poses does in
+    # one vectorised pass: each must give what _footprint gives for that triangle alone.
+    from scipy.spatial import ConvexHull
+    from matgrasp.planning.resting import _footprint, _triangle_faces
+    from matgrasp.planning.mesh import prepare
+    obj = prepare(matgrasp.load_mesh(bundled_objects()["bottle"]))
+    v, com = np.asarray(obj.mesh.vertices, float), np.asarray(obj.centroid, float)
+    hull = ConvexHull(v)
+    pick = np.arange(0, len(hull.simplices), 7)
+    done = _triangle_faces(v, com, hull.equations[pick], hull.simplices[pick])
+    assert done.ok.all()
+    for k, t in enumerate(pick):
+        idx = np.unique(hull.simplices[t])
+        nrm = hull.equations[t, :3] / np.linalg.norm(hull.equations[t, :3])
+        ring, d = _footprint(v[idx], com, nrm)
+        e = int(np.argmin(d))
+        np.testing.assert_allclose(done.normal[k], nrm, atol=1e-15)
+        assert done.margin[k] == pytest.approx(d.min(), abs=1e-12)  # rounding: sums in another order
+        np.testing.assert_array_equal(done.corners[k], v[idx][ring])
+        assert tuple(done.edge[k]) == (idx[ring[e]], idx[ring[(e + 1) % 3]])
+        assert done.height[k] == pytest.approx(np.max(v[idx] @ nrm) - com @ nrm, abs=1e-12)
+
+
+def test_drop_directions_land_on_each_face_by_the_solid_angle_it_subtends():
+    # An irregular tetrahedron, every face stable: a direction from the centre of mass lands on
+    # the face its ray meets first, so each face's probability is the solid angle it subtends
+    # from the centre over 4 pi (Van Oosterom and Strackee's formula for a triangle).
+    V = np.array([[1.0, 1.1, 0.9], [1.2, -1, -1], [-0.8, 1, -1.1], [-1, -0.9, 1]]) * 0.03
+    F = np.array([[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 2]])
+    com = V.mean(axis=0)
+    poses = resting_poses(matgrasp.load_mesh((V, F)))
+    assert len(poses) == 4
+    for p in poses:
+        face = [i for i in range(4) if np.isclose(V[i] @ p.normal, p.offset, atol=1e-9)]
+        a, b, c = (V[i] - com for i in face)
+        la, lb, lc = np.linalg.norm(a), np.linalg.norm(b), np.linalg.norm(c)
+        omega = 2 * math.atan2(abs(a @ np.cross(b, c)), la * lb * lc + (a @ b) * lc + (a @ c) * lb + (b @ c) * la)
+        # 20,000 Fibonacci directions estimate a share to about +-0.005
+        assert p.probability == pytest.approx(omega / (4 * math.pi), abs=0.005)
+
+
 def test_placed_pose_puts_the_lowest_point_on_the_table_under_the_centre():
     mesh = box_mesh()
     p = [q for q in resting_poses(mesh) if q.normal[0] > 0.9][0]
