@@ -42,9 +42,9 @@ def main():
         e = gs.epsilon[gs.force_closure]
         best = f"{e.max():.4f}" if len(e) else "-"
         median = f"{np.median(e):.4f}" if len(e) else "-"
-        print(f"| {f.stem} | {len(mesh.faces):,} | {c['spheres']:,} | {c['candidates']} ({c['axis_candidates']} / "
+        print(f"| {f.stem} | {len(mesh.faces):,} | {c['spheres']:,} | {c['tried']} ({c['axis_candidates']} / "
               f"{c['rim_candidates']}) | {c['force_closure']} | {best} | {median} | {s['medial_axis']:.2f} | "
-              f"{s['test']:.2f} | {s['total']:.2f} | {c['candidates'] / s['test']:.0f} |", flush=True)
+              f"{s['trials']:.2f} | {s['total']:.2f} | {c['tried'] / s['trials']:.0f} |", flush=True)
 
 
 if __name__ == "__main__":

@@ -7,7 +7,7 @@ methods interleaved call by call; the figure is the median over all grasps and r
 
     PYTHONPATH=python python3 benchmarks/bench_quality.py [--grasps 100] [--repeats 5] [--quick]
 
-scipy is timed twice: with its default qhull options ("Qbb Qc Qz Qx" in 6-D) and with "Q0",
+scipy is timed twice: with its default qhull options ("Qt Qx" in 6-D) and with "Q0" (run as "Q0 Qt": scipy always adds "Qt"),
 the options matgrasp's own qhull call tries first: the second is the like-for-like figure.
 """
 
@@ -25,7 +25,7 @@ from matgrasp.planning.quality import contact_wrenches
 
 
 def scipy_epsilon(w: np.ndarray, options=None) -> float:
-    """scipy's qhull: its default options (None: "Qbb Qc Qz Qx" in 6-D), or the options string
+    """scipy's qhull: its default options (None: "Qt Qx" in 6-D; scipy always adds "Qt"), or the options string
     given, falling back as the project's own call does (cpp/src/grasp/quality.cpp: "Q0", then
     "Qt", "Qt Qs", "QJ")."""
     from scipy.spatial import QhullError

@@ -54,12 +54,18 @@ def main(argv=None):
                     help="patch contacts for every hand but ARMAR's (default 3, as the grippers are run)")
     ap.add_argument("--max-seeds", type=int, default=None,
                     help="seeds per table (default: plan_for_placement's, every seed where few grasps hold)")
+    ap.add_argument("--names", nargs="*", default=None,
+                    help="only these objects of the draw (each keeps its drawn poses: a row reproduced alone)")
     ap.add_argument("--quick", action="store_true", help="one bundled object, one hand (seconds): a smoke test")
     args = ap.parse_args(argv)
     if args.quick:
         args.split, args.sources, args.per_source, args.drops, args.hands = "dev", ["bundled"], 1, 1, ["parallel_jaw"]
         args.max_seeds = 4
     objs = unseen_objects.objects(args.split, args.sources, per_source=args.per_source, seed=args.seed)
+    unknown = sorted(set(args.names or ()) - {o.name for o in objs})
+    if unknown:
+        ap.error(f"--names: not in this draw: {', '.join(unknown)} (the draw: {', '.join(o.name for o in objs)})")
+    objs = [o for o in objs if args.names is None or o.name in args.names]
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
                             cwd=pathlib.Path(__file__).parent).stdout.strip() or "?"
     print(f"commit {commit}; load average {open('/proc/loadavg').read().split()[0]}; split {args.split} "

@@ -37,37 +37,36 @@ def rss_bytes():
         return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
 
 
-def test_long_calls_release_the_gil_so_two_plans_in_threads_overlap():
+def test_long_calls_release_the_gil_so_two_calls_in_threads_overlap():
     mesh = matgrasp.load_mesh(bundled_objects()["mug"])
-    plan = dict(samples=12000, max_seeds=2, threads=1)
-    t = time.perf_counter()
-    matgrasp.medial_axis(mesh, samples=plan["samples"], seed=0, threads=1)
-    solo = time.perf_counter() - t
-    # If a call held the GIL, the ticking thread below would stall for a whole call: a gap as
-    # long as the call itself, whatever the machine's speed or load (the bound below is
-    # relative to the call's own duration; 2 ms ticks are far below any 12k-sample medial axis).
-    assert solo > 0.01, "the medial axis is too quick to tell a held GIL from a released one"
+    args = dict(samples=12000, seed=0, threads=1)
     spans, results = {}, {}
 
     def work(i):
         start = time.perf_counter()
-        results[i] = matgrasp.plan_grasps(mesh, **plan)
+        results[i] = matgrasp.medial_axis(mesh, **args)  # one C++ call
         spans[i] = (start, time.perf_counter())
 
     workers = [threading.Thread(target=work, args=(i,)) for i in (0, 1)]
     for w in workers:
         w.start()
-    gaps, last = [], time.perf_counter()
+    ticks = []
     while any(w.is_alive() for w in workers):
-        time.sleep(0.002)
-        now = time.perf_counter()
-        gaps.append(now - last)
-        last = now
+        ticks.append(time.perf_counter())
+        time.sleep(0.001)
     for w in workers:
         w.join()
+    ticks = np.array(ticks)
+    # A call that held the GIL would let this thread run only at its ends (within the 5 ms
+    # switch interval of its start and return), so a tick in the middle half of each call
+    # shows it released the GIL, however fast or loaded the machine: no bound on how long.
+    for start, end in spans.values():
+        quarter = (end - start) / 4
+        assert quarter > 0.005, "the call is too quick to tell a held GIL from a released one"
+        assert np.any((ticks > start + quarter) & (ticks < end - quarter)), "Python did not run during the call"
     assert max(s for s, _ in spans.values()) < min(e for _, e in spans.values())  # both ran at once
-    assert max(gaps) < solo / 3, f"Python stalled {max(gaps):.3f} s during a {solo:.2f} s call"
-    assert len(results[0]) > 0 and same_grasps(results[0], results[1])  # and neither disturbed the other
+    a, b = results[0], results[1]  # and neither disturbed the other
+    assert len(a.radii) > 0 and np.array_equal(a.centers, b.centers) and np.array_equal(a.radii, b.radii)
 
 
 def test_memory_stays_bounded_over_1000_plans():
@@ -104,14 +103,14 @@ def test_keyboard_interrupt_during_a_long_medial_axis_returns_control():
     mesh = matgrasp.load_mesh(bundled_objects()["mug"])
     t = time.perf_counter()
     reference = matgrasp.medial_axis(mesh, samples=12000, seed=0)
-    assert time.perf_counter() - t > 0.2  # long enough for the signal to land inside the call
+    duration = time.perf_counter() - t
     at = {}
 
     def interrupt():
         at["sent"] = time.perf_counter()
         os.kill(os.getpid(), signal.SIGINT)
 
-    timer = threading.Timer(0.05, interrupt)
+    timer = threading.Timer(duration / 4, interrupt)  # a quarter into the call, on any machine
     timer.start()
     with pytest.raises(KeyboardInterrupt):
         try:

@@ -18,7 +18,7 @@ from typing import Dict, Iterable, List, Optional, Tuple
 FORMAT = "matgrasp.BatchManifest/1"
 #: Column order of manifest.csv (and key order of the JSON records).
 FIELDS = ("object", "source", "units", "content_hash", "params_hash", "r_n", "k", "mu", "parameters",
-          "status", "spheres", "candidates", "grasps", "force_closure", "best_epsilon", "median_epsilon",
+          "status", "spheres", "tried", "grasps", "force_closure", "best_epsilon", "median_epsilon",
           "seconds", "cpu_seconds", "output", "error", "worker")
 STATUSES = ("ok", "skipped", "failed", "timeout", "crashed")
 

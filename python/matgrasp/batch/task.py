@@ -58,7 +58,7 @@ def base_record(task: Task) -> dict:
     p = task.parameters
     return {"object": task.name, "source": task.source, "units": "" if task.units is None else str(task.units),
             "content_hash": "", "params_hash": task.params_hash, "r_n": p["r_n"], "k": p["k"], "mu": p["mu"],
-            "parameters": dict(p), "status": "", "spheres": None, "candidates": None, "grasps": None,
+            "parameters": dict(p), "status": "", "spheres": None, "tried": None, "grasps": None,
             "force_closure": None, "best_epsilon": None, "median_epsilon": None, "seconds": None, "cpu_seconds": None,
             "output": "", "error": ""}
 
@@ -66,7 +66,7 @@ def base_record(task: Task) -> dict:
 def _numbers(gs) -> dict:
     eps = np.asarray(gs.epsilon)[np.asarray(gs.force_closure, dtype=bool)]
     counts = gs.info.get("counts", {})
-    return {"spheres": counts.get("spheres"), "candidates": counts.get("candidates"), "grasps": len(gs),
+    return {"spheres": counts.get("spheres"), "tried": counts.get("tried"), "grasps": len(gs),
             "force_closure": int(len(eps)),
             "best_epsilon": float(eps.max()) if len(eps) else None,
             "median_epsilon": float(np.median(eps)) if len(eps) else None}

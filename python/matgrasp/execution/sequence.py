@@ -28,7 +28,8 @@ import numpy as np
 from matgrasp.execution.gaze import gaze_angles, marker_in_view
 from matgrasp.execution.physics_check import PhysicsCheck, rank_by_physics
 from matgrasp.execution.records import AttemptRecord
-from matgrasp.execution.servo import CHAIN, HAND_FRAME, SERVO_THRESHOLD, chain_q, move_chain, servo_to, step_failed
+from matgrasp.execution.servo import (CHAIN, HAND_FRAME, IK_TOLERANCES, SERVO_THRESHOLD, chain_q, local_ik, move_chain,
+                                      servo_to, step_failed)
 from matgrasp.execution.sweep import HandSweep
 from matgrasp.planning.hand import SQUEEZE, closing_targets
 from matgrasp.robot.driver import ArmarDriver
@@ -207,7 +208,7 @@ def _collision_free_path(chain, checker, q_from, q_to, pregrasp_pose, grasp_pose
     for poses in candidates:
         qs, seed, ok = [], q_from, True
         for pose in poses:
-            r = _ik_local(chain, pose, seed if pose is lift else q_to)
+            r = local_ik(chain, pose, seed if pose is lift else q_to)
             if step_failed(r) or checker.in_collision(r.q):
                 ok = False
                 break
@@ -223,7 +224,7 @@ def _collision_free_path(chain, checker, q_from, q_to, pregrasp_pose, grasp_pose
     for height in o.via_heights:
         raised = chain.fk(halfway, HAND_FRAME)
         raised[2, 3] += height
-        r = _ik_local(chain, raised, halfway)
+        r = local_ik(chain, raised, halfway)
         if step_failed(r) or checker.in_collision(r.q):
             continue
         if not any(_path_collides(checker, a, b, o.path_samples, sweep) for a, b in ((q_from, r.q), (r.q, q_to))):
@@ -265,10 +266,10 @@ def _ik_near(chain, target, q):
     """Joints reaching ``target`` close to ``q``: local IK, else restarts kept within
     MAX_APPROACH_JOINT_STEP of q (local IK can stall near a joint limit; no swing of the arm
     next to the object); None when there is none."""
-    r = _ik_local(chain, target, q)
+    r = local_ik(chain, target, q)
     if not step_failed(r):
         return r.q
-    r = chain.ik(target, frame=HAND_FRAME, q0=q, position_tolerance=1e-4, orientation_tolerance=1e-3, timeout=0.05)
+    r = chain.ik(target, frame=HAND_FRAME, q0=q, timeout=0.05, **IK_TOLERANCES)
     return r.q if r.success and np.max(np.abs(r.q - q)) <= MAX_APPROACH_JOINT_STEP else None
 
 
@@ -278,11 +279,6 @@ def _lift_q(chain, q, height: float):
     target = chain.fk(q, HAND_FRAME)
     target[2, 3] += height
     return _ik_near(chain, target, q)
-
-
-def _ik_local(chain, target, q0):
-    return chain.ik(target, frame=HAND_FRAME, q0=q0, restarts=False, position_tolerance=1e-4,
-                    orientation_tolerance=1e-3, timeout=0.02)
 
 
 def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=None, object_mesh=None,

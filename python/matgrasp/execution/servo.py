@@ -27,6 +27,14 @@ STEP_TOLERANCE = (0.005, 0.05)
 #: ... except a servo correction, which may stop up to 1 cm short and still be a step toward
 #: the marker's target (the next measurement corrects the rest).
 SERVO_STEP_TOLERANCE = (0.01, 0.05)
+#: What each IK solve of execution aims for (m, rad): 0.1 mm and 1 mrad, well inside the step
+#: tolerances above, so a solve that stops at its budget still passes where the pose is reachable.
+IK_TOLERANCES = dict(position_tolerance=1e-4, orientation_tolerance=1e-3)
+
+
+def local_ik(chain, target, q0, timeout: float = 0.02):
+    """IK from ``q0`` alone (no random restarts: the arm moves a short way from where it is)."""
+    return chain.ik(target, frame=HAND_FRAME, q0=q0, restarts=False, timeout=timeout, **IK_TOLERANCES)
 
 
 def step_failed(r, tolerance=STEP_TOLERANCE) -> bool:
@@ -96,8 +104,7 @@ def servo_to(driver: ArmarDriver, chain, hand_target, *, threshold: float = SERV
             break
         command = T.copy()
         command[:3, 3] -= offset
-        r = chain.ik(command, frame=HAND_FRAME, q0=q, restarts=False, position_tolerance=1e-4,
-                     orientation_tolerance=1e-3, timeout=0.02)
+        r = local_ik(chain, command, q)
         if step_failed(r, SERVO_STEP_TOLERANCE):
             break
         move_chain(driver, chain, r.q, joint_speed, min_time)

@@ -104,6 +104,11 @@ class GraspSet:
                 raise ValueError(f"{name}: not finite at {bad}")
         if np.any(np.asarray(self.epsilon, dtype=float) < 0):
             raise ValueError("epsilon: expected values >= 0")
+        from matgrasp.planning.trial import STATUS_NAMES
+        status = np.asarray(self.status).astype(str)
+        unknown = sorted(set(status.tolist()) - set(STATUS_NAMES))
+        if unknown:
+            raise ValueError(f"status: {unknown[0]!r} is not a grasp status; expected one of {', '.join(STATUS_NAMES)}")
         if g:
             R = self.poses[:, :3, :3]
             err = np.abs(R @ np.transpose(R, (0, 2, 1)) - np.eye(3)).max(axis=(1, 2))

@@ -81,7 +81,7 @@ def solve_ik(chain: KinematicChain, target, frame: str = "gcp", q0=None, *,
     lo, hi = chain.lower_limits, chain.upper_limits
     q = (lo + hi) / 2 if q0 is None else np.clip(chain.check_q(q0, "q0"), lo, hi)
     rng = np.random.default_rng(seed)
-    model, data, fid = chain.model, chain._data, chain.frame_id(frame)
+    model, data, fid = chain.model, chain.data, chain.frame_id(frame)
     Rt, pt = T[:3, :3], T[:3, 3]
     eye6 = np.eye(6)
     start = clock()
@@ -143,7 +143,7 @@ def solve_ik_dls(chain: KinematicChain, target, frame: str = "gcp", q0=None, *,
     T = check_pose(target)
     lo, hi = chain.lower_limits, chain.upper_limits
     q = (lo + hi) / 2 if q0 is None else np.clip(chain.check_q(q0, "q0"), lo, hi)
-    model, data, fid = chain.model, chain._data, chain.frame_id(frame)
+    model, data, fid = chain.model, chain.data, chain.frame_id(frame)
     Rt, pt = T[:3, :3], T[:3, 3]
     reg = damping ** 2 * np.eye(6)
     start = clock()

@@ -180,7 +180,12 @@ def _mimic_joints(urdf_path) -> Dict[str, Tuple[str, float, float]]:
 
 
 class KinematicChain:
-    """A chain of a robot (joints root to tip), the robot's other joints locked."""
+    """A chain of a robot (joints root to tip), the robot's other joints locked.
+
+    Not thread-safe: fk, jacobian and the IK solvers share the chain's one Pinocchio workspace
+    (``data``), and ``RobotModel.chain(name)`` returns the same cached chain to every caller.
+    Give each thread its own: ``robot.chain(name, reference_q=robot.neutral())`` builds a new
+    one."""
 
     def __init__(self, robot: RobotModel, name: str, reference_q: np.ndarray):
         pin = _pinocchio()
@@ -204,6 +209,12 @@ class KinematicChain:
 
     def __repr__(self) -> str:
         return f"<KinematicChain {self.name}: {self.num_dofs} joints {self.joint_names}>"
+
+    @property
+    def data(self):
+        """The chain's Pinocchio workspace (``pin.Data`` of ``model``), shared by every query
+        on this chain: the reason it is not thread-safe."""
+        return self._data
 
     # --- validation ------------------------------------------------------------------------
 

@@ -270,7 +270,9 @@ def test_grid_sweep_writes_one_output_per_setting(tmp_path, client):
 
 def test_timeout_is_recorded_and_leaves_no_partial_file(tmp_path, client):
     out = tmp_path / "out"
-    result = plan_many([bundled_objects()["mug"]], out, client=client, timeout=0.05, samples=20000)
+    # 200,000 samples of the mug: a medial axis of about 2 s on the fastest machine we know
+    # (20 s here), 40x the timeout, so the plan cannot finish first on any machine.
+    result = plan_many([bundled_objects()["mug"]], out, client=client, timeout=0.05, samples=200000)
     (r,) = result.records
     assert r["status"] == "timeout" and "0.05 s" in r["error"] and r["seconds"] < 10
     assert leftovers(out) == [] and not list(out.glob("*.npz"))

@@ -116,6 +116,7 @@ def _saved(tmp_path):
     (lambda d: d["epsilon"].update(data=d["epsilon"]["data"][:-1], shape=[len(d["epsilon"]["data"]) - 1]),
      r"epsilon: expected shape \(\d+,\) for \d+ grasps, got \(\d+,\)"),
     (lambda d: d.pop("joint_values"), r"missing field 'joint_values'"),
+    (lambda d: d["status"].__setitem__(0, "held"), r"status: 'held' is not a grasp status; expected one of force_closure, "),
 ])
 def test_hand_edited_grasp_sets_are_refused_naming_file_and_field(tmp_path, edit, message):
     import json as _json

@@ -40,6 +40,17 @@ def test_bottle_plan_has_force_closure_grasps_that_hold_the_bottle(bottle_plan):
     assert np.array_equal(gs.force_closure, gs.status == "force_closure")
 
 
+def test_plan_info_counts_and_times_each_quantity_once(bottle_plan):
+    # One key per quantity: "tried" is the candidates tested (one row each), "candidates_all"
+    # what the symmetry gave before thinning to 16 seeds; the stage times add up to the total.
+    c, s = bottle_plan.info["counts"], bottle_plan.info["seconds"]
+    assert set(c) == {"spheres", "candidates_all", "tried", "force_closure", "axis_candidates", "rim_candidates"}
+    assert c["tried"] == len(bottle_plan) == c["axis_candidates"] + c["rim_candidates"] < c["candidates_all"]
+    assert c["force_closure"] == int(bottle_plan.force_closure.sum())
+    assert set(s) == {"medial_axis", "candidates", "trials", "total"}
+    assert 0 < s["medial_axis"] + s["candidates"] + s["trials"] <= s["total"]
+
+
 def test_poses_are_rigid_and_match_the_candidates(bottle_plan):
     gs = bottle_plan
     R = gs.poses[:, :3, :3]
