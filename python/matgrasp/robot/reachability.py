@@ -17,13 +17,12 @@ ARMAR's workspace at the default resolution has ~5e8 cells, of which a few perce
 from __future__ import annotations
 
 import dataclasses
-import os
 import time
 from typing import Tuple
 
 import numpy as np
 
-from matgrasp.fileio import atomic_write
+from matgrasp.robot.map_store import load_map, reduce_by_key, save_map
 from matgrasp.robot.model import ARM_CHAIN
 
 from matgrasp.robot.ik import check_pose
@@ -206,37 +205,24 @@ class ReachabilityMap:
 
     def save(self, path) -> str:
         """Write an .npz atomically (a temporary file beside it, then a rename)."""
-        path = os.fspath(path)
-        if not path.endswith(".npz"):
-            raise ValueError(f"path: use a .npz path, got {path!r}")
-        with atomic_write(path) as f:
-            np.savez_compressed(
-                f, format=FORMAT, robot=self.robot, chain=self.chain, frame=self.frame, origin=self.origin,
-                position_resolution=self.position_resolution, orientation_resolution=self.orientation_resolution,
-                shape=self.shape, keys=self.keys, counts=self.counts, samples=self.samples, seed=self.seed,
-                build_seconds=self.build_seconds)
-        return path
+        return save_map(path, FORMAT, dict(
+            robot=self.robot, chain=self.chain, frame=self.frame, origin=self.origin,
+            position_resolution=self.position_resolution, orientation_resolution=self.orientation_resolution,
+            shape=self.shape, keys=self.keys, counts=self.counts, samples=self.samples, seed=self.seed,
+            build_seconds=self.build_seconds))
 
     @classmethod
     def load(cls, path) -> "ReachabilityMap":
-        with np.load(os.fspath(path), allow_pickle=False) as z:
-            if "format" not in z or str(z["format"]) != FORMAT:
-                raise ValueError(f"path: {os.fspath(path)!r} is not a {FORMAT} file")
-            return cls(robot=str(z["robot"]), chain=str(z["chain"]), frame=str(z["frame"]),
-                       origin=z["origin"].astype(float), position_resolution=float(z["position_resolution"]),
-                       orientation_resolution=float(z["orientation_resolution"]), shape=z["shape"].astype(np.int64),
-                       keys=z["keys"].astype(np.int64), counts=z["counts"].astype(np.uint32),
-                       samples=int(z["samples"]), seed=int(z["seed"]), build_seconds=float(z["build_seconds"]))
+        z = load_map(path, FORMAT)
+        return cls(robot=str(z["robot"]), chain=str(z["chain"]), frame=str(z["frame"]),
+                   origin=z["origin"].astype(float), position_resolution=float(z["position_resolution"]),
+                   orientation_resolution=float(z["orientation_resolution"]), shape=z["shape"].astype(np.int64),
+                   keys=z["keys"].astype(np.int64), counts=z["counts"].astype(np.uint32),
+                   samples=int(z["samples"]), seed=int(z["seed"]), build_seconds=float(z["build_seconds"]))
 
 
 def _merge(keys: np.ndarray, counts: np.ndarray, new_ids: np.ndarray):
     """Sorted unique keys with summed counts of (keys, counts) and new ids (one each)."""
     u, c = np.unique(new_ids, return_counts=True)
-    if len(keys) == 0:
-        return u, c.astype(np.int64)
-    allk = np.concatenate([keys, u])
-    allc = np.concatenate([counts, c])
-    order = np.argsort(allk, kind="stable")
-    allk, allc = allk[order], allc[order]
-    starts = np.flatnonzero(np.r_[True, allk[1:] != allk[:-1]])
-    return allk[starts], np.add.reduceat(allc, starts).astype(np.int64)
+    allk, allc = reduce_by_key(np.concatenate([keys, u]), [(np.concatenate([counts, c]).astype(np.int64), np.add)])
+    return allk, allc

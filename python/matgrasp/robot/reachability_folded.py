@@ -21,13 +21,12 @@ positives at 1 M samples).
 from __future__ import annotations
 
 import dataclasses
-import os
 import time
 from typing import Tuple
 
 import numpy as np
 
-from matgrasp.fileio import atomic_write
+from matgrasp.robot.map_store import load_map, reduce_by_key, save_map
 from matgrasp.robot.model import ARM_CHAIN
 
 from matgrasp.robot.ik import check_pose
@@ -233,27 +232,18 @@ class FoldedReachabilityMap:
 
     def save(self, path) -> str:
         """Write an .npz atomically (a temporary file beside it, then a rename)."""
-        path = os.fspath(path)
-        if not path.endswith(".npz"):
-            raise ValueError(f"path: use a .npz path, got {path!r}")
-        with atomic_write(path) as f:
-            np.savez_compressed(f, format=FORMAT, robot=self.robot, chain=self.chain, frame=self.frame,
-                                position_resolution=self.position_resolution,
-                                orientation_resolution=self.orientation_resolution, samples=self.samples,
-                                seed=self.seed, build_seconds=self.build_seconds,
-                                **{k: getattr(self, k) for k in self._FIELDS})
-        return path
+        return save_map(path, FORMAT, dict(
+            robot=self.robot, chain=self.chain, frame=self.frame, position_resolution=self.position_resolution,
+            orientation_resolution=self.orientation_resolution, samples=self.samples, seed=self.seed,
+            build_seconds=self.build_seconds, **{k: getattr(self, k) for k in self._FIELDS}))
 
     @classmethod
     def load(cls, path) -> "FoldedReachabilityMap":
-        with np.load(os.fspath(path), allow_pickle=False) as z:
-            if "format" not in z or str(z["format"]) != FORMAT:
-                raise ValueError(f"path: {os.fspath(path)!r} is not a {FORMAT} file")
-            return cls(robot=str(z["robot"]), chain=str(z["chain"]), frame=str(z["frame"]),
-                       position_resolution=float(z["position_resolution"]),
-                       orientation_resolution=float(z["orientation_resolution"]), samples=int(z["samples"]),
-                       seed=int(z["seed"]), build_seconds=float(z["build_seconds"]),
-                       **{k: z[k].copy() for k in cls._FIELDS})
+        z = load_map(path, FORMAT)
+        return cls(robot=str(z["robot"]), chain=str(z["chain"]), frame=str(z["frame"]),
+                   position_resolution=float(z["position_resolution"]),
+                   orientation_resolution=float(z["orientation_resolution"]), samples=int(z["samples"]),
+                   seed=int(z["seed"]), build_seconds=float(z["build_seconds"]), **{k: z[k] for k in cls._FIELDS})
 
 
 def _wrap(a):
@@ -267,10 +257,5 @@ def _sector(phi):
 
 def _merge(a, b):
     """Per key: or of the sector masks, sum of the counts, of two (keys, masks, counts) sets."""
-    keys = np.concatenate([a[0], b[0]])
-    order = np.argsort(keys, kind="stable")
-    keys = keys[order]
-    bits = np.concatenate([a[1], b[1]])[order]
-    n = np.concatenate([a[2], b[2]])[order]
-    starts = np.flatnonzero(np.r_[True, keys[1:] != keys[:-1]])
-    return keys[starts], np.bitwise_or.reduceat(bits, starts), np.add.reduceat(n, starts)
+    return reduce_by_key(np.concatenate([a[0], b[0]]), [(np.concatenate([a[1], b[1]]), np.bitwise_or),
+                                                        (np.concatenate([a[2], b[2]]), np.add)])
