@@ -1123,6 +1123,11 @@ class Candidates:
         """
         (M, 3) target points (sphere centres), metres
         """
+    @property
+    def unthinned(self) -> int:
+        """
+        how many candidates every seed sphere would give, before thinning by spread / max_seeds
+        """
 class EpsilonMethod:
     """
     Members:

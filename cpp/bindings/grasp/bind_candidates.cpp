@@ -30,6 +30,8 @@ void expose_candidates(py::module_& m) {
            }, "(M,) class names: axis or plane_rim")
       .def_readonly("sphere_index", &Candidates::sphere_index, "(M,) seed sphere in the MedialAxis")
       .def_readonly("rho", &Candidates::rho, "(M,) rho_N of the seed sphere")
+      .def_readonly("unthinned", &Candidates::unthinned,
+                    "how many candidates every seed sphere would give, before thinning by spread / max_seeds")
       .def("__len__", &Candidates::size)
       .def("__repr__", [](const Candidates& c) {
         Eigen::Index axis = 0;

@@ -69,6 +69,16 @@ Candidates candidate_grasps(const MedialAxis& ma, const LocalSymmetry& sym, cons
     std::mt19937_64 rng(o.seed);
     for (auto& r : rank) r = rng();
   }
+  const int twins = o.flipped ? 2 : 1;
+  const bool has_top_down = o.top_down.norm() > 0;
+  // What the loop below adds per seed, by its class (counted without building them).
+  auto per_seed = [&](std::int32_t i) -> Eigen::Index {
+    const bool axis = static_cast<SymmetryClass>(sym.classes[i]) == SymmetryClass::axis;
+    const int n = axis ? o.axis_directions : (o.plane_normal_approaches ? 3 : 1);
+    return twins * (n + (has_top_down ? o.top_down_rolls : 0));
+  };
+  Eigen::Index unthinned = 0;
+  for (std::int32_t i : seeds) unthinned += per_seed(i);
   seeds = thin_out(ma, seeds, rank, o.spread);
   if (o.max_seeds > 0 && static_cast<int>(seeds.size()) > o.max_seeds) {
     // The smallest cube (growing in 25 % steps from 1/1000 of the extent) that leaves at most
@@ -80,7 +90,6 @@ Candidates candidate_grasps(const MedialAxis& ma, const LocalSymmetry& sym, cons
     seeds = thinned;
   }
 
-  const int twins = o.flipped ? 2 : 1;
   std::vector<Vec3> targets, approaches, orientations;
   std::vector<std::int8_t> classes;
   std::vector<std::int32_t> index;
@@ -95,7 +104,6 @@ Candidates candidate_grasps(const MedialAxis& ma, const LocalSymmetry& sym, cons
       rho.push_back(sym.rho[i]);
     }
   };
-  const bool has_top_down = o.top_down.norm() > 0;
   const Vec3 up = has_top_down ? Vec3(o.top_down.normalized()) : Vec3::UnitZ();
   for (std::int32_t i : seeds) {
     const Vec3 e1 = sym.e1.row(i).transpose(), e2 = sym.e2.row(i).transpose();
@@ -143,6 +151,7 @@ Candidates candidate_grasps(const MedialAxis& ma, const LocalSymmetry& sym, cons
   out.classes = Eigen::Map<const Eigen::Matrix<std::int8_t, Eigen::Dynamic, 1>>(classes.data(), m);
   out.sphere_index = Eigen::Map<const IndexVector>(index.data(), m);
   out.rho = Eigen::Map<const Vector>(rho.data(), m);
+  out.unthinned = unthinned;
   return out;
 }
 

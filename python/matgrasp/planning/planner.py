@@ -146,7 +146,7 @@ def grasp_set(plan: _core.Plan, mesh: _core.TriangleMesh, hand: _core.HandModel,
                            "top_down_rolls": int(o.candidates.top_down_rolls),
                            "patch_grid": int(o.trial.patch_grid),
                            "lift_off_support": bool(o.trial.lift_off_support)},
-            "counts": {"spheres": len(plan.medial_axis), "candidates_all": _all_candidates(plan, o),
+            "counts": {"spheres": len(plan.medial_axis), "candidates_all": int(plan.candidates.unthinned),
                        "tried": len(cands),
                        "force_closure": int(np.sum(trials.force_closure)),
                        "axis_candidates": int(np.sum(classes == "axis")),
@@ -171,20 +171,6 @@ def _support_info(trial: _core.GraspTrialOptions):
     """The support plane as [nx, ny, nz, offset] (JSON-friendly), None without one."""
     n = np.asarray(trial.support_normal, dtype=float)
     return None if not n.any() else [*map(float, n), float(trial.support_offset)]
-
-
-def _all_candidates(plan: _core.Plan, o: _core.PlannerOptions) -> int:
-    """How many candidates the symmetry gives before thinning by max_seeds / spread."""
-    if not o.candidates.max_seeds and not o.candidates.spread:
-        return len(plan.candidates)
-    full = _core.CandidateOptions()
-    full.symmetry = o.candidates.symmetry
-    full.axis_directions = o.candidates.axis_directions
-    full.flipped = o.candidates.flipped
-    full.plane_normal_approaches = o.candidates.plane_normal_approaches
-    full.top_down = o.candidates.top_down
-    full.top_down_rolls = o.candidates.top_down_rolls
-    return len(_core._candidate_grasps(plan.medial_axis, plan.symmetry, full))
 
 
 def _hand_record(hand) -> dict:

@@ -3,6 +3,7 @@
 
 #include "../test_shapes.hpp"
 #include "matgrasp/grasp/planner.hpp"
+#include "matgrasp/mat/medial_axis.hpp"
 
 using namespace matgrasp;
 using matgrasp::test::kHandsDir;
@@ -35,6 +36,30 @@ TEST(Planner, BundledBoxGetsForceClosureGraspsWithTheArmarHand) {
   const Plan again = plan_grasps(box, *hand, o, plan.medial_axis);
   EXPECT_EQ(again.trials.epsilon, plan.trials.epsilon);
   EXPECT_EQ(again.seconds.medial_axis, 0.0);
+}
+
+TEST(Planner, UnthinnedCountsWhatEverySeedWouldGive) {
+  // Thinned to 8 seeds or not, the candidates report how many all the seeds give; with the
+  // table's options (plane normals, top-down rolls) as well as without.
+  const PreparedObject box(load_mesh(std::string(MATGRASP_SOURCE_DIR) + "/data/objects/box.obj"));
+  PlannerOptions o;
+  o.medial_axis.samples = 8000;
+  const MedialAxis ma = medial_axis(box, o.medial_axis);
+  for (bool table : {false, true}) {
+    CandidateOptions every = o.candidates;
+    every.max_seeds = 0;
+    if (table) {
+      every.plane_normal_approaches = true;
+      every.top_down = Vec3(0, 0, 1);
+    }
+    const Candidates all = candidate_grasps(ma, every);
+    EXPECT_EQ(all.unthinned, all.size());
+    auto few = every;
+    few.max_seeds = 8;
+    const Candidates thinned = candidate_grasps(ma, few);
+    EXPECT_LT(thinned.size(), all.size());
+    EXPECT_EQ(thinned.unthinned, all.size());
+  }
 }
 
 TEST(Planner, RefusesObjectsOutsideTheHandsScale) {

@@ -36,6 +36,8 @@ struct Candidates {
   Eigen::Matrix<std::int8_t, Eigen::Dynamic, 1> classes;  // (M,) SymmetryClass axis or plane_rim
   IndexVector sphere_index;  // (M,) into the MedialAxis
   Vector rho;                // (M,) rho_N of the seed sphere
+  // How many candidates every seed sphere would give, before thinning by spread / max_seeds.
+  Eigen::Index unthinned = 0;
 
   Eigen::Index size() const { return targets.rows(); }
 };
