@@ -7,7 +7,8 @@ run on the same placements.
     PYTHONPATH=python .venv/bin/python benchmarks/bench_table_grasps.py --quick
 
 Per object, ``--drops`` resting poses are drawn with their probabilities (as bench_unseen
-draws them) and planned with ``plan_for_placement`` (the table 1 cm raised, top-down and
+draws them, with its seed per object; until commit 31661bc every object was drawn with
+``--seed`` itself, so those runs planned other tables than bench_unseen's) and planned with ``plan_for_placement`` (the table 1 cm raised, top-down and
 plane-normal approaches, every seed where 256 give fewer than 100 force-closure grasps; no
 robustness rating). The tried counts differ where one way reaches 100 force-closure grasps
 with 256 seeds and the other falls back to every seed. Reports, per hand, the force-closure grasps per table both ways, the
@@ -65,6 +66,10 @@ def main(argv=None):
     unknown = sorted(set(args.names or ()) - {o.name for o in objs})
     if unknown:
         ap.error(f"--names: not in this draw: {', '.join(unknown)} (the draw: {', '.join(o.name for o in objs)})")
+    # Each object's poses are drawn with bench_unseen's seed for it (the run's seed x 1000 + its
+    # place in the draw): with the same --split, --sources, --per-source and --seed, the tables
+    # here are the ones bench_unseen executes on.
+    seeds = {o.name: args.seed * 1000 + i for i, o in enumerate(objs)}
     objs = [o for o in objs if args.names is None or o.name in args.names]
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
                             cwd=pathlib.Path(__file__).parent).stdout.strip() or "?"
@@ -74,7 +79,7 @@ def main(argv=None):
     tables = []
     for obj in objs:
         mesh = matgrasp.load_mesh(obj.path, units=obj.units, target_size=obj.target_size)
-        for k, placement in enumerate(dropped_placements(mesh, args.drops, seed=args.seed)):
+        for k, placement in enumerate(dropped_placements(mesh, args.drops, seed=seeds[obj.name])):
             tables.append((f"{obj.name}#{k}", mesh, placement))
     summary = []
     for hand_name in args.hands:
