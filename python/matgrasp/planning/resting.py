@@ -137,11 +137,11 @@ def resting_poses(mesh: MeshLike, *, min_probability: float = 0.0, directions: i
     starts = np.searchsorted(label[order], np.arange(faces + 1))
     single = np.flatnonzero(np.diff(starts) == 1)
     done = _triangle_faces(v, com, eq[order[starts[single]]], hull.simplices[order[starts[single]]])
-    for k, f in enumerate(single.tolist()):
-        if done.ok[k]:
-            normals[f], heights[f], margins[f] = done.normal[k], done.height[k], done.margin[k]
-            corners[f], over_edge[f] = done.corners[k], (int(done.edge[k, 0]), int(done.edge[k, 1]))
-    rest = np.setdiff1d(np.arange(faces), single[done.ok])
+    ok = single[done.ok]
+    normals[ok], heights[ok], margins[ok] = done.normal[done.ok], done.height[done.ok], done.margin[done.ok]
+    for f, c, (i, j) in zip(ok.tolist(), done.corners[done.ok], done.edge[done.ok].tolist()):
+        corners[f], over_edge[f] = c, (i, j)
+    rest = np.setdiff1d(np.arange(faces), ok)
     for f in rest.tolist():
         tris = order[starts[f]:starts[f + 1]]
         nrm = eq[tris, :3].mean(axis=0)
