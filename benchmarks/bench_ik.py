@@ -50,7 +50,7 @@ def main():
         clock = time.perf_counter if clock_name == "wall" else time.thread_time
         for name, f in (("dls", lambda T: solve_ik_dls(chain, T, args.frame, timeout=0.005, clock=clock)),
                         ("lm", lambda T: solve_ik(chain, T, args.frame, timeout=0.005, clock=clock)),
-                        ("lm-1", lambda T: solve_ik(chain, T, args.frame, timeout=0.005, restarts=False, clock=clock))):
+                        ("lm-1", lambda T: solve_ik(chain, T, args.frame, timeout=0.005, max_restarts=0, clock=clock))):
             res = [f(T) for T in targets]
             row(f"{name} ({clock_name})", [r.success for r in res], [r.seconds for r in res],
                 [r.iterations for r in res])

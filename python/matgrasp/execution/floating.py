@@ -62,8 +62,8 @@ def floating_selection(grasp_set, object_pose, table_top: float, pregrasp_distan
     empty = np.zeros((len(rows), 0))
     return SelectedGrasps(
         index=rows, poses=hand[keep], pregrasp_poses=pre[keep], q=empty, pregrasp_q=empty.copy(),
-        hand_q=np.asarray(grasp_set.joint_values, dtype=float)[rows],
-        approach_hand_q=np.asarray(grasp_set.approach_joint_values, dtype=float)[rows],
+        joint_values=np.asarray(grasp_set.joint_values, dtype=float)[rows],
+        approach_joint_values=np.asarray(grasp_set.approach_joint_values, dtype=float)[rows],
         epsilon=np.asarray(grasp_set.epsilon, dtype=float)[rows],
         joint_limit_margin=np.full(len(rows), np.nan), manipulability=np.full(len(rows), np.nan),
         reasons=reasons.astype(str), chain="floating", joint_names=[],
@@ -117,8 +117,8 @@ def run_floating_trials(mesh, grasp_set, hand, placement, *, trials: int = 5, se
             on_stage = None if pictures is None else (
                 lambda stage: frames.__setitem__(stage, rig.picture(lookat=view, distance=0.6)))
             r = rig.approach_trial(rest, selection.pregrasp_poses[0], selection.poses[0],
-                                   np.asarray(selection.approach_hand_q[0])[order],
-                                   np.asarray(selection.hand_q[0])[order], squeeze=check.squeeze, on_stage=on_stage)
+                                   np.asarray(selection.approach_joint_values[0])[order],
+                                   np.asarray(selection.joint_values[0])[order], squeeze=check.squeeze, on_stage=on_stage)
             attempt = FloatingAttempt(t, placement.note, bool(r.held), "lifted" if r.held else r.reason,
                                       int(selection.index[0]), score, r.rise, time.perf_counter() - t0)
             if pictures is not None:

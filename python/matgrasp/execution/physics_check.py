@@ -152,8 +152,8 @@ def rank_by_physics(selection, object_mesh, object_pose, scene, check: PhysicsCh
             full += score[i] >= best - 1e-9
             continue
         simulated += 1
-        open_q = np.asarray(selection.approach_hand_q[i], dtype=float)[order]
-        closed_q = np.asarray(selection.hand_q[i], dtype=float)[order]
+        open_q = np.asarray(selection.approach_joint_values[i], dtype=float)[order]
+        closed_q = np.asarray(selection.joint_values[i], dtype=float)[order]
         held = 0.0
         shifts = _perturbations(grasp[:3, 3] - pre[:3, 3], check.position_error, check.rotation_error)
         for k, E in enumerate(shifts):
@@ -192,7 +192,7 @@ def score_class(score: float, of: int) -> int:
 
 
 def _permuted(selection, perm):
-    rows = ("index", "poses", "pregrasp_poses", "q", "pregrasp_q", "hand_q", "approach_hand_q", "epsilon",
+    rows = ("index", "poses", "pregrasp_poses", "q", "pregrasp_q", "joint_values", "approach_joint_values", "epsilon",
             "joint_limit_margin", "manipulability")
     return dataclasses.replace(selection, **{f: np.asarray(getattr(selection, f))[perm] for f in rows})
 

@@ -34,7 +34,7 @@ from typing import Callable, Dict, List, Optional, Sequence
 import numpy as np
 
 from matgrasp.execution.physics_check import score_class
-from matgrasp.robot.ik import check_pose, solve_ik
+from matgrasp.robot.ik import IKOptions, check_pose, solve_ik
 from matgrasp.robot.model import ARM_CHAIN
 from matgrasp.robot.scene import HIP
 from matgrasp.robot.selection import hand_joints, rank_order
@@ -47,9 +47,9 @@ CHECKED = 30
 #: The robot stays where it stands while this many of the checked grasps are reachable there
 #: (a move costs time, and a real platform's odometry error).
 ENOUGH = 10
-#: Random IK restarts per grasp and stand: a count, so that the choice does not depend on the
-#: machine's load (a top-down grasp out of the window fails every restart).
-IK_RESTARTS = 5
+#: The IK per grasp and stand: 5 random restarts, a count, so that the choice does not depend
+#: on the machine's load (a top-down grasp out of the window fails every restart).
+STAND_IK = IKOptions(max_restarts=5, timeout=0.05)
 #: Other stands where select_at_stand selects (IK, paths and the physics check: tens of
 #: seconds each), the most reachable first, when the robot's own stand has no grasp that passes.
 STANDS_SELECTED = 3
@@ -85,16 +85,16 @@ def stand_change(turn: float, object_xy, target_x: float) -> np.ndarray:
 
 def choose_stand(grasp_set, object_pose, robot, scene, *, object_mesh=None, chain: str = ARM_CHAIN,
                  turns: Sequence[float] = TURNS, checked: int = CHECKED, enough: int = ENOUGH,
-                 ik_restarts: int = IK_RESTARTS, target_x: Optional[float] = None) -> PlatformStand:
+                 ik: IKOptions = STAND_IK, target_x: Optional[float] = None) -> PlatformStand:
     """The platform stand (one of ``turns``) from which the most of the ``checked`` best
     force-closure grasps of ``grasp_set`` are reachable for the object at ``object_pose`` (4,
     4, robot frame) on ``scene``'s table; the current stand (turn 0) while ``enough`` of them
     are reachable there or no other stand reaches more (the turns are tried in order and the
     first of the most taken). ``target_x``: where the object comes to lie to the robot's right (default the
-    scene's object spot)."""
+    scene's object spot). ``ik``: the IK per grasp and stand."""
     T_obj = check_pose(object_pose, "object_pose")
-    if checked < 1 or ik_restarts < 0 or not len(turns):
-        raise ValueError("choose_stand: expected checked >= 1, ik_restarts >= 0 and at least one turn")
+    if checked < 1 or not len(turns):
+        raise ValueError("choose_stand: expected checked >= 1 and at least one turn")
     t0 = time.perf_counter()
     kc = robot.chain(chain)
     target_x = scene.object_xy[0] if target_x is None else float(target_x)
@@ -111,8 +111,8 @@ def choose_stand(grasp_set, object_pose, robot, scene, *, object_mesh=None, chai
         count = 0
         for g in best:
             checker.set_hand(hand_joints(grasp_set.dof_names, grasp_set.approach_joint_values[g], robot))
-            r = solve_ik(kc, T @ grasp_set.poses[g], frame="hand_base", collision=checker, timeout=0.05,
-                         max_restarts=ik_restarts, seed=int(g))
+            r = solve_ik(kc, T @ grasp_set.poses[g], frame="hand_base", collision=checker, options=ik,
+                         seed=int(g))
             count += bool(r.success)
         reachable[round(math.degrees(turn), 3)] = count
         if count > most:
@@ -163,7 +163,7 @@ def _merit(selection) -> tuple:
 
 def select_at_stand(grasp_set, object_pose, robot, scene, select: Callable, *, object_mesh=None,
                     stands: int = STANDS_SELECTED, turns: Sequence[float] = TURNS, checked: int = CHECKED,
-                    ik_restarts: int = IK_RESTARTS, target_x: Optional[float] = None) -> StandSelection:
+                    ik: IKOptions = STAND_IK, target_x: Optional[float] = None) -> StandSelection:
     """Select where the robot stands; when that selection does not ``pass`` (no grasp, or the
     first fails the physics check), count the reachable grasps at the other ``turns``
     (choose_stand), select at up to ``stands`` of them with any reachable, the most first, and
@@ -178,7 +178,7 @@ def select_at_stand(grasp_set, object_pose, robot, scene, select: Callable, *, o
     best = StandSelection(0.0, np.eye(4), here, tried, {}, 0.0)
     if not passes(here):
         counts = choose_stand(grasp_set, T_obj, robot, scene, object_mesh=object_mesh, turns=turns,
-                              checked=checked, enough=checked + 1, ik_restarts=ik_restarts, target_x=target_x)
+                              checked=checked, enough=checked + 1, ik=ik, target_x=target_x)
         best.reachable = counts.reachable
         target = scene.object_xy[0] if target_x is None else float(target_x)
         reach = {t: counts.reachable.get(round(math.degrees(t), 3), 0) for t in turns if t}
@@ -202,4 +202,4 @@ def _summary(selection) -> tuple:
 
 
 __all__ = ["PlatformStand", "StandSelection", "choose_stand", "passes", "select_at_stand", "stand_change", "TURNS",
-           "CHECKED", "ENOUGH", "IK_RESTARTS", "STANDS_SELECTED"]
+           "CHECKED", "ENOUGH", "STAND_IK", "STANDS_SELECTED"]

@@ -21,14 +21,14 @@ from __future__ import annotations
 import collections
 import dataclasses
 import time
-from typing import Callable, Optional
+from typing import Callable, Dict, List, Optional
 
 import numpy as np
 
 from matgrasp.execution.gaze import gaze_angles, marker_in_view
 from matgrasp.execution.physics_check import PhysicsCheck, rank_by_physics
 from matgrasp.execution.records import AttemptRecord
-from matgrasp.execution.servo import (CHAIN, HAND_FRAME, IK_TOLERANCES, SERVO_THRESHOLD, chain_q, local_ik, move_chain,
+from matgrasp.execution.servo import (CHAIN, HAND_FRAME, EXECUTION_IK, SERVO_THRESHOLD, chain_q, local_ik, move_chain,
                                       servo_to, step_failed)
 from matgrasp.execution.sweep import HandSweep
 from matgrasp.planning.hand import SQUEEZE, closing_targets
@@ -269,7 +269,7 @@ def _ik_near(chain, target, q):
     r = local_ik(chain, target, q)
     if not step_failed(r):
         return r.q
-    r = chain.ik(target, frame=HAND_FRAME, q0=q, timeout=0.05, **IK_TOLERANCES)
+    r = chain.ik(target, frame=HAND_FRAME, q0=q, options=EXECUTION_IK, timeout=0.05)
     return r.q if r.success and np.max(np.abs(r.q - q)) <= MAX_APPROACH_JOINT_STEP else None
 
 
@@ -301,7 +301,6 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
         raise ValueError(f"object_pose: expected a finite (4, 4) pose, got shape {T_obj.shape}")
     if not isinstance(driver, ArmarDriver):
         raise ValueError(f"driver: expected an ArmarDriver, got {type(driver).__name__}")
-    o = options
     scene = scene or standard_scene()
     chain = robot.chain(CHAIN)
     record = AttemptRecord()
@@ -309,134 +308,188 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
     notify = on_stage or (lambda stage: None)
 
     if selection is None:
-        selection = select_for_execution(grasp_set, T_obj, robot, o, scene=scene, object_mesh=object_mesh)
+        selection = select_for_execution(grasp_set, T_obj, robot, options, scene=scene, object_mesh=object_mesh)
     if selection.joint_names != list(chain.joint_names):
         raise ValueError(f"selection: made for joints {selection.joint_names}, expected {list(chain.joint_names)}")
     clock.stage("select")
     if len(selection) == 0:
         record.reason = "no_grasp_selected"
         return record
-    if calibration is None and o.visual_servoing and o.self_calibration:
-        from matgrasp.execution.calibration import calibrate_arm
-        calibration = calibrate_arm(driver, robot, scene=scene, object_mesh=object_mesh, object_pose=T_obj)
-    if calibration is not None:
-        from matgrasp.execution.calibration import CalibratedDriver
-        driver = CalibratedDriver(driver, calibration.offsets, calibration.camera_rotation)
-        record.calibration = calibration.as_dict()
-        clock.stage("calibrate")
-        notify("calibrate")
-
-    checker = scene.collision_checker(chain, object_mesh=object_mesh, object_pose=T_obj) if object_mesh is not None \
-        else scene.collision_checker(chain)
+    driver = _calibrated(driver, robot, scene, object_mesh, T_obj, calibration, options, record, clock, notify)
     dofs = list(driver.hand_dof_names())
     names = list(getattr(grasp_set, "dof_names", []) or dofs)
     if sorted(names) != sorted(dofs):
         raise ValueError(f"grasp_set: planned for hand DoFs {names}, the driver's hand has {dofs}")
-    # Grasps in rank order: the first with a reachable approach line and a clear path is
-    # driven to its pre-grasp; if there, with the servo's correction, its approach leaves the
-    # arm's reach, the next one is tried from where the hand is (it has touched nothing yet).
-    k, waypoints, offset, at_pregrasp = None, None, np.zeros(3), 0
+    hand = _HandDofs(names, dofs)
+    checker = scene.collision_checker(chain, object_mesh=object_mesh, object_pose=T_obj) if object_mesh is not None \
+        else scene.collision_checker(chain)
+    ready = _drive_to_pregrasp(driver, robot, chain, selection, hand, checker, object_mesh, T_obj, options, record,
+                               clock, notify)
+    if ready is None:
+        return record
+    k, waypoints, offset = ready
+    _approach(driver, chain, selection.poses[k], waypoints, offset, options, record)
+    clock.stage("approach")
+    notify("approach")
+    target = _close_hand(driver, robot, hand, selection.joint_values[k], options, record)
+    clock.stage("close")
+    notify("close")
+    q_lift = _lift_q(chain, chain_q(driver, chain), options.lift)
+    if q_lift is None:
+        record.reason = "lift_ik_failed"
+        return record
+    move_chain(driver, chain, q_lift, options.joint_speed, options.lift_time, settle=0.0)
+    clock.stage("lift")
+    driver.wait(options.hold_time)
+    record.holding = len(_fingers_short_of(driver, hand, target, options.blocked_margin)) >= 2
+    clock.stage("hold")
+    notify("hold")
+    record.stage = "done"
+    return record
+
+
+@dataclasses.dataclass(frozen=True)
+class _HandDofs:
+    """The hand DoFs as the grasp set names them (``planned``: its joint_values' order) and as
+    the driver does (``driver``); ``in_driver_order`` reorders planned values."""
+
+    planned: List[str]
+    driver: List[str]
+
+    def in_driver_order(self, values) -> np.ndarray:
+        v = np.asarray(values, dtype=float)
+        return np.array([v[self.planned.index(d)] for d in self.driver])
+
+
+def _calibrated(driver, robot, scene, object_mesh, T_obj, calibration, o: ExecutionOptions, record, clock, notify):
+    """The driver corrected by ``calibration``, or by calibrate_arm here (visual servoing with
+    self-calibration), or ``driver`` itself when neither applies."""
+    if calibration is None and o.visual_servoing and o.self_calibration:
+        from matgrasp.execution.calibration import calibrate_arm
+        calibration = calibrate_arm(driver, robot, scene=scene, object_mesh=object_mesh, object_pose=T_obj)
+    if calibration is None:
+        return driver
+    from matgrasp.execution.calibration import CalibratedDriver
+    record.calibration = calibration.as_dict()
+    clock.stage("calibrate")
+    notify("calibrate")
+    return CalibratedDriver(driver, calibration.offsets, calibration.camera_rotation)
+
+
+def _drive_to_pregrasp(driver, robot, chain, selection, hand: _HandDofs, checker, object_mesh, T_obj,
+                       o: ExecutionOptions, record, clock, notify):
+    """Grasps in rank order: the first with a reachable approach line and a clear path is
+    driven to its pre-grasp (and servoed there); if there, with the servo's correction, its
+    approach leaves the arm's reach, the next one is tried from where the hand is (it has
+    touched nothing yet). Returns (row of the selection, approach waypoints, servo offset), or
+    None with ``record.reason`` saying why no grasp got there."""
+    at_pregrasp = 0
     for i in range(min(len(selection), o.max_grasps)):
         # the hand approaches in the grasp's approach posture: open, fingers that would cross
         # the table curled off it (the planner's trial)
-        approach_hand = np.asarray(selection.approach_hand_q[i], dtype=float)
-        checker.set_hand(hand_joints(names, approach_hand, robot))
-        sweep = HandSweep(chain, approach_hand, object_mesh, T_obj) if object_mesh is not None else None
-        q_pre = _pregrasp_on_the_approach_line(chain, selection.pregrasp_poses[i], selection.poses[i],
-                                               selection.pregrasp_q[i], selection.q[i], o.approach_waypoints)
-        if q_pre is None or checker.in_collision(q_pre) or (sweep is not None and sweep.collides(q_pre)):
-            record.tried.append((int(selection.index[i]), "approach_unreachable"))
-            continue
-        if _lift_q(chain, selection.q[i], o.lift) is None:  # a grasp the arm could not lift
-            record.tried.append((int(selection.index[i]), "lift_unreachable"))
-            continue
-        path = _collision_free_path(chain, checker, chain_q(driver, chain), q_pre,
-                                    selection.pregrasp_poses[i], selection.poses[i], o, sweep)
+        approach_hand = np.asarray(selection.approach_joint_values[i], dtype=float)
+        path = _path_to_pregrasp(driver, robot, chain, selection, i, approach_hand, hand, checker, object_mesh,
+                                 T_obj, o, record)
         if path is None:
-            record.tried.append((int(selection.index[i]), "path_collision"))
             continue
         record.grasp = int(selection.index[i])
-        planned = np.asarray(selection.hand_q[i], dtype=float)
-        hand_q = np.array([planned[names.index(d)] for d in dofs])   # in the driver's order
-        open_q = {d: float(approach_hand[names.index(d)]) for d in dofs}
-        driver.command_hand(open_q, o.hand_effort)
+        driver.command_hand(dict(zip(hand.driver, map(float, hand.in_driver_order(approach_hand)))), o.hand_effort)
         # the head follows the torso's yaw to keep the grasp point (where the marker will be) in view
         look = (selection.pregrasp_poses[i][:3, 3] + selection.poses[i][:3, 3]) / 2
         after = driver.joint_state().as_dict()
-        after.update(zip(chain.joint_names, q_pre))
+        after.update(zip(chain.joint_names, path[-1]))
         driver.move_joints(gaze_angles(robot, after, look), 1.0)
         for q in path:
             move_chain(driver, chain, q, o.joint_speed, o.min_move_time)
         clock.stage("pregrasp")
         notify("pregrasp")
-
-        offset = np.zeros(3)
-        if o.visual_servoing:
-            servo = servo_to(driver, chain, selection.pregrasp_poses[i], threshold=o.servo_threshold,
-                             max_iterations=o.servo_max_iterations, joint_speed=o.joint_speed, min_time=0.4)
-            record.servo_errors = servo.errors
-            record.marker_seen = servo.seen
-            offset = servo.offset if np.linalg.norm(servo.offset) >= o.servo_deadband else np.zeros(3)
+        offset = _servo_offset(driver, chain, selection.pregrasp_poses[i], o, record)
         clock.stage("servo")
         notify("servo")
-
         # approach on the straight line from the pre-grasp to the grasp pose, corrected by the
         # calibration error the servo measured
         waypoints = _approach_waypoints(chain, selection.pregrasp_poses[i], selection.poses[i],
                                         chain_q(driver, chain), offset, o.approach_waypoints)
         if waypoints is not None:
-            k = i
-            break
+            return i, waypoints, offset
         record.tried.append((int(selection.index[i]), "approach_ik_failed"))
         at_pregrasp += 1
         if at_pregrasp >= MAX_PREGRASP_RETRIES:
             break
-    if k is None:
-        # why no grasp was driven to: at the pre-grasp, or the most frequent reason before moving
-        why = collections.Counter(reason for _, reason in record.tried).most_common(1)
-        record.reason = "approach_ik_failed" if at_pregrasp else \
-            {"path_collision": "all_paths_collide"}.get(why[0][0], why[0][0]) if why else "all_paths_collide"
-        return record
-    T_grasp = selection.poses[k]
-    assert waypoints is not None  # set with k
+    # why no grasp was driven to: at the pre-grasp, or the most frequent reason before moving
+    why = collections.Counter(reason for _, reason in record.tried).most_common(1)
+    record.reason = "approach_ik_failed" if at_pregrasp else \
+        {"path_collision": "all_paths_collide"}.get(why[0][0], why[0][0]) if why else "all_paths_collide"
+    return None
+
+
+def _path_to_pregrasp(driver, robot, chain, selection, i: int, approach_hand, hand: _HandDofs, checker, object_mesh,
+                      T_obj, o: ExecutionOptions, record):
+    """The collision-free joint path from where the arm is to selection row ``i``'s pre-grasp
+    on its approach line (the last waypoint), or None with the reason appended to
+    ``record.tried``: approach_unreachable, lift_unreachable or path_collision."""
+    checker.set_hand(hand_joints(hand.planned, approach_hand, robot))
+    sweep = HandSweep(chain, approach_hand, object_mesh, T_obj) if object_mesh is not None else None
+    q_pre = _pregrasp_on_the_approach_line(chain, selection.pregrasp_poses[i], selection.poses[i],
+                                           selection.pregrasp_q[i], selection.q[i], o.approach_waypoints)
+    row = int(selection.index[i])
+    if q_pre is None or checker.in_collision(q_pre) or (sweep is not None and sweep.collides(q_pre)):
+        record.tried.append((row, "approach_unreachable"))
+        return None
+    if _lift_q(chain, selection.q[i], o.lift) is None:  # a grasp the arm could not lift
+        record.tried.append((row, "lift_unreachable"))
+        return None
+    path = _collision_free_path(chain, checker, chain_q(driver, chain), q_pre,
+                                selection.pregrasp_poses[i], selection.poses[i], o, sweep)
+    if path is None:
+        record.tried.append((row, "path_collision"))
+        return None
+    return path
+
+
+def _servo_offset(driver, chain, T_pregrasp, o: ExecutionOptions, record) -> np.ndarray:
+    """With visual servoing, servo the hand to ``T_pregrasp`` and return the calibration error
+    it measured (m; zero below the deadband), recorded; else zero."""
+    if not o.visual_servoing:
+        return np.zeros(3)
+    servo = servo_to(driver, chain, T_pregrasp, threshold=o.servo_threshold,
+                     max_iterations=o.servo_max_iterations, joint_speed=o.joint_speed, min_time=0.4)
+    record.servo_errors = servo.errors
+    record.marker_seen = servo.seen
+    return servo.offset if np.linalg.norm(servo.offset) >= o.servo_deadband else np.zeros(3)
+
+
+def _approach(driver, chain, T_grasp, waypoints, offset, o: ExecutionOptions, record) -> None:
+    """Along the approach waypoints to the grasp pose; with ``o.servo_at_grasp``, servo once
+    more there (the calibration error changes along the approach)."""
     for q in waypoints:
         move_chain(driver, chain, q, o.joint_speed, o.approach_time / len(waypoints), settle=0.0)
     driver.wait(0.3)
     if o.visual_servoing and o.servo_at_grasp:
-        # the calibration error changes along the approach: measure once more at the grasp
         final = servo_to(driver, chain, T_grasp, threshold=o.servo_threshold, max_iterations=2,
                          joint_speed=o.joint_speed, min_time=0.3, offset=offset)
         record.servo_errors += final.errors
-    clock.stage("approach")
-    notify("approach")
 
-    # closed DoFs plus the squeeze, within the joint limits (a DoF resting on its limit is
-    # not blocked by the object)
-    rows = [robot.joint_names.index(d) for d in dofs]
-    goal = closing_targets(hand_q, dofs, o.squeeze, robot.lower_limits[rows], robot.upper_limits[rows])
-    target = {d: float(g) for d, g in zip(dofs, goal)}
+
+def _close_hand(driver, robot, hand: _HandDofs, planned, o: ExecutionOptions, record) -> Dict[str, float]:
+    """Close to the planned DoFs plus the squeeze, within the joint limits (a DoF resting on its
+    limit is not blocked by the object); records the fingers the object stopped. Returns the
+    commanded targets {DoF: rad}."""
+    rows = [robot.joint_names.index(d) for d in hand.driver]
+    goal = closing_targets(hand.in_driver_order(planned), hand.driver, o.squeeze, robot.lower_limits[rows],
+                           robot.upper_limits[rows])
+    target = {d: float(g) for d, g in zip(hand.driver, goal)}
     driver.command_hand(target, o.hand_effort)
     driver.wait(o.close_time)
-    hs = driver.hand_state()
-    record.fingers_blocked = tuple(d for j, d in enumerate(dofs)
-                                   if d != "palm_flexion" and hs.angles[j] < target[d] - o.blocked_margin)
-    clock.stage("close")
-    notify("close")
+    record.fingers_blocked = tuple(_fingers_short_of(driver, hand, target, o.blocked_margin))
+    return target
 
-    q_lift = _lift_q(chain, chain_q(driver, chain), o.lift)
-    if q_lift is None:
-        record.reason = "lift_ik_failed"
-        return record
-    move_chain(driver, chain, q_lift, o.joint_speed, o.lift_time, settle=0.0)
-    clock.stage("lift")
-    driver.wait(o.hold_time)
+
+def _fingers_short_of(driver, hand: _HandDofs, target: Dict[str, float], margin: float) -> List[str]:
+    """The finger DoFs (not the palm's flexion) held more than ``margin`` rad short of their
+    target: what the object blocks."""
     hs = driver.hand_state()
-    still = [d for j, d in enumerate(dofs) if d != "palm_flexion" and hs.angles[j] < target[d] - o.blocked_margin]
-    record.holding = len(still) >= 2
-    clock.stage("hold")
-    notify("hold")
-    record.stage = "done"
-    return record
+    return [d for j, d in enumerate(hand.driver) if d != "palm_flexion" and hs.angles[j] < target[d] - margin]
 
 
 __all__ = ["ExecutionOptions", "execute_grasp", "select_for_execution", "CHAIN"]

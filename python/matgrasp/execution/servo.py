@@ -15,6 +15,7 @@ import numpy as np
 
 from matgrasp.execution.marker import MarkerThresholds, locate_marker
 from matgrasp.robot.driver import ArmarDriver
+from matgrasp.robot.ik import IKOptions
 from matgrasp.robot.model import ARM_CHAIN
 
 MARKER_FRAME = "wrist_marker"
@@ -29,12 +30,12 @@ STEP_TOLERANCE = (0.005, 0.05)
 SERVO_STEP_TOLERANCE = (0.01, 0.05)
 #: What each IK solve of execution aims for (m, rad): 0.1 mm and 1 mrad, well inside the step
 #: tolerances above, so a solve that stops at its budget still passes where the pose is reachable.
-IK_TOLERANCES = dict(position_tolerance=1e-4, orientation_tolerance=1e-3)
+EXECUTION_IK = IKOptions(position_tolerance=1e-4, orientation_tolerance=1e-3)
 
 
 def local_ik(chain, target, q0, timeout: float = 0.02):
     """IK from ``q0`` alone (no random restarts: the arm moves a short way from where it is)."""
-    return chain.ik(target, frame=HAND_FRAME, q0=q0, restarts=False, timeout=timeout, **IK_TOLERANCES)
+    return chain.ik(target, frame=HAND_FRAME, q0=q0, options=EXECUTION_IK, max_restarts=0, timeout=timeout)
 
 
 def step_failed(r, tolerance=STEP_TOLERANCE) -> bool:

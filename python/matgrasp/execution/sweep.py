@@ -9,13 +9,13 @@ import numpy as np
 from matgrasp.execution.servo import HAND_FRAME
 
 
-def hand_points(hand_q=None, margin: float = 0.005) -> np.ndarray:
-    """(N, 3) points on the ARMAR-IIIb hand's collision boxes at DoF angles ``hand_q`` (the
+def hand_points(joint_values=None, margin: float = 0.005) -> np.ndarray:
+    """(N, 3) points on the ARMAR-IIIb hand's collision boxes at DoF angles ``joint_values`` (the
     hand model's order; None: open, every DoF at 0), hand base frame: the corners grown by
     ``margin`` and the centres."""
     import matgrasp
     hand = matgrasp.load_hand("armar3_right")
-    q = np.zeros(hand.num_dofs) if hand_q is None else np.asarray(hand_q, dtype=float)
+    q = np.zeros(hand.num_dofs) if joint_values is None else np.asarray(joint_values, dtype=float)
     poses = hand.shape_poses(q)
     signs = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)] + [[0, 0, 0]], float)
     pts = []
@@ -26,14 +26,14 @@ def hand_points(hand_q=None, margin: float = 0.005) -> np.ndarray:
 
 
 class HandSweep:
-    """The hand at DoF angles ``hand_q`` (the hand model's order) as points on its collision
+    """The hand at DoF angles ``joint_values`` (the hand model's order) as points on its collision
     boxes (corners grown by ``margin``, centres); ``collides(q)``: is one inside the object
     mesh at ``object_pose`` with the chain at q?"""
 
-    def __init__(self, chain, hand_q, object_mesh, object_pose, margin: float = 0.005):  # hand_q None: open
+    def __init__(self, chain, joint_values, object_mesh, object_pose, margin: float = 0.005):  # joint_values None: open
         self.chain, self.mesh = chain, object_mesh
         self.inv_obj = np.linalg.inv(object_pose)
-        self.points = hand_points(hand_q, margin)        # in the hand base frame
+        self.points = hand_points(joint_values, margin)        # in the hand base frame
 
     def collides(self, q) -> bool:
         import matgrasp

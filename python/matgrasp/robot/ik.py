@@ -18,11 +18,13 @@ from __future__ import annotations
 
 import dataclasses
 import time
+from typing import Callable, Optional
 
 import numpy as np
 
 from typing import TYPE_CHECKING
 
+from matgrasp.overrides import with_overrides
 from matgrasp.robot._pinocchio import pinocchio as _pinocchio
 
 if TYPE_CHECKING:  # a KinematicChain's ik method calls solve_ik: no import back at run time
@@ -57,41 +59,70 @@ def check_pose(target, name="target") -> np.ndarray:
     return T
 
 
-def solve_ik(chain: KinematicChain, target, frame: str = "gcp", q0=None, *,
-             position_tolerance: float = 1e-5, orientation_tolerance: float = 1e-5,
-             timeout: float = 0.005, max_restarts: int = 1000, iterations_per_start: int = 40,
-             restarts: bool = True, damping: float = 1e-6, error_damping: float = 0.1,
-             collision=None, seed=0, clock=time.thread_time) -> IKResult:
+@dataclasses.dataclass(frozen=True)
+class IKOptions:
+    """What one IK solve aims for and may spend.
+
+    position_tolerance (m), orientation_tolerance (rad): success when both errors are within.
+    timeout (s): the budget per solve, measured by ``clock``: this thread's CPU time by
+    default, a budget other processes cannot shrink (bench_ik.py on 1,000 FK poses with two
+    benchmarks running beside it, load 5.6 on 2 cores: 99.1 % solved within 5 ms of CPU time
+    against 90.9 % within 5 ms of wall time); time.perf_counter for a real-time (wall)
+    deadline. max_restarts: random restarts after the first start (0: that start only).
+    iterations_per_start: steps before a start is abandoned; damping, error_damping: the
+    step's lambda = error_damping E + damping (module docstring)."""
+
+    position_tolerance: float = 1e-5
+    orientation_tolerance: float = 1e-5
+    timeout: float = 0.005
+    max_restarts: int = 1000
+    iterations_per_start: int = 40
+    damping: float = 1e-6
+    error_damping: float = 0.1
+    clock: Callable[[], float] = time.thread_time
+
+    def __post_init__(self):
+        for name in ("position_tolerance", "orientation_tolerance", "timeout", "damping"):
+            v = getattr(self, name)
+            if not (np.isfinite(v) and v > 0):
+                raise ValueError(f"IKOptions.{name}: expected a positive number, got {v!r}")
+        if not (np.isfinite(self.error_damping) and self.error_damping >= 0):
+            raise ValueError(f"IKOptions.error_damping: expected a number >= 0, got {self.error_damping!r}")
+        for name in ("max_restarts", "iterations_per_start"):
+            v = getattr(self, name)
+            if int(v) != v or v < (0 if name == "max_restarts" else 1):
+                raise ValueError(f"IKOptions.{name}: expected a{' non-negative' if name == 'max_restarts' else ' positive'} "
+                                 f"integer, got {v!r}")
+
+
+def solve_ik(chain: KinematicChain, target, frame: str = "gcp", q0=None, *, options: Optional[IKOptions] = None,
+             collision=None, seed=0, **overrides) -> IKResult:
     """Solve ``frame`` to ``target`` (4, 4, robot frame) from q0 (default: mid-range), then
-    from random starts until the tolerances are met or ``timeout`` seconds have passed.
+    from random starts until the tolerances are met, ``max_restarts`` restarts are spent or
+    ``timeout`` seconds have passed (IKOptions; keyword arguments override its fields:
+    ``solve_ik(chain, T, timeout=0.05)``).
 
     collision: a matgrasp.robot.collision.CollisionChecker for this chain; a solution in
-    collision counts as a failure and the search goes on. restarts=False: one start only.
-    clock: the clock of the budget and of ``seconds``: this thread's CPU time by default, a
-    budget other processes cannot shrink (bench_ik.py on 1,000 FK poses with two benchmarks
-    running beside it, load 5.6 on 2 cores: 99.1 % solved within 5 ms of CPU time against
-    90.9 % within 5 ms of wall time); time.perf_counter for a real-time (wall) deadline.
+    collision counts as a failure and the search goes on. Raises ValueError for a target that
+    is not a rigid (4, 4) transform, TypeError for an unknown option.
     """
+    o = with_overrides(IKOptions, options, overrides)
     pin = _pinocchio()
     T = check_pose(target)
-    for name, v in (("position_tolerance", position_tolerance), ("orientation_tolerance", orientation_tolerance),
-                    ("timeout", timeout), ("damping", damping)):
-        if not (np.isfinite(v) and v > 0):
-            raise ValueError(f"{name}: expected a positive number, got {v!r}")
     lo, hi = chain.lower_limits, chain.upper_limits
     q = (lo + hi) / 2 if q0 is None else np.clip(chain.check_q(q0, "q0"), lo, hi)
     rng = np.random.default_rng(seed)
     model, data, fid = chain.model, chain.data, chain.frame_id(frame)
     Rt, pt = T[:3, :3], T[:3, 3]
-    eye6 = np.eye(6)
+    clock = o.clock
     start = clock()
-    deadline = start + timeout
+    deadline = start + o.timeout
     best: tuple[float, np.ndarray, float, float] = (np.inf, q.copy(), np.inf, np.inf)
     iterations = n_restarts = 0
     reason = "not_converged"
     while True:
         prev = np.inf
-        for step in range(iterations_per_start):
+        for step in range(o.iterations_per_start):
             pin.computeJointJacobians(model, data, q)
             M = pin.updateFramePlacement(model, data, fid)
             e = np.empty(6)
@@ -101,7 +132,7 @@ def solve_ik(chain: KinematicChain, target, frame: str = "gcp", q0=None, *,
             err = 0.5 * float(e @ e)
             if err < best[0]:
                 best = (err, q.copy(), ep, eo)
-            if ep <= position_tolerance and eo <= orientation_tolerance:
+            if ep <= o.position_tolerance and eo <= o.orientation_tolerance:
                 if collision is None or not collision.in_collision(q):
                     return IKResult(True, q.copy(), ep, eo, iterations, n_restarts, clock() - start)
                 reason = "collision"  # a solution, but in collision: try other starts
@@ -110,11 +141,11 @@ def solve_ik(chain: KinematicChain, target, frame: str = "gcp", q0=None, *,
                 break  # stalled: no progress worth waiting for
             prev = err
             J = pin.getFrameJacobian(model, data, fid, pin.LOCAL_WORLD_ALIGNED)
-            q = _limited_step(q, J, e, error_damping * err + damping, lo, hi, eye6)
+            q = _limited_step(q, J, e, o.error_damping * err + o.damping, lo, hi)
             iterations += 1
             if clock() >= deadline:
                 break
-        if not restarts or n_restarts >= max_restarts or clock() >= deadline:
+        if n_restarts >= o.max_restarts or clock() >= deadline:
             break
         n_restarts += 1
         q = rng.uniform(lo, hi)
@@ -122,15 +153,18 @@ def solve_ik(chain: KinematicChain, target, frame: str = "gcp", q0=None, *,
     return IKResult(False, q, ep, eo, iterations, n_restarts, clock() - start, reason)
 
 
-def _limited_step(q, J, e, lam, lo, hi, eye6):
-    """One damped step dq = J^T (J J^T + lam I)^-1 e with the joint-limit active set."""
+def _limited_step(q, J, e, lam, lo, hi):
+    """One damped step dq = J^T (J J^T + lam I)^-1 e with the joint-limit active set: a joint
+    at its limit that the step pushes further is taken out of J and the step solved again.
+    One pose (q (D,), J (6, D), e (6,), lam scalar) or many ((N, D), (N, 6, D), (N, 6), (N,))."""
+    lam_i = np.asarray(lam, dtype=float)[..., None, None] * np.eye(6)
     for _ in range(3):
-        dq = J.T @ np.linalg.solve(J @ J.T + lam * eye6, e)
-        qn = q + dq
+        y = np.linalg.solve(J @ np.swapaxes(J, -1, -2) + lam_i, e[..., None])
+        qn = q + (np.swapaxes(J, -1, -2) @ y)[..., 0]
         blocked = ((qn < lo) & (q <= lo + 1e-12)) | ((qn > hi) & (q >= hi - 1e-12))
         if not blocked.any():
             break
-        J = J * ~blocked
+        J = J * ~blocked[..., None, :]
     return np.minimum(np.maximum(qn, lo), hi)
 
 
@@ -209,14 +243,15 @@ def pose_errors(T: np.ndarray, targets: np.ndarray):
     return ep, eo
 
 
-def solve_ik_batch(chain: KinematicChain, targets, frame: str = "gcp", q0=None, *,
-                   position_tolerance: float = 1e-5, orientation_tolerance: float = 1e-5,
-                   max_iterations: int = 300, iterations_per_start: int = 40, restarts: bool = True,
-                   damping: float = 1e-6, error_damping: float = 0.1, seed=0) -> BatchIKResult:
+def solve_ik_batch(chain: KinematicChain, targets, frame: str = "gcp", q0=None, *, options: Optional[IKOptions] = None,
+                   max_iterations: int = 300, seed=0, **overrides) -> BatchIKResult:
     """The same Levenberg-Marquardt step and random restarts as ``solve_ik``, vectorised over
     (N, 4, 4) targets: one numpy pass per iteration for every target still open. No collision
     check (confirm the few that matter with ``solve_ik``). max_iterations bounds the work per
-    target."""
+    target, in place of IKOptions' timeout and clock (not used here)."""
+    o = with_overrides(IKOptions, options, overrides)
+    if int(max_iterations) != max_iterations or max_iterations < 0:
+        raise ValueError(f"max_iterations: expected a non-negative integer, got {max_iterations!r}")
     T_target = check_pose(targets, "targets")
     if T_target.ndim != 3:
         raise ValueError(f"targets: expected shape (N, 4, 4), got {T_target.shape}")
@@ -236,7 +271,6 @@ def solve_ik_batch(chain: KinematicChain, targets, frame: str = "gcp", q0=None, 
     best_err = np.full(n, np.inf)
     best_q = q.copy()
     open_ = np.arange(n)
-    eye6 = np.eye(6)
     for _ in range(max_iterations + 1):
         if len(open_) == 0:
             break
@@ -252,31 +286,23 @@ def solve_ik_batch(chain: KinematicChain, targets, frame: str = "gcp", q0=None, 
         better = err < best_err[open_]
         best_err[open_[better]] = err[better]
         best_q[open_[better]] = qa[better]
-        done = (ep <= position_tolerance) & (eo <= orientation_tolerance)
+        done = (ep <= o.position_tolerance) & (eo <= o.orientation_tolerance)
         success[open_[done]] = True
         stalled = ~done & (since_start[open_] > 5) & (err > 0.99 * prev[open_])
-        exhausted = ~done & (since_start[open_] >= iterations_per_start)
+        exhausted = ~done & (since_start[open_] >= o.iterations_per_start)
         out_of_work = iterations[open_] >= max_iterations
-        # Restart the stalled and exhausted ones from random joint vectors.
-        restart = (stalled | exhausted) & ~out_of_work & restarts
-        keep = ~done & ~out_of_work & (restarts | ~(stalled | exhausted))
+        # Restart the stalled and exhausted ones from random joint vectors, while they have
+        # restarts left; the others among them are finished.
+        may_restart = n_restarts[open_] < o.max_restarts
+        restart = (stalled | exhausted) & ~out_of_work & may_restart
+        keep = ~done & ~out_of_work & (may_restart | ~(stalled | exhausted))
         idx_restart = open_[restart]
         prev[open_] = err
         step_rows = keep & ~restart
         rows = open_[step_rows]
         if len(rows):
-            Jr = J[step_rows]
-            lam = (error_damping * err[step_rows] + damping)[:, None, None] * eye6
-            er = e[step_rows][:, :, None]
-            qr = qa[step_rows]
-            for _pass in range(3):  # the joint-limit active set, as _limited_step
-                y = np.linalg.solve(Jr @ np.swapaxes(Jr, 1, 2) + lam, er)[:, :, 0]
-                qn = qr + np.einsum("nji,nj->ni", Jr, y)
-                blocked = ((qn < lo) & (qr <= lo + 1e-12)) | ((qn > hi) & (qr >= hi - 1e-12))
-                if not blocked.any():
-                    break
-                Jr = Jr * ~blocked[:, None, :]
-            q[rows] = np.clip(qn, lo, hi)
+            lam = o.error_damping * err[step_rows] + o.damping
+            q[rows] = _limited_step(qa[step_rows], J[step_rows], e[step_rows], lam, lo, hi)
             iterations[rows] += 1
             since_start[rows] += 1
         if len(idx_restart):

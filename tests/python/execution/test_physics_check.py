@@ -54,7 +54,7 @@ def test_a_grasp_at_thin_air_goes_after_grasps_that_lift(bottle):
         j = int(np.flatnonzero(bad.index == g)[0])
         np.testing.assert_array_equal(ranked.poses[k], bad.poses[j])
         np.testing.assert_array_equal(ranked.q[k], bad.q[j])
-        np.testing.assert_array_equal(ranked.hand_q[k], bad.hand_q[j])
+        np.testing.assert_array_equal(ranked.joint_values[k], bad.joint_values[j])
 
 
 def test_grasps_past_enough_are_not_tried_and_keep_their_order(bottle):
@@ -96,13 +96,13 @@ def test_approach_trial_lifts_the_bottle_from_the_table(bottle):
     rig = FloatingHandRig(sim_object(mesh, "bottle", density=200.0), table=scene.table)
     order = [list(gs.dof_names).index(d) for d in rig.dofs]
     r = rig.approach_trial(pose, selection.pregrasp_poses[0], selection.poses[0],
-                           selection.approach_hand_q[0][order], selection.hand_q[0][order])
+                           selection.approach_joint_values[0][order], selection.joint_values[0][order])
     assert r.held and r.reason == "held"
     assert 0.08 <= r.rise <= 0.105      # lifted 0.10 m with the hand (soft contacts sag < 5 mm)
     assert r.closing_shift < 0.01       # the approach and the closing moved it less than 1 cm
     # a weight hung on it: 0.3 kg more is held, 20 kg (200 N against 2 N m fingers) is not
-    args = (pose, selection.pregrasp_poses[0], selection.poses[0], selection.approach_hand_q[0][order],
-            selection.hand_q[0][order])
+    args = (pose, selection.pregrasp_poses[0], selection.poses[0], selection.approach_joint_values[0][order],
+            selection.joint_values[0][order])
     assert rig.approach_trial(*args, load=0.3).held_load == pytest.approx(0.3)
     heavy = rig.approach_trial(*args, load=20.0)
     assert heavy.held and 0.0 <= heavy.held_load < 20.0

@@ -297,8 +297,8 @@ def test_selection_ranks_robust_grasps_first():
     rob[by_eps] = np.linspace(0, 1, len(by_eps))    # the least epsilon is the most robust
     scene = standard_scene()
     robot = load_robot()
-    plain = select_grasps(gs, scene.object_pose(), robot, ik=False)
-    ranked = select_grasps(dataclasses.replace(gs, robustness=rob), scene.object_pose(), robot, ik=False)
+    plain = select_grasps(gs, scene.object_pose(), robot, ik=None)
+    ranked = select_grasps(dataclasses.replace(gs, robustness=rob), scene.object_pose(), robot, ik=None)
     assert list(plain.index) == list(by_eps)
     assert list(ranked.index) == list(by_eps[::-1])
 

@@ -4,7 +4,6 @@ dropped with their reason; the rest are ranked by epsilon. The map step is check
 stand-in map whose verdict the test sets, and real maps by what holds whatever they sample: a
 grasp outside the map's grid is dropped, and what is kept is confirmed by FK."""
 
-import inspect
 import time
 
 import numpy as np
@@ -13,7 +12,8 @@ import pytest
 pytest.importorskip("pinocchio")
 
 import matgrasp
-from matgrasp.robot import ReachabilityMap, load_robot, select_grasps, solve_ik, standard_scene
+from matgrasp.robot.selection import SELECTION_IK
+from matgrasp.robot import IKOptions, ReachabilityMap, load_robot, select_grasps, solve_ik, standard_scene
 
 
 @pytest.fixture(scope="module")
@@ -83,7 +83,7 @@ def gcp_world(construction):
 def test_reachable_grasps_are_selected_with_confirmed_solutions(robot, constructed):
     gs, T_obj, world, approach_world = constructed
     arm = robot.chain("torso_right_arm")
-    sel = select_grasps(gs, T_obj, robot, collision=False, ik_restarts=200, ik_timeout=1.0)
+    sel = select_grasps(gs, T_obj, robot, collision=False, ik=IKOptions(max_restarts=200, timeout=1.0))
     assert sorted(sel.index.tolist()) == [0, 1, 2, 3]
     assert sel.reasons[4] == "ik_failed" and sel.reasons[5] == "not_force_closure"
     assert sel.dropped() == {"ik_failed": 1, "not_force_closure": 1}
@@ -126,7 +126,7 @@ class ScriptedMap:
 def test_the_map_is_asked_about_the_gcp_pose_and_its_verdict_kept(robot, constructed, gcp_world):
     gs, T_obj, world, _ = constructed
     fake = ScriptedMap("torso_right_arm", "gcp", dict(enumerate(gcp_world)), reachable={1, 3})
-    sel = select_grasps(gs, T_obj, robot, reachability=fake, ik=False)
+    sel = select_grasps(gs, T_obj, robot, reachability=fake, ik=None)
     # Only force-closure grasps are asked about (5 is not), each once, at its GCP.
     assert sorted(fake.asked) == [0, 1, 2, 3, 4]
     assert list(sel.reasons) == ["unreachable_map", "selected", "unreachable_map", "selected", "unreachable_map",
@@ -135,18 +135,16 @@ def test_the_map_is_asked_about_the_gcp_pose_and_its_verdict_kept(robot, constru
     assert np.all(np.isnan(sel.q))  # nothing confirmed without IK
     # A map of the hand base frame is asked about the hand base pose.
     fake = ScriptedMap("torso_right_arm", "hand_base", dict(enumerate(world)), reachable={0, 2, 4})
-    sel = select_grasps(gs, T_obj, robot, reachability=fake, ik=False)
+    sel = select_grasps(gs, T_obj, robot, reachability=fake, ik=None)
     assert sorted(fake.asked) == [0, 1, 2, 3, 4]
     assert sorted(sel.index.tolist()) == [0, 2, 4]
 
 
 def assert_confirmed_by_fk(arm, sel, world, approach_world, distance=0.1):
     """Every kept grasp and its pre-grasp: FK of the joint vector the selection returns puts
-    the hand base at the target to within solve_ik's own tolerances (read from its signature),
-    within the joint limits."""
-    defaults = inspect.signature(solve_ik).parameters
-    pos_tol = defaults["position_tolerance"].default
-    ori_tol = defaults["orientation_tolerance"].default
+    the hand base at the target to within the selection IK's own tolerances, within the joint
+    limits."""
+    pos_tol, ori_tol = SELECTION_IK.position_tolerance, SELECTION_IK.orientation_tolerance
     for k, g in enumerate(sel.index):
         pre = world[g].copy()
         pre[:3, 3] -= distance * approach_world[g]
@@ -164,7 +162,7 @@ def test_with_a_real_map_what_is_kept_is_confirmed_and_the_far_grasp_dropped(rob
     gs, T_obj, world, approach_world = constructed
     arm = robot.chain("torso_right_arm")
     rmap = ReachabilityMap.build(robot, samples=200_000, seed=1, resolution=(0.05, 0.4))
-    sel = select_grasps(gs, T_obj, robot, reachability=rmap, collision=False, ik_restarts=200, ik_timeout=1.0)
+    sel = select_grasps(gs, T_obj, robot, reachability=rmap, collision=False, ik=IKOptions(max_restarts=200, timeout=1.0))
     # The grasp 2 m away lies outside the map's position grid, so no cell can hold it.
     far = gcp_world[4, :3, 3]
     upper = rmap.origin + rmap.shape[:3] * rmap.position_resolution
@@ -182,7 +180,7 @@ def test_planned_bottle_on_the_standard_table(robot):
     mesh = matgrasp.load_mesh(matgrasp.resources.bundled_objects()["bottle"])
     gs = matgrasp.plan_grasps(mesh, seed=0, max_seeds=8)
     T_obj = scene.object_pose()
-    sel = select_grasps(gs, T_obj, robot, object_mesh=mesh, ik_restarts=5)
+    sel = select_grasps(gs, T_obj, robot, object_mesh=mesh, ik=IKOptions(max_restarts=5, timeout=0.1))
     assert len(sel) > 0
     assert np.all(np.diff(sel.epsilon) <= 0)
     arm = robot.chain("torso_right_arm")
@@ -206,6 +204,10 @@ def test_bad_input(robot, constructed):
     rmap = ReachabilityMap.build(robot, chain="right_arm", samples=1000, bounds=([-1, -1, 0], [1, 1, 2]))
     with pytest.raises(ValueError, match="reachability"):
         select_grasps(gs, T_obj, robot, reachability=rmap)
+    with pytest.raises(TypeError, match="ik_restarts"):       # a misspelt option is named, not ignored
+        select_grasps(gs, T_obj, robot, ik_restarts=5)
+    with pytest.raises(ValueError, match="max_restarts"):
+        select_grasps(gs, T_obj, robot, ik=IKOptions(max_restarts=-1))
 
 
 def test_folded_map_and_determinism(robot, constructed, gcp_world):
@@ -213,7 +215,7 @@ def test_folded_map_and_determinism(robot, constructed, gcp_world):
     gs, T_obj, world, approach_world = constructed
     arm = robot.chain("torso_right_arm")
     fmap = FoldedReachabilityMap.build(robot, samples=20_000, seed=1, resolution=(0.05, 0.4))
-    sel = select_grasps(gs, T_obj, robot, reachability=fmap, collision=False, ik_restarts=200, ik_timeout=1.0)
+    sel = select_grasps(gs, T_obj, robot, reachability=fmap, collision=False, ik=IKOptions(max_restarts=200, timeout=1.0))
     # 2 m away is beyond the map's reach from the yaw axis (its rho grid), whatever the yaw.
     far = gcp_world[4, :3, 3]
     rho = np.hypot(*(far[:2] - fmap.axis_xy))
@@ -223,8 +225,8 @@ def test_folded_map_and_determinism(robot, constructed, gcp_world):
     assert len(sel) >= 1  # measured: the folded map passes 1 of the 4 (grasp 2)
     assert_confirmed_by_fk(arm, sel, world, approach_world)
     # Restart-bounded IK with seeded restarts: the same call gives the same answer.
-    a = select_grasps(gs, T_obj, robot, collision=False, ik_restarts=30)
-    b = select_grasps(gs, T_obj, robot, collision=False, ik_restarts=30)
+    a = select_grasps(gs, T_obj, robot, collision=False, ik=IKOptions(max_restarts=30, timeout=0.1))
+    b = select_grasps(gs, T_obj, robot, collision=False, ik=IKOptions(max_restarts=30, timeout=0.1))
     assert np.array_equal(a.index, b.index) and np.array_equal(a.q, b.q) and list(a.reasons) == list(b.reasons)
 
 
@@ -233,9 +235,9 @@ def test_shorter_pregrasp_where_the_first_is_out_of_reach(robot, constructed):
     # selected grasp gets it, the first distance tried per grasp that is reachable
     gs, T_obj, world, approach_world = constructed
     arm = robot.chain("torso_right_arm")
-    none = select_grasps(gs, T_obj, robot, collision=False, ik_restarts=50, pregrasp_distance=1.5)
+    none = select_grasps(gs, T_obj, robot, collision=False, ik=IKOptions(max_restarts=50, timeout=0.1), pregrasp_distance=1.5)
     assert len(none) == 0 and none.dropped()["pregrasp_unreachable"] == 4
-    sel = select_grasps(gs, T_obj, robot, collision=False, ik_restarts=200, ik_timeout=1.0,
+    sel = select_grasps(gs, T_obj, robot, collision=False, ik=IKOptions(max_restarts=200, timeout=1.0),
                         pregrasp_distance=(1.5, 0.1))
     assert sorted(sel.index.tolist()) == [0, 1, 2, 3]
     for k, g in enumerate(sel.index):
@@ -271,7 +273,7 @@ def test_approach_check_replaces_or_drops_the_pregrasp_joints(robot, constructed
         seen.append((T_grasp.copy(), T_pre.copy()))
         return q_pre + 0.01
 
-    sel = select_grasps(gs, T_obj, robot, collision=False, ik_restarts=200, ik_timeout=1.0, approach_check=replace)
+    sel = select_grasps(gs, T_obj, robot, collision=False, ik=IKOptions(max_restarts=200, timeout=1.0), approach_check=replace)
     assert sorted(sel.index.tolist()) == [0, 1, 2, 3] and len(seen) == 4
     arm = robot.chain("torso_right_arm")
     for k, g in enumerate(sel.index):
@@ -284,7 +286,7 @@ def test_approach_check_replaces_or_drops_the_pregrasp_joints(robot, constructed
         calls.append(np.linalg.norm(T_grasp[:3, 3] - T_pre[:3, 3]))
         return None
 
-    sel = select_grasps(gs, T_obj, robot, collision=False, ik_restarts=200, ik_timeout=1.0,
+    sel = select_grasps(gs, T_obj, robot, collision=False, ik=IKOptions(max_restarts=200, timeout=1.0),
                         pregrasp_distance=(0.1, 0.05), approach_check=refuse)
     assert len(sel) == 0 and sel.dropped() == {"approach_unreachable": 4, "ik_failed": 1, "not_force_closure": 1}
     # both distances asked for every grasp whose pre-grasp IK succeeded at both
@@ -293,6 +295,6 @@ def test_approach_check_replaces_or_drops_the_pregrasp_joints(robot, constructed
 
 def test_approach_check_may_name_the_reason(robot, constructed):
     gs, T_obj, world, approach_world = constructed
-    sel = select_grasps(gs, T_obj, robot, collision=False, ik_restarts=200, ik_timeout=1.0,
+    sel = select_grasps(gs, T_obj, robot, collision=False, ik=IKOptions(max_restarts=200, timeout=1.0),
                         approach_check=lambda q, q_pre, T, P: "lift_unreachable")
     assert len(sel) == 0 and sel.dropped() == {"lift_unreachable": 4, "ik_failed": 1, "not_force_closure": 1}

@@ -100,5 +100,7 @@ def test_bad_targets_raise(arm):
         arm.ik(skew)
     with pytest.raises(ValueError, match="timeout"):
         arm.ik(np.eye(4), timeout=0)
+    with pytest.raises(TypeError, match="restarts"):       # not an IKOptions field: named, not ignored
+        arm.ik(np.eye(4), restarts=False)
     with pytest.raises(ValueError, match="targets"):
         solve_ik_batch(arm, np.eye(4))
