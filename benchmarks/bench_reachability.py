@@ -68,7 +68,7 @@ def slice_figure(m, path, z):
     ax.set_ylim(ys[0] - r / 2, max(ys[-1], cy + d / 2) + 0.05)
     ax.set_xlabel("x (m, robot's right)")
     ax.set_ylabel("y (m, forward)")
-    ax.set_title(f"{m.chain}/{m.frame} at z = {z:.2f} m ({m.samples:.0e} samples)\n"
+    ax.set_title(f"{m.chain}/{m.frame} at z = {z:.2f} m ({m.joint_samples:.0e} joint samples)\n"
                  f"table: orange dashes, hip: red dot, object: star")
     fig.savefig(path, dpi=110, bbox_inches="tight")
 
@@ -109,7 +109,7 @@ def main():
     m = None
     for s in args.samples:
         kind = FoldedReachabilityMap if args.folded else ReachabilityMap
-        m = kind.build(robot, samples=int(s), resolution=tuple(args.resolution))
+        m = kind.build(robot, joint_samples=int(s), resolution=tuple(args.resolution))
         folder = args.maps or tempfile.mkdtemp()
         path = m.save(os.path.join(folder, f"reach_{int(s)}.npz"))
         mb_npz = os.path.getsize(path) / 1e6

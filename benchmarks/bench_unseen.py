@@ -68,7 +68,7 @@ def run_object(obj, drops: int, seed: int, condition: str, robot, log, top=None,
             continue
         trials += run_trials(mesh, gs, name=obj.name, trials=count, seed=seed * 100 + g, conditions=(condition,),
                              robot=robot, placement=placement, first=len(trials), mass=mass, friction=friction,
-                             database=database, options=options,
+                             database=database, execution=options,
                              progress=(lambda t: log(f"    {obj.name} {trial_line(t)}")))
     repair = mesh.report.repair_method or "-"
     return trials, fc, repair, time.perf_counter() - t0

@@ -58,7 +58,7 @@ Sampled joint vectors of the torso + arm chain, the GCP's pose binned into 50 mm
 cells (Simox's defaults). The figure is the horizontal layer 10 cm above the table top: per
 position cell, the share of its orientation cells that some sample reached."""),
     new_code_cell("""t = time.perf_counter()
-rmap = ReachabilityMap.build(robot, chain="torso_right_arm", frame="gcp", samples=SAMPLES)
+rmap = ReachabilityMap.build(robot, chain="torso_right_arm", frame="gcp", joint_samples=SAMPLES)
 print(rmap, f"built in {time.perf_counter() - t:.1f} s")
 z = scene.table_top_height + 0.10
 frac, xs, ys = rmap.slice_fraction(z)
@@ -92,7 +92,7 @@ lost (more in the quick setting, with a small map)."""),
     new_code_cell("""mesh = matgrasp.load_mesh(matgrasp.resources.bundled_objects()["bottle"])
 gs = matgrasp.plan_grasps(mesh, seed=0, max_seeds=12 if QUICK else 64)
 T_obj = scene.object_pose()
-coarse = FoldedReachabilityMap.build(robot, chain="torso_right_arm", frame="gcp", samples=SAMPLES,
+coarse = FoldedReachabilityMap.build(robot, chain="torso_right_arm", frame="gcp", joint_samples=SAMPLES,
                                      resolution=(0.05, 0.4))
 sel_map = select_grasps(gs, T_obj, robot, reachability=coarse, object_mesh=mesh, scene=scene)
 sel = select_grasps(gs, T_obj, robot, object_mesh=mesh, scene=scene)

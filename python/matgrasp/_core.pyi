@@ -584,6 +584,14 @@ class SphereFilterOptions:
     def __init__(self) -> None:
         ...
     @property
+    def k(self) -> float:
+        """
+        k in r >= k r_max
+        """
+    @k.setter
+    def k(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def max_diameter(self) -> float:
         """
         metres, 0 = off
@@ -598,14 +606,6 @@ class SphereFilterOptions:
         """
     @min_object_angle.setter
     def min_object_angle(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def min_radius_ratio(self) -> float:
-        """
-        k in r >= k r_max
-        """
-    @min_radius_ratio.setter
-    def min_radius_ratio(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class LocalSymmetryOptions:
     filter: SphereFilterOptions

@@ -316,7 +316,7 @@ def build_parser() -> argparse.ArgumentParser:
                         help="hand file for a --hand URDF written to other conventions: grasp frame, "
                              "closing direction and open value per joint, couplings (docs/hands.md)")
         sp.add_argument("--r-n", type=float, default=_P.candidates.symmetry.r_n, help="neighbourhood radius r_N, metres")
-        sp.add_argument("--k", type=float, default=_P.candidates.symmetry.filter.min_radius_ratio,
+        sp.add_argument("--k", type=float, default=_P.candidates.symmetry.filter.k,
                         help="radius filter: keep spheres with r >= k r_max, k in [0, 1]")
         sp.add_argument("--mu", type=float, default=_P.trial.quality.mu, help="friction coefficient")
         sp.add_argument("--samples", type=int, default=_P.medial_axis.samples, help="surface samples for the medial axis")

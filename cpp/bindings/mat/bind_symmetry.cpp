@@ -14,7 +14,7 @@ void expose_symmetry(py::module_& m) {
   py::class_<SphereFilterOptions>(m, "SphereFilterOptions")
       .def(py::init<>())
       .def_readwrite("min_object_angle", &SphereFilterOptions::min_object_angle, "radians")
-      .def_readwrite("min_radius_ratio", &SphereFilterOptions::min_radius_ratio, "k in r >= k r_max")
+      .def_readwrite("k", &SphereFilterOptions::k, "k in r >= k r_max")
       .def_readwrite("max_diameter", &SphereFilterOptions::max_diameter, "metres, 0 = off");
   py::class_<LocalSymmetryOptions>(m, "LocalSymmetryOptions")
       .def(py::init<>())
@@ -30,7 +30,7 @@ void expose_symmetry(py::module_& m) {
   py::class_<LocalSymmetry>(m, "LocalSymmetry", "Per-sphere local symmetry of a medial axis.")
       .def_readonly("options", &LocalSymmetry::options, "the LocalSymmetryOptions it was computed with")
       .def_property_readonly("r_n", [](const LocalSymmetry& s) { return s.options.r_n; }, "metres")
-      .def_property_readonly("k", [](const LocalSymmetry& s) { return s.options.filter.min_radius_ratio; })
+      .def_property_readonly("k", [](const LocalSymmetry& s) { return s.options.filter.k; })
       .def_readonly("passed", &LocalSymmetry::passed, "(N,) bool: passed the sphere filters")
       .def_readonly("class_codes", &LocalSymmetry::classes, "(N,) int8 SymmetryClass values")
       .def_property_readonly("classes", [](const LocalSymmetry& s) {
@@ -48,7 +48,7 @@ void expose_symmetry(py::module_& m) {
         int count[5] = {0, 0, 0, 0, 0};
         for (Eigen::Index i = 0; i < s.classes.size(); ++i) ++count[s.classes[i]];
         return "<LocalSymmetry " + std::to_string(s.classes.size()) + " spheres (r_N " +
-               bind::fixed(s.options.r_n, 3) + " m, k " + bind::fixed(s.options.filter.min_radius_ratio, 2) +
+               bind::fixed(s.options.r_n, 3) + " m, k " + bind::fixed(s.options.filter.k, 2) +
                "): " + std::to_string(count[2]) + " axis, " + std::to_string(count[3]) + " plane rim, " +
                std::to_string(count[4]) + " plane inside, " + std::to_string(count[1]) + " too few, " +
                std::to_string(count[0]) + " filtered>";

@@ -47,14 +47,14 @@ Candidates candidate_grasps(const MedialAxis& ma, const LocalSymmetry& sym, cons
   // A symmetry computed with other parameters would silently give other candidates than asked.
   const LocalSymmetryOptions& a = sym.options;
   const LocalSymmetryOptions& b = o.symmetry;
-  if (a.r_n != b.r_n || a.filter.min_radius_ratio != b.filter.min_radius_ratio ||
+  if (a.r_n != b.r_n || a.filter.k != b.filter.k ||
       a.filter.min_object_angle != b.filter.min_object_angle || a.filter.max_diameter != b.filter.max_diameter ||
       a.axis_threshold != b.axis_threshold || a.plane_threshold != b.plane_threshold ||
       a.min_neighbours != b.min_neighbours) {
     std::ostringstream s;
-    s << "candidate_grasps: the symmetry was computed with r_n = " << a.r_n << ", k = " << a.filter.min_radius_ratio
+    s << "candidate_grasps: the symmetry was computed with r_n = " << a.r_n << ", k = " << a.filter.k
       << ", min_object_angle = " << a.filter.min_object_angle << " but the candidates ask for r_n = " << b.r_n
-      << ", k = " << b.filter.min_radius_ratio << ", min_object_angle = " << b.filter.min_object_angle
+      << ", k = " << b.filter.k << ", min_object_angle = " << b.filter.min_object_angle
       << " (or other thresholds differ): compute the symmetry with the same parameters";
     throw std::invalid_argument(s.str());
   }

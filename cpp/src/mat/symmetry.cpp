@@ -25,8 +25,8 @@ void check(const SphereFilterOptions& o) {
   using detail::require;
   require(o.min_object_angle >= 0 && o.min_object_angle <= 3.15, "filter", "min_object_angle",
           "be an angle in [0, pi] radians", o.min_object_angle);
-  require(o.min_radius_ratio >= 0 && o.min_radius_ratio <= 1, "filter", "k (min_radius_ratio, r >= k r_max)",
-          "lie in [0, 1]", o.min_radius_ratio);
+  require(o.k >= 0 && o.k <= 1, "filter", "k (r >= k r_max)",
+          "lie in [0, 1]", o.k);
   require(o.max_diameter >= 0 && detail::finite(o.max_diameter), "filter", "max_diameter",
           "be a length >= 0 in metres (0 = off)", o.max_diameter);
 }
@@ -49,7 +49,7 @@ Eigen::Matrix<bool, Eigen::Dynamic, 1> filter_spheres(const MedialAxis& ma, cons
   Eigen::Matrix<bool, Eigen::Dynamic, 1> keep(ma.size());
   for (Eigen::Index i = 0; i < ma.size(); ++i) {
     const double r = ma.radii[i];
-    keep[i] = ma.object_angles[i] >= o.min_object_angle && r >= o.min_radius_ratio * r_max &&
+    keep[i] = ma.object_angles[i] >= o.min_object_angle && r >= o.k * r_max &&
               (o.max_diameter <= 0 || 2 * r <= o.max_diameter);
   }
   return keep;

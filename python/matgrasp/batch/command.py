@@ -59,7 +59,7 @@ def add_batch_command(subparsers, parents=(), formatter_class=argparse.RawDescri
     from matgrasp.planning.planner import _P  # the defaults, from the C++ options structs
     plan.add_argument("--r-n", type=float, default=_P.candidates.symmetry.r_n,
                       help="neighbourhood radius r_N, metres (default: %(default)s)")
-    plan.add_argument("--k", type=float, default=_P.candidates.symmetry.filter.min_radius_ratio,
+    plan.add_argument("--k", type=float, default=_P.candidates.symmetry.filter.k,
                       help="radius filter: keep spheres with r >= k r_max")
     plan.add_argument("--mu", type=float, default=_P.trial.quality.mu, help="friction coefficient (default: %(default)s)")
     plan.add_argument("--samples", type=int, default=_P.medial_axis.samples, help="surface samples for the medial axis")

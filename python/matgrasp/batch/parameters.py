@@ -74,7 +74,7 @@ def hand_spec(hand) -> Dict[str, str]:
 
 
 def base_parameters(*, hand="armar3_right", r_n=_P.candidates.symmetry.r_n,
-                    k=_P.candidates.symmetry.filter.min_radius_ratio, mu=_P.trial.quality.mu, seed=0,
+                    k=_P.candidates.symmetry.filter.k, mu=_P.trial.quality.mu, seed=0,
                     samples=_P.medial_axis.samples, max_seeds: Optional[int] = _P.candidates.max_seeds) -> dict:
     """The validated planning parameters shared by every object of a batch."""
     if isinstance(seed, bool) or not isinstance(seed, numbers.Integral) or seed < 0:

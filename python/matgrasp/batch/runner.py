@@ -22,6 +22,7 @@ from matgrasp.batch.outdir import locked_output_dir
 from matgrasp.batch.parameters import base_parameters, expand_grid, parameters_hash
 from matgrasp.batch.summary import summary_table
 from matgrasp.batch.task import Task, base_record, run_task
+from matgrasp.overrides import with_overrides
 from matgrasp.planning.planner import _P  # the defaults, from the C++ options structs
 
 _MANIFEST_INTERVAL = 2.0  # seconds between manifest rewrites during a run, at least
@@ -105,27 +106,48 @@ def _progress_bar(total: int, progress: Optional[bool]):
                 dynamic_ncols=True, mininterval=0.5, smoothing=0.1)
 
 
-def plan_many(inputs: Sequence, out_dir, *, grid: Optional[dict] = None, hand="armar3_right",
-              r_n: float = _P.candidates.symmetry.r_n, k: float = _P.candidates.symmetry.filter.min_radius_ratio,
-              mu: float = _P.trial.quality.mu, seed: int = 0, samples: int = _P.medial_axis.samples,
-              max_seeds: Optional[int] = _P.candidates.max_seeds, units=None, target_size: Optional[float] = None,
-              recursive: bool = False, workers: Optional[int] = None, scheduler: Optional[str] = None,
-              client=None, force: bool = False, timeout: Optional[float] = None, threads_per_object: int = 1,
-              memory_limit: Optional[int] = None, progress: Optional[bool] = None) -> BatchResult:
+@dataclasses.dataclass(frozen=True)
+class BatchOptions:
+    """What a batch does with each object: the planning parameters (as in plan_grasps; ``k``
+    keeps spheres with r >= k r_max, the paper's r_min = k r_max) and the limits of one
+    object's task. force: replan objects whose output exists with the same content hash and
+    parameters (skipped otherwise). timeout: seconds per object before it is stopped and
+    recorded as "timeout"; memory_limit: bytes of address space per object.
+    threads_per_object: threads of one plan (results do not depend on it)."""
+
+    hand: str = "armar3_right"
+    r_n: float = _P.candidates.symmetry.r_n
+    k: float = _P.candidates.symmetry.filter.k
+    mu: float = _P.trial.quality.mu
+    seed: int = 0
+    samples: int = _P.medial_axis.samples
+    max_seeds: Optional[int] = _P.candidates.max_seeds
+    force: bool = False
+    timeout: Optional[float] = None
+    threads_per_object: int = 1
+    memory_limit: Optional[int] = None
+
+    def parameters(self) -> dict:
+        """The planning parameters, as base_parameters takes them."""
+        return dict(hand=self.hand, r_n=self.r_n, k=self.k, mu=self.mu, seed=self.seed, samples=self.samples,
+                    max_seeds=self.max_seeds)
+
+
+def plan_many(inputs: Sequence, out_dir, *, grid: Optional[dict] = None, units=None, target_size: Optional[float] = None,
+              recursive: bool = False, workers: Optional[int] = None, scheduler: Optional[str] = None, client=None,
+              progress: Optional[bool] = None, options: Optional[BatchOptions] = None, **overrides) -> BatchResult:
     """Plan grasps of every object in ``inputs`` with every setting of ``grid``.
 
     inputs: mesh files, folders, list files (see inputs.expand_inputs); out_dir: where
     ``<object>.<params-hash>.npz`` (GraspSet.save) and manifest.json / manifest.csv go.
-    grid: {"r_n": [...], "k": [...], "mu": [...]} sweeps those parameters (others from the
-    keyword arguments, as in plan_grasps). units, target_size: as in load_mesh, for objects
-    whose list line names no units. workers: processes of the default LocalCluster (default:
-    the cores); scheduler: address of an existing Dask scheduler instead (its workers must
-    import matgrasp and see the same paths); client: an existing distributed.Client.
-    force: replan objects whose output exists with the same content hash and parameters
-    (skipped otherwise). timeout: seconds per object before it is stopped and recorded as
-    "timeout"; memory_limit: bytes of address space per object. threads_per_object: threads
-    of one plan (results do not depend on it). progress: a bar on stderr (None: only on a
-    terminal).
+    options: BatchOptions, the planning parameters and each object's limits (keyword arguments
+    override its fields: ``plan_many(files, out, r_n=0.02, timeout=60)``). grid: {"r_n": [...],
+    "k": [...], "mu": [...]} sweeps those parameters (the others from ``options``). units,
+    target_size: as in load_mesh, for objects whose list line names no units. workers:
+    processes of the default LocalCluster (default: the cores); scheduler: address of an
+    existing Dask scheduler instead (its workers must import matgrasp and see the same
+    paths); client: an existing distributed.Client. progress: a bar on stderr (None: only on
+    a terminal).
 
     Returns a BatchResult. Failed objects are records (status failed / timeout / crashed with
     the error), never exceptions. On KeyboardInterrupt the workers are stopped, the manifest
@@ -136,17 +158,17 @@ def plan_many(inputs: Sequence, out_dir, *, grid: Optional[dict] = None, hand="a
         raise ValueError(f"out_dir must be a folder path, got {out_dir!r}")
     if sum(x is not None for x in (workers, scheduler, client)) > 1:
         raise ValueError("workers, scheduler and client are alternatives: give at most one")
+    o = with_overrides(BatchOptions, options, overrides)
     workers = _check_positive("workers", workers, int)
-    timeout = _check_positive("timeout", timeout)
-    memory_limit = _check_positive("memory_limit", memory_limit, int)
-    threads_per_object = _check_positive("threads_per_object", threads_per_object, int) or 1
+    timeout = _check_positive("timeout", o.timeout)
+    memory_limit = _check_positive("memory_limit", o.memory_limit, int)
+    threads_per_object = _check_positive("threads_per_object", o.threads_per_object, int) or 1
     if scheduler is not None:
         check_scheduler_address(scheduler)
     out_dir = os.path.abspath(os.fspath(out_dir))
     tasks = make_tasks(inputs, out_dir, grid=grid, units=units, target_size=target_size, recursive=recursive,
-                       force=force, timeout=timeout, threads_per_object=threads_per_object,
-                       memory_limit=memory_limit, hand=hand, r_n=r_n, k=k, mu=mu, seed=seed, samples=samples,
-                       max_seeds=max_seeds)
+                       force=o.force, timeout=timeout, threads_per_object=threads_per_object,
+                       memory_limit=memory_limit, **o.parameters())
     if client is None:
         _distributed()  # a missing extra is said before the output folder is touched
     import matgrasp

@@ -119,7 +119,7 @@ def run_execute(args, out=print) -> int:
                 continue
             got = run_trials(mesh, gs, name=name, trials=count, seed=seed, conditions=(condition,),
                              pictures=output, progress=lambda t: out(trial_line(t)), database=database,
-                             placement=placement, first=len(trials), options=options)
+                             placement=placement, first=len(trials), execution=options)
             trials += got
         if output is not None:
             _write_records(output / f"execution_{name}.json", trials)

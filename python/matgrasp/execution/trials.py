@@ -17,11 +17,12 @@ import dataclasses
 import math
 import time
 from pathlib import Path
-from typing import Any, Dict, Optional
+from typing import Any, Dict, Optional, Tuple
 
 import numpy as np
 
 from matgrasp.fileio import atomic_write
+from matgrasp.overrides import with_overrides
 
 from matgrasp.execution.platform import select_at_stand
 from matgrasp.execution.records import AttemptRecord
@@ -116,55 +117,83 @@ def check_support(grasp_set, placement) -> None:
                       stacklevel=3)
 
 
-def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed: int = 0,
-               conditions=("servo_error",), robot=None, scene=None, joint_offset_std: Optional[float] = None,
-               options: ExecutionOptions = ExecutionOptions(), shake: bool = True,
-               pictures: Optional[Path] = None, picture_conditions=None, progress=None, database=None,
-               placement=None, first: int = 0, mass: Optional[float] = None, friction: Optional[float] = None,
-               robot_errors: Optional[dict] = None):
-    """Run ``trials`` seeded placements x ``conditions``; returns a list of Trial. Pictures
-    (external camera at pre-grasp, grasp and lift) of the first placement of each condition
-    go to ``pictures`` (a folder) when given, for ``picture_conditions`` (default all).
-    ``progress(trial)`` is called after each. Perception conditions estimate the object's pose
-    from the head cameras with ``database`` (a matgrasp.perception.ObjectDatabase holding
-    ``name``), select and execute with that estimate; ground truth only judges the outcome.
-    ``placement``: how the object stands on the table (default ``placement_for(mesh, name)``:
-    the paper's set-up for the bundled objects); the grasps should be planned for its table
-    plane (a warning says when they were not). ``first``: the number of the first placement
-    (attempts of one object over several resting poses are numbered on). ``mass`` (kg) and
-    ``friction`` (against the fingers): the simulated object's, when given (default: density
-    200 kg/m^3 and friction 1.0, sim_object's). ``robot_errors``: in the conditions with a
-    calibration error, the errors besides the joint offsets (SimulatedArmar's link_error_std,
-    camera_error_std, image_noise_std; default REALISTIC_ERRORS; {} for joint offsets alone,
-    the error the self-calibration models exactly)."""
+@dataclasses.dataclass(frozen=True)
+class TrialOptions:
+    """What run_trials tries, on what world.
+
+    trials: seeded placements (>= 1), numbered from ``first`` (attempts of one object over
+    several resting poses are numbered on), each tried in every one of ``conditions``
+    (CONDITIONS). shake: after a lift, shake the hand (HoldMonitor.shake) to judge how well it
+    holds. joint_offset_std (rad): the calibration error's joint offsets (default
+    DEFAULT_JOINT_OFFSET_STD); robot_errors: in the conditions with a calibration error, the
+    errors besides the joint offsets (SimulatedArmar's link_error_std, camera_error_std,
+    image_noise_std; default REALISTIC_ERRORS; {} for joint offsets alone, the error the
+    self-calibration models exactly). mass (kg), friction (against the fingers): the simulated
+    object's (default: density 200 kg/m^3 and friction 1.0, sim_object's). execution: the
+    sequence's ExecutionOptions (each condition sets its servoing and self-calibration)."""
+
+    trials: int = 10
+    seed: int = 0
+    first: int = 0
+    conditions: Tuple[str, ...] = ("servo_error",)
+    shake: bool = True
+    joint_offset_std: Optional[float] = None
+    robot_errors: Optional[Dict[str, float]] = None
+    mass: Optional[float] = None
+    friction: Optional[float] = None
+    execution: ExecutionOptions = ExecutionOptions()
+
+    def __post_init__(self):
+        if int(self.trials) != self.trials or self.trials < 1:
+            raise ValueError(f"trials: expected an integer >= 1, got {self.trials!r}")
+        for c in self.conditions:
+            if c not in CONDITIONS:
+                raise ValueError(f"conditions: unknown {c!r}; known: {list(CONDITIONS)}")
+        if not isinstance(self.execution, ExecutionOptions):
+            raise TypeError(f"TrialOptions.execution: expected an ExecutionOptions, got {type(self.execution).__name__}")
+
+
+def run_trials(mesh, grasp_set, *, name: str = "object", placement=None, database=None, robot=None, scene=None,
+               pictures: Optional[Path] = None, picture_conditions=None, progress=None,
+               options: Optional[TrialOptions] = None, **overrides):
+    """Run ``trials`` seeded placements x ``conditions`` (TrialOptions; keyword arguments
+    override its fields: ``run_trials(mesh, gs, trials=3, conditions=("open_loop",))``);
+    returns a list of Trial. Pictures (external camera at pre-grasp, grasp and lift) of the
+    first placement of each condition go to ``pictures`` (a folder) when given, for
+    ``picture_conditions`` (default all). ``progress(trial)`` is called after each.
+    Perception conditions estimate the object's pose from the head cameras with ``database``
+    (a matgrasp.perception.ObjectDatabase holding ``name``), select and execute with that
+    estimate; ground truth only judges the outcome. ``placement``: how the object stands on
+    the table (default ``placement_for(mesh, name)``: the paper's set-up for the bundled
+    objects); the grasps should be planned for its table plane (a warning says when they were
+    not). Raises ValueError for an unknown condition or a perception condition without a
+    database that knows ``name``."""
     from matgrasp.execution.placement import placement_for
     from matgrasp.robot import load_robot, standard_scene
     from matgrasp.sim import sim_object
     from matgrasp.sim.armar import DEFAULT_JOINT_OFFSET_STD, REALISTIC_ERRORS, SimulatedArmar
     from matgrasp.sim.monitor import HoldMonitor
-    for c in conditions:
-        if c not in CONDITIONS:
-            raise ValueError(f"conditions: unknown {c!r}; known: {list(CONDITIONS)}")
+    o = with_overrides(TrialOptions, options, overrides)
+    for c in o.conditions:
         if CONDITIONS[c].get("perception") and (database is None or name not in database.names):
             raise ValueError(f"conditions: {c!r} needs a database (matgrasp.perception.ObjectDatabase) that knows {name!r}")
-    if trials < 1:
-        raise ValueError(f"trials: expected >= 1, got {trials}")
+    execution, seed = o.execution, o.seed
     robot = robot or load_robot()
     scene = scene or standard_scene()
-    std = DEFAULT_JOINT_OFFSET_STD if joint_offset_std is None else joint_offset_std
-    extra = dict(REALISTIC_ERRORS if robot_errors is None else robot_errors)
+    std = DEFAULT_JOINT_OFFSET_STD if o.joint_offset_std is None else o.joint_offset_std
+    extra: Dict[str, Any] = dict(REALISTIC_ERRORS if o.robot_errors is None else o.robot_errors)
     placement = placement_for(mesh, name) if placement is None else placement
     check_support(grasp_set, placement)
-    obj = sim_object(mesh, name, rgba=OBJECT_RGBA, base=placement.base_box(), **object_physics(mesh, mass, friction))
+    obj = sim_object(mesh, name, rgba=OBJECT_RGBA, base=placement.base_box(), **object_physics(mesh, o.mass, o.friction))
     chain = robot.chain(CHAIN)
     out = []
-    for p, pose in enumerate(placements(scene, trials, seed, placement=placement), start=first):
+    for p, pose in enumerate(placements(scene, o.trials, seed, placement=placement), start=o.first):
         # the object as it comes to rest where it was put (some bundled objects fall over)
         probe = SimulatedArmar(obj, pose, scene=scene, settle=0.0)
         rest = probe.settle_object()
         probe.close()
         selections: Dict[float, tuple] = {}   # per platform stand: selection, settled pose, seconds
-        for c in conditions:
+        for c in o.conditions:
             cfg = CONDITIONS[c]
 
             def robot_at(stand_scene, pose, cfg=cfg, p=p):
@@ -174,7 +203,7 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
             sim, here, turn, stand_s = robot_at(scene, rest), scene, 0.0, 0.0
             stands: Dict[float, tuple] = {}
             first_look = None   # perception's look from where the robot stood, kept while it stays
-            if options.move_platform:
+            if execution.move_platform:
                 # where the object is, as this condition knows it: the truth, or a first look
                 t = time.perf_counter()
                 if cfg.get("perception"):
@@ -184,7 +213,7 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
                     cache: Dict[tuple, tuple] = {}   # physics scores: the same at every stand
 
                     def select_here(stand_scene, pose, cache=cache):
-                        return select_for_execution(grasp_set, pose, robot, options, scene=stand_scene,
+                        return select_for_execution(grasp_set, pose, robot, execution, scene=stand_scene,
                                                     object_mesh=mesh, base=placement.base_box(), physics_cache=cache)
 
                     stand = select_at_stand(grasp_set, known, robot, scene, select_here, object_mesh=mesh)
@@ -200,7 +229,7 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
             if turn not in selections:
                 settled = sim.object_pose()
                 t = time.perf_counter()
-                selections[turn] = (select_for_execution(grasp_set, settled, robot, options, scene=here,
+                selections[turn] = (select_for_execution(grasp_set, settled, robot, execution, scene=here,
                                                          object_mesh=mesh, base=placement.base_box()),
                                     settled, time.perf_counter() - t)
             selection, settled, select_s = selections[turn]
@@ -243,7 +272,7 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
                     # back where the calibration left the arm, high over the table: the paths to
                     # the pre-grasp start there, as without perception (from out of view they
                     # collided more often)
-                    move_chain(sim, chain, calibrated_at, options.joint_speed, options.min_move_time)
+                    move_chain(sim, chain, calibrated_at, execution.joint_speed, execution.min_move_time)
                 if believed is None:
                     trial = Trial(p, c, settled, AttemptRecord(), False, "not_recognized", platform_turn=turn,
                                   stands=stands)
@@ -253,13 +282,13 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
                         progress(trial)
                     continue
                 t_select = time.perf_counter()
-                chosen = select_for_execution(grasp_set, believed, robot, options, scene=here, object_mesh=mesh,
+                chosen = select_for_execution(grasp_set, believed, robot, execution, scene=here, object_mesh=mesh,
                                               base=placement.base_box())
                 chosen_s = time.perf_counter() - t_select
             if calibration is None:
                 t = time.perf_counter()
             rec = execute_grasp(sim, grasp_set, believed, robot, scene=here, object_mesh=mesh, selection=chosen,
-                                options=dataclasses.replace(options, visual_servoing=cfg["servo"],
+                                options=dataclasses.replace(execution, visual_servoing=cfg["servo"],
                                                             self_calibration=cfg.get("calibrate", True)),
                                 calibration=calibration, on_stage=on_stage)
             trial = Trial(p, c, settled, rec, False, rec.reason or "incomplete",
@@ -279,7 +308,7 @@ def run_trials(mesh, grasp_set, *, name: str = "object", trials: int = 10, seed:
                 gt = monitor.judge()
                 trial.success, trial.reason = gt.success, gt.reason
                 trial.rise, trial.slip, trial.contacts = gt.rise, gt.slip, gt.contacts
-                if shake and gt.success:
+                if o.shake and gt.success:
                     trial.shake_held = monitor.shake(gt).shake_held
             trial.wall_seconds = time.perf_counter() - t
             if frames and pictures is not None:

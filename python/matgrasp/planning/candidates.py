@@ -15,19 +15,19 @@ _C = _core.CandidateOptions()
 CLASS_NAMES = tuple(name for name, _ in sorted(_core.SymmetryClass.__members__.items(), key=lambda kv: int(kv[1])))
 
 
-def symmetry_options(r_n: float = _S.r_n, k: float = _S.filter.min_radius_ratio,
+def symmetry_options(r_n: float = _S.r_n, k: float = _S.filter.k,
                      min_object_angle: float = _S.filter.min_object_angle, max_diameter: Optional[float] = None,
                      *, axis_threshold: float = _S.axis_threshold, plane_threshold: float = _S.plane_threshold,
                      min_neighbours: int = _S.min_neighbours, threads: int = _S.threads,
                      stage: str = "local_symmetry") -> _core.LocalSymmetryOptions:
     """A LocalSymmetryOptions from keyword arguments (checked when used)."""
     return arguments.fill(_core.LocalSymmetryOptions(), stage, r_n=r_n, **{
-        "filter.min_radius_ratio": k, "filter.min_object_angle": min_object_angle,
+        "filter.k": k, "filter.min_object_angle": min_object_angle,
         "filter.max_diameter": max_diameter}, axis_threshold=axis_threshold,
         plane_threshold=plane_threshold, min_neighbours=min_neighbours, threads=threads)
 
 
-def local_symmetry(medial_axis: _core.MedialAxis, r_n: float = _S.r_n, k: float = _S.filter.min_radius_ratio,
+def local_symmetry(medial_axis: _core.MedialAxis, r_n: float = _S.r_n, k: float = _S.filter.k,
                    min_object_angle: float = _S.filter.min_object_angle, max_diameter: Optional[float] = None,
                    **options) -> _core.LocalSymmetry:
     """Local symmetry of every medial sphere (paper Sec. II-D).
@@ -62,7 +62,7 @@ def candidate_options(r_n: Optional[float] = None, k: Optional[float] = None,
     if symmetry is not None:
         o.symmetry = symmetry.options
     arguments.fill(o, stage, **{
-        "symmetry.r_n": r_n, "symmetry.filter.min_radius_ratio": k,
+        "symmetry.r_n": r_n, "symmetry.filter.k": k,
         "symmetry.filter.min_object_angle": min_object_angle, "symmetry.filter.max_diameter": max_diameter,
         "symmetry.axis_threshold": axis_threshold, "symmetry.plane_threshold": plane_threshold,
         "symmetry.min_neighbours": min_neighbours, "symmetry.threads": threads},

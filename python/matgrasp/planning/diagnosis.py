@@ -59,7 +59,7 @@ def why_no_grasp(grasp_set, mesh, hand: Optional[_core.HandModel] = None) -> Lis
                                           "approach)" if palm is not None else ""))
     top = counts.most_common(1)[0][0] if counts else ""
     if not len(grasp_set):
-        lines.append("try: no candidate at all; a smaller r_n or k (min_radius_ratio) keeps more medial spheres")
+        lines.append("try: no candidate at all; a smaller r_n or k (r >= k r_max) keeps more medial spheres")
     elif top == "support_collision":
         lines.append(f"try: the table blocks {counts[top]} of {n} candidates (the hand cannot reach the object "
                      "without crossing it); another resting pose, a base plate under the object "

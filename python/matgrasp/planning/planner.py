@@ -23,7 +23,7 @@ from matgrasp.planning.trial import trial_options
 _P = _core.PlannerOptions()  # defaults, from the C++ options structs
 
 
-def planner_options(r_n: float = _P.candidates.symmetry.r_n, k: float = _P.candidates.symmetry.filter.min_radius_ratio,
+def planner_options(r_n: float = _P.candidates.symmetry.r_n, k: float = _P.candidates.symmetry.filter.k,
                     mu: float = _P.trial.quality.mu, seed: int = 0, *, samples: int = _P.medial_axis.samples,
                     min_object_angle: float = _P.candidates.symmetry.filter.min_object_angle,
                     max_diameter: Optional[float] = None, max_seeds: Optional[int] = _P.candidates.max_seeds,
@@ -49,7 +49,7 @@ def planner_options(r_n: float = _P.candidates.symmetry.r_n, k: float = _P.candi
 
 
 def run_planner(mesh: MeshLike, hand="armar3_right", r_n: float = _P.candidates.symmetry.r_n,
-                k: float = _P.candidates.symmetry.filter.min_radius_ratio, mu: float = _P.trial.quality.mu,
+                k: float = _P.candidates.symmetry.filter.k, mu: float = _P.trial.quality.mu,
                 seed: int = 0, *, medial_axis: Optional[_core.MedialAxis] = None, progress: bool = False,
                 **options) -> Tuple[_core.Plan, GraspSet]:
     """``plan_grasps`` that also returns the C++ Plan: every stage's result (medial axis,
@@ -76,7 +76,7 @@ def run_planner(mesh: MeshLike, hand="armar3_right", r_n: float = _P.candidates.
 
 
 def plan_grasps(mesh: MeshLike, hand="armar3_right", r_n: float = _P.candidates.symmetry.r_n,
-                k: float = _P.candidates.symmetry.filter.min_radius_ratio, mu: float = _P.trial.quality.mu,
+                k: float = _P.candidates.symmetry.filter.k, mu: float = _P.trial.quality.mu,
                 seed: int = 0, **options) -> GraspSet:
     """Plan grasps of a known object (paper Sec. II).
 

@@ -59,25 +59,25 @@ class ReachabilityMap:
     shape: np.ndarray
     keys: np.ndarray
     counts: np.ndarray
-    samples: int
+    joint_samples: int
     seed: int
     build_seconds: float = 0.0
 
     # --- building -------------------------------------------------------------------------
 
     @classmethod
-    def build(cls, robot, chain: str = ARM_CHAIN, frame: str = "gcp", samples: int = 1_000_000,
+    def build(cls, robot, chain: str = ARM_CHAIN, frame: str = "gcp", joint_samples: int = 1_000_000,
               resolution: Tuple[float, float] = (0.05, 0.2), bounds=None, seed: int = 0,
               progress=None) -> "ReachabilityMap":
-        """Sample ``samples`` joint vectors (seeded) and count them per cell.
+        """Sample ``joint_samples`` joint vectors (seeded) and count them per cell.
 
         resolution: (position m, orientation rad). bounds: ((3,) lower, (3,) upper) corners
         of the position grid in the robot frame; default the box around 200,000 samples of
         a fixed seed, one cell wider on every side (the same for every map of this chain and
         frame, so maps of different sizes share one grid). progress: callable(done, total)."""
-        samples = int(samples)
+        samples = int(joint_samples)
         if samples < 1:
-            raise ValueError(f"samples: expected a positive count, got {samples}")
+            raise ValueError(f"joint_samples: expected a positive count, got {joint_samples}")
         pos_res, ori_res = (float(v) for v in resolution)
         if not (pos_res > 0 and 0 < ori_res <= np.pi):
             raise ValueError(f"resolution: expected (position > 0 m, 0 < orientation <= pi rad), got {resolution}")
@@ -98,7 +98,7 @@ class ReachabilityMap:
                           int(np.ceil(2 * np.pi / ori_res - 1e-9))])
         m = cls(robot=robot.name, chain=chain, frame=frame, origin=lower, position_resolution=pos_res,
                 orientation_resolution=ori_res, shape=np.concatenate([n_pos, n_ori]),
-                keys=np.zeros(0, np.int64), counts=np.zeros(0, np.uint32), samples=samples, seed=int(seed))
+                keys=np.zeros(0, np.int64), counts=np.zeros(0, np.uint32), joint_samples=samples, seed=int(seed))
         rng = np.random.default_rng(seed)
         keys, counts = m.keys, m.counts.astype(np.int64)
         pending, n_pending = [], 0
@@ -197,7 +197,7 @@ class ReachabilityMap:
         return frac, xs, ys
 
     def __repr__(self) -> str:
-        return (f"<ReachabilityMap {self.robot}/{self.chain}/{self.frame}: {self.samples} samples, "
+        return (f"<ReachabilityMap {self.robot}/{self.chain}/{self.frame}: {self.joint_samples} joint samples, "
                 f"{len(self.keys)} of {self.num_cells} cells hit, {self.position_resolution} m x "
                 f"{self.orientation_resolution} rad>")
 
@@ -208,7 +208,7 @@ class ReachabilityMap:
         return save_map(path, FORMAT, dict(
             robot=self.robot, chain=self.chain, frame=self.frame, origin=self.origin,
             position_resolution=self.position_resolution, orientation_resolution=self.orientation_resolution,
-            shape=self.shape, keys=self.keys, counts=self.counts, samples=self.samples, seed=self.seed,
+            shape=self.shape, keys=self.keys, counts=self.counts, joint_samples=self.joint_samples, seed=self.seed,
             build_seconds=self.build_seconds))
 
     @classmethod
@@ -218,7 +218,7 @@ class ReachabilityMap:
                    origin=z["origin"].astype(float), position_resolution=float(z["position_resolution"]),
                    orientation_resolution=float(z["orientation_resolution"]), shape=z["shape"].astype(np.int64),
                    keys=z["keys"].astype(np.int64), counts=z["counts"].astype(np.uint32),
-                   samples=int(z["samples"]), seed=int(z["seed"]), build_seconds=float(z["build_seconds"]))
+                   joint_samples=int(z["joint_samples"] if "joint_samples" in z else z["samples"]), seed=int(z["seed"]), build_seconds=float(z["build_seconds"]))
 
 
 def _merge(keys: np.ndarray, counts: np.ndarray, new_ids: np.ndarray):

@@ -73,18 +73,18 @@ class FoldedReachabilityMap:
     keys: np.ndarray
     sectors: np.ndarray
     counts: np.ndarray
-    samples: int
+    joint_samples: int
     seed: int
     build_seconds: float = 0.0
 
     @classmethod
-    def build(cls, robot, chain: str = ARM_CHAIN, frame: str = "gcp", samples: int = 1_000_000,
+    def build(cls, robot, chain: str = ARM_CHAIN, frame: str = "gcp", joint_samples: int = 1_000_000,
               resolution: Tuple[float, float] = (0.05, 0.2), seed: int = 0, progress=None) -> "FoldedReachabilityMap":
-        """Sample ``samples`` joint vectors of the chain (the same seeded stream as
+        """Sample ``joint_samples`` joint vectors of the chain (the same seeded stream as
         ReachabilityMap.build) and record per canonical cell the arm-alone azimuth sectors."""
-        samples = int(samples)
+        samples = int(joint_samples)
         if samples < 1:
-            raise ValueError(f"samples: expected a positive count, got {samples}")
+            raise ValueError(f"joint_samples: expected a positive count, got {joint_samples}")
         pos_res, ori_res = (float(v) for v in resolution)
         if not (pos_res > 0 and 0 < ori_res <= np.pi):
             raise ValueError(f"resolution: expected (position > 0 m, 0 < orientation <= pi rad), got {resolution}")
@@ -105,7 +105,7 @@ class FoldedReachabilityMap:
         m = cls(robot=robot.name, chain=chain, frame=frame, axis_xy=axis_xy, yaw_limits=np.array([lo, hi]),
                 origin=origin, position_resolution=pos_res, orientation_resolution=ori_res,
                 shape=np.concatenate([n_pos, n_ori]), keys=np.zeros(0, np.int64),
-                sectors=np.zeros(0, np.uint64), counts=np.zeros(0, np.uint32), samples=samples, seed=int(seed))
+                sectors=np.zeros(0, np.uint64), counts=np.zeros(0, np.uint32), joint_samples=samples, seed=int(seed))
         rng = np.random.default_rng(seed)
         acc = (np.zeros(0, np.int64), np.zeros(0, np.uint64), np.zeros(0, np.int64))
         pending, n_pending, done = [], 0, 0
@@ -222,7 +222,7 @@ class FoldedReachabilityMap:
         return frac, xs, ys
 
     def __repr__(self) -> str:
-        return (f"<FoldedReachabilityMap {self.robot}/{self.chain}/{self.frame}: {self.samples} samples, "
+        return (f"<FoldedReachabilityMap {self.robot}/{self.chain}/{self.frame}: {self.joint_samples} joint samples, "
                 f"{len(self.keys)} of {int(np.prod(self.shape.astype(np.int64)))} canonical cells hit, "
                 f"{self.position_resolution} m x {self.orientation_resolution} rad>")
 
@@ -234,7 +234,7 @@ class FoldedReachabilityMap:
         """Write an .npz atomically (a temporary file beside it, then a rename)."""
         return save_map(path, FORMAT, dict(
             robot=self.robot, chain=self.chain, frame=self.frame, position_resolution=self.position_resolution,
-            orientation_resolution=self.orientation_resolution, samples=self.samples, seed=self.seed,
+            orientation_resolution=self.orientation_resolution, joint_samples=self.joint_samples, seed=self.seed,
             build_seconds=self.build_seconds, **{k: getattr(self, k) for k in self._FIELDS}))
 
     @classmethod
@@ -242,7 +242,7 @@ class FoldedReachabilityMap:
         z = load_map(path, FORMAT)
         return cls(robot=str(z["robot"]), chain=str(z["chain"]), frame=str(z["frame"]),
                    position_resolution=float(z["position_resolution"]),
-                   orientation_resolution=float(z["orientation_resolution"]), samples=int(z["samples"]),
+                   orientation_resolution=float(z["orientation_resolution"]), joint_samples=int(z["joint_samples"] if "joint_samples" in z else z["samples"]),
                    seed=int(z["seed"]), build_seconds=float(z["build_seconds"]), **{k: z[k] for k in cls._FIELDS})
 
 

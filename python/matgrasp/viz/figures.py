@@ -234,21 +234,21 @@ def _shape_edges(shape):
     return np.array(segs)
 
 
-def draw_grasp(ax, mesh, hand, grasps, g, normals: bool = True, lw: float = 0.7):
-    """Grasp ``g`` of ``grasps`` on a 3D axis: the object (grey), the hand's collision shapes at
+def draw_grasp(ax, mesh, hand, grasp_set, g, normals: bool = True, lw: float = 0.7):
+    """Grasp ``g`` of ``grasp_set`` on a 3D axis: the object (grey), the hand's collision shapes at
     the grasp's pose and joint values (blue wireframe), its contacts (red) with their inward
     normals when ``normals``; the axes fitted to all of it. Returns the contact points (C, 3)."""
     V = np.asarray(mesh.vertices)
     draw_object(ax, mesh, alpha=0.35)
-    pose = grasps.poses[g]
+    pose = grasp_set.poses[g]
     pts = [V]
-    for shape, local in zip(hand.collision_shapes, hand.shape_poses(grasps.joint_values[g])):
+    for shape, local in zip(hand.collision_shapes, hand.shape_poses(grasp_set.joint_values[g])):
         T = pose @ local
         segs = _shape_edges(shape) @ T[:3, :3].T + T[:3, 3]
         for s in segs:
             ax.plot(*s.T, color="tab:blue", lw=lw)
         pts.append(segs.reshape(-1, 3))
-    p, nrm = grasps.contacts(g)
+    p, nrm = grasp_set.contacts(g)
     if len(p):
         ax.scatter(*p.T, color="red", s=18 if normals else 14, depthshade=False)
         if normals:
@@ -259,25 +259,25 @@ def draw_grasp(ax, mesh, hand, grasps, g, normals: bool = True, lw: float = 0.7)
     return p
 
 
-def grasp_figure(mesh, hand, grasps, indices=None, title="", path=None, columns=3):
+def grasp_figure(mesh, hand, grasp_set, indices=None, title="", path=None, columns=3):
     """Tried grasps: the object (grey), the hand's collision shapes at the final pose and
     joint values (blue wireframe), contacts (red) with inward normals; status and epsilon in
     each title. indices: any grasps of the set (default: the three best force-closure ones,
     or the first three), ``columns`` panels per row."""
     from matplotlib.lines import Line2D
     if indices is None:
-        indices = list(grasps.best(3)) or list(range(min(3, len(grasps))))
+        indices = list(grasp_set.best(3)) or list(range(min(3, len(grasp_set))))
     indices = [int(g) for g in indices]
     for g in indices:
-        if not 0 <= g < len(grasps):
-            raise ValueError(f"grasp_figure: grasp {g} is not in the set (0..{len(grasps) - 1})")
+        if not 0 <= g < len(grasp_set):
+            raise ValueError(f"grasp_figure: grasp {g} is not in the set (0..{len(grasp_set) - 1})")
     cols = max(1, min(columns, len(indices)))
     rows = max(1, -(-len(indices) // cols))
     fig = new_figure(4.6 * cols, 4.8 * rows)
     for n, g in enumerate(indices):
         ax = fig.add_subplot(rows, cols, n + 1, projection="3d")
-        p = draw_grasp(ax, mesh, hand, grasps, g)
-        ax.set_title(f"grasp {g}: {grasps.status[g]}\nepsilon {grasps.epsilon[g]:.4f}, {len(p)} contacts", fontsize=9)
+        p = draw_grasp(ax, mesh, hand, grasp_set, g)
+        ax.set_title(f"grasp {g}: {grasp_set.status[g]}\nepsilon {grasp_set.epsilon[g]:.4f}, {len(p)} contacts", fontsize=9)
     if indices:
         fig.axes[0].legend(handles=[Line2D([], [], color="tab:blue", label=f"{hand.name} collision shapes"),
                                     Line2D([], [], color="red", marker="o", ms=4, label="contact, inward normal")],

@@ -161,7 +161,7 @@ def assert_confirmed_by_fk(arm, sel, world, approach_world, distance=0.1):
 def test_with_a_real_map_what_is_kept_is_confirmed_and_the_far_grasp_dropped(robot, constructed, gcp_world):
     gs, T_obj, world, approach_world = constructed
     arm = robot.chain("torso_right_arm")
-    rmap = ReachabilityMap.build(robot, samples=200_000, seed=1, resolution=(0.05, 0.4))
+    rmap = ReachabilityMap.build(robot, joint_samples=200_000, seed=1, resolution=(0.05, 0.4))
     sel = select_grasps(gs, T_obj, robot, reachability=rmap, collision=False, ik=IKOptions(max_restarts=200, timeout=1.0))
     # The grasp 2 m away lies outside the map's position grid, so no cell can hold it.
     far = gcp_world[4, :3, 3]
@@ -201,7 +201,7 @@ def test_bad_input(robot, constructed):
         select_grasps(gs, np.eye(3), robot)
     with pytest.raises(ValueError, match="pregrasp_distance"):
         select_grasps(gs, T_obj, robot, pregrasp_distance=-1)
-    rmap = ReachabilityMap.build(robot, chain="right_arm", samples=1000, bounds=([-1, -1, 0], [1, 1, 2]))
+    rmap = ReachabilityMap.build(robot, chain="right_arm", joint_samples=1000, bounds=([-1, -1, 0], [1, 1, 2]))
     with pytest.raises(ValueError, match="reachability"):
         select_grasps(gs, T_obj, robot, reachability=rmap)
     with pytest.raises(TypeError, match="ik_restarts"):       # a misspelt option is named, not ignored
@@ -214,7 +214,7 @@ def test_folded_map_and_determinism(robot, constructed, gcp_world):
     from matgrasp.robot import FoldedReachabilityMap
     gs, T_obj, world, approach_world = constructed
     arm = robot.chain("torso_right_arm")
-    fmap = FoldedReachabilityMap.build(robot, samples=20_000, seed=1, resolution=(0.05, 0.4))
+    fmap = FoldedReachabilityMap.build(robot, joint_samples=20_000, seed=1, resolution=(0.05, 0.4))
     sel = select_grasps(gs, T_obj, robot, reachability=fmap, collision=False, ik=IKOptions(max_restarts=200, timeout=1.0))
     # 2 m away is beyond the map's reach from the yaw axis (its rho grid), whatever the yaw.
     far = gcp_world[4, :3, 3]

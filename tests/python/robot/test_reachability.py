@@ -19,8 +19,8 @@ def robot():
 
 @pytest.fixture(scope="module")
 def maps(robot):
-    return (ReachabilityMap.build(robot, samples=30_000, seed=4),
-            ReachabilityMap.build(robot, samples=70_000, seed=4))
+    return (ReachabilityMap.build(robot, joint_samples=30_000, seed=4),
+            ReachabilityMap.build(robot, joint_samples=70_000, seed=4))
 
 
 def test_fewer_samples_give_a_subset(maps):
@@ -94,16 +94,16 @@ def test_save_load_round_trip_and_bad_input(tmp_path, robot, maps):
     back = ReachabilityMap.load(path)
     for field in ("keys", "counts", "origin", "shape"):
         assert np.array_equal(getattr(back, field), getattr(m, field))
-    assert (back.frame, back.chain, back.samples, back.seed) == (m.frame, m.chain, m.samples, m.seed)
+    assert (back.frame, back.chain, back.joint_samples, back.seed) == (m.frame, m.chain, m.joint_samples, m.seed)
     with pytest.raises(ValueError, match="path"):
         m.save(tmp_path / "map.json")
     np.savez(tmp_path / "other.npz", a=1)
     with pytest.raises(ValueError, match="path"):
         ReachabilityMap.load(tmp_path / "other.npz")
     with pytest.raises(ValueError, match="samples"):
-        ReachabilityMap.build(robot, samples=0)
+        ReachabilityMap.build(robot, joint_samples=0)
     with pytest.raises(ValueError, match="resolution"):
-        ReachabilityMap.build(robot, samples=10, resolution=(0.05, 0))
+        ReachabilityMap.build(robot, joint_samples=10, resolution=(0.05, 0))
     with pytest.raises(ValueError, match="poses"):
         m.is_reachable(np.eye(3))
 
@@ -115,8 +115,8 @@ from matgrasp.robot import FoldedReachabilityMap
 
 @pytest.fixture(scope="module")
 def folded(robot):
-    return (FoldedReachabilityMap.build(robot, samples=30_000, seed=4),
-            FoldedReachabilityMap.build(robot, samples=70_000, seed=4))
+    return (FoldedReachabilityMap.build(robot, joint_samples=30_000, seed=4),
+            FoldedReachabilityMap.build(robot, joint_samples=70_000, seed=4))
 
 
 def test_folded_map_holds_its_samples_at_every_yaw(robot, folded):
@@ -158,6 +158,6 @@ def test_folded_map_save_load_and_bad_chain(tmp_path, robot, folded):
     with pytest.raises(ValueError, match="path"):
         ReachabilityMap.load(tmp_path / "folded.npz")
     with pytest.raises(ValueError, match="chain"):
-        FoldedReachabilityMap.build(robot, chain="head", frame="left_camera_optical", samples=100)
+        FoldedReachabilityMap.build(robot, chain="head", frame="left_camera_optical", joint_samples=100)
     frac, xs, ys = m.slice_fraction(1.05)
     assert frac.shape == (len(xs), len(ys)) and 0 < frac.max() <= 1

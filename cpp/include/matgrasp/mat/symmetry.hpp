@@ -8,7 +8,7 @@ namespace matgrasp {
 
 struct SphereFilterOptions {
   double min_object_angle = 2.0943951023931953;  // 120 deg: "do not touch" below
-  double min_radius_ratio = 0.0;                 // k in r >= k r_max (paper: 0.3, 0.5, 0.7)
+  double k = 0.0;                                // k in r >= k r_max (paper: 0.3, 0.5, 0.7)
   double max_diameter = 0.0;                     // > 0: drop spheres with 2r above it (hand aperture)
 };
 
