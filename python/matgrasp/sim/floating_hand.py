@@ -251,19 +251,9 @@ class FloatingHandRig:
         "grasp", "closed" and "lifted" (for pictures)."""
         closing_shift = self._close(grasp_pose, joint_values, squeeze, close_time, settle_time, on_stage)
         m, d = self.model, self.data
-        touching = self.fingers_in_contact()
-        in_hand0 = self._object_in_hand()
-        z0 = self.object_pose()[2, 3]
         m.opt.gravity[:] = (0, 0, -9.81)
-        p0 = d.mocap_pos[0].copy()
-        self._run(lift_time, mocap_from=p0, mocap_to=p0 + [0, 0, lift])
-        self._run(hold_time)
-        if on_stage:
-            on_stage("lifted")
-        rise = float(self.object_pose()[2, 3] - z0)
-        slip = float(np.linalg.norm(self._object_in_hand() - in_hand0))
-        end_touch = self.fingers_in_contact()
-        held, reason = _outcome(rise, slip, closing_shift, touching, end_touch, min_rise, max_slip)
+        held, reason, rise, slip, end_touch, in_hand0 = self._lift_and_judge(
+            closing_shift, lift, lift_time, hold_time, min_rise, max_slip, on_stage)
         shake_held, shake_slip = None, float("nan")
         if shake and held:
             shake_slip = 0.0
@@ -277,6 +267,25 @@ class FloatingHandRig:
             shake_held = shake_slip < max_slip
         return HoldResult(bool(held), rise, slip, closing_shift, end_touch, shake_held, shake_slip, reason)
 
+
+    def _lift_and_judge(self, closing_shift, lift, lift_time, hold_time, min_rise, max_slip, on_stage):
+        """Lift the closed hand ``lift`` m in ``lift_time`` s, hold ``hold_time`` s, and judge:
+        (held, reason, rise m, slip m, fingers touching at the end, the object in the hand's
+        frame before the lift)."""
+        d = self.data
+        touching = self.fingers_in_contact()
+        in_hand0 = self._object_in_hand()
+        z0 = self.object_pose()[2, 3]
+        p0 = d.mocap_pos[0].copy()
+        self._run(lift_time, mocap_from=p0, mocap_to=p0 + [0, 0, lift])
+        self._run(hold_time)
+        if on_stage:
+            on_stage("lifted")
+        rise = float(self.object_pose()[2, 3] - z0)
+        slip = float(np.linalg.norm(self._object_in_hand() - in_hand0))
+        end_touch = self.fingers_in_contact()
+        held, reason = _outcome(rise, slip, closing_shift, touching, end_touch, min_rise, max_slip)
+        return held, reason, rise, slip, end_touch, in_hand0
 
     def settle(self, object_pose, seconds: float = 1.0) -> np.ndarray:
         """Where the object comes to rest on the table from ``object_pose`` (4, 4), under
@@ -355,18 +364,8 @@ class FloatingHandRig:
         closing_shift = float(np.linalg.norm(self.object_pose()[:3, 3] - start))
         if on_stage:
             on_stage("closed")
-        touching = self.fingers_in_contact()
-        in_hand0 = self._object_in_hand()
-        z0 = self.object_pose()[2, 3]
-        p0 = d.mocap_pos[0].copy()
-        self._run(lift_time, mocap_from=p0, mocap_to=p0 + [0, 0, lift])
-        self._run(hold_time)
-        if on_stage:
-            on_stage("lifted")
-        rise = float(self.object_pose()[2, 3] - z0)
-        slip = float(np.linalg.norm(self._object_in_hand() - in_hand0))
-        end_touch = self.fingers_in_contact()
-        held, reason = _outcome(rise, slip, closing_shift, touching, end_touch, min_rise, max_slip)
+        held, reason, rise, slip, end_touch, in_hand0 = self._lift_and_judge(
+            closing_shift, lift, lift_time, hold_time, min_rise, max_slip, on_stage)
         held_load = float("nan")
         if held and load > 0:
             held_load = load
