@@ -172,7 +172,6 @@ def run_trials(mesh, grasp_set, *, name: str = "object", placement=None, databas
     from matgrasp.robot import load_robot, standard_scene
     from matgrasp.sim import sim_object
     from matgrasp.sim.armar import DEFAULT_JOINT_OFFSET_STD, REALISTIC_ERRORS, SimulatedArmar
-    from matgrasp.sim.monitor import HoldMonitor
     o = with_overrides(TrialOptions, options, overrides)
     for c in o.conditions:
         if CONDITIONS[c].get("perception") and (database is None or name not in database.names):
@@ -185,7 +184,8 @@ def run_trials(mesh, grasp_set, *, name: str = "object", placement=None, databas
     placement = placement_for(mesh, name) if placement is None else placement
     check_support(grasp_set, placement)
     obj = sim_object(mesh, name, rgba=OBJECT_RGBA, base=placement.base_box(), **object_physics(mesh, o.mass, o.friction))
-    chain = robot.chain(CHAIN)
+    world = _TrialWorld(mesh, grasp_set, name, database, robot, scene, placement, obj, robot.chain(CHAIN), std, extra,
+                        seed, execution, o.shake, pictures, picture_conditions)
     out = []
     for p, pose in enumerate(placements(scene, o.trials, seed, placement=placement), start=o.first):
         # the object as it comes to rest where it was put (some bundled objects fall over)
@@ -194,131 +194,186 @@ def run_trials(mesh, grasp_set, *, name: str = "object", placement=None, databas
         probe.close()
         selections: Dict[float, tuple] = {}   # per platform stand: selection, settled pose, seconds
         for c in o.conditions:
-            cfg = CONDITIONS[c]
-
-            def robot_at(stand_scene, pose, cfg=cfg, p=p):
-                return SimulatedArmar(obj, pose, scene=stand_scene, joint_offset_std=std if cfg["error"] else 0.0,
-                                      seed=seed * 1000 + p, **(extra if cfg["error"] else {}))
-
-            sim, here, turn, stand_s = robot_at(scene, rest), scene, 0.0, 0.0
-            stands: Dict[float, tuple] = {}
-            first_look = None   # perception's look from where the robot stood, kept while it stays
-            if execution.move_platform:
-                # where the object is, as this condition knows it: the truth, or a first look
-                t = time.perf_counter()
-                if cfg.get("perception"):
-                    first_look = _perceive(sim, database, name, sim.object_pose(), robot, scene, placement, mesh)
-                known = first_look[0] if first_look is not None else sim.object_pose()
-                if known is not None:
-                    cache: Dict[tuple, tuple] = {}   # physics scores: the same at every stand
-
-                    def select_here(stand_scene, pose, cache=cache):
-                        return select_for_execution(grasp_set, pose, robot, execution, scene=stand_scene,
-                                                    object_mesh=mesh, base=placement.base_box(), physics_cache=cache)
-
-                    stand = select_at_stand(grasp_set, known, robot, scene, select_here, object_mesh=mesh)
-                    stands = stand.tried
-                    if stand.turn:
-                        sim.close()
-                        turn, here, first_look = stand.turn, scene.moved(stand.world_change), None
-                        sim = robot_at(here, stand.world_change @ rest)
-                    if not cfg.get("perception") and turn not in selections:
-                        # selected for the true pose at that stand (its seconds are stand_s)
-                        selections[turn] = (stand.selection, sim.object_pose(), 0.0)
-                stand_s = time.perf_counter() - t
-            if turn not in selections:
-                settled = sim.object_pose()
-                t = time.perf_counter()
-                selections[turn] = (select_for_execution(grasp_set, settled, robot, execution, scene=here,
-                                                         object_mesh=mesh, base=placement.base_box()),
-                                    settled, time.perf_counter() - t)
-            selection, settled, select_s = selections[turn]
-            select_s += stand_s
-            monitor = HoldMonitor(sim)
-            frames: Dict[str, np.ndarray] = {}
-            want_pictures = pictures is not None and p == 0 and (picture_conditions is None or c in picture_conditions)
-            at_grasp: Dict[str, np.ndarray] = {}
-
-            def on_stage(stage, sim=sim, monitor=monitor, frames=frames, want=want_pictures, at=at_grasp):
-                if stage == "approach":
-                    at["hand"], at["object"] = sim.hand_pose(), sim.object_pose()
-                if stage == "close":
-                    monitor.grasped()
-                    # the encoders and the true hand when closing: the calibration error there
-                    at["q_close"] = np.array([sim.joint_state().position(n) for n in chain.joint_names])
-                    at["hand_close"] = sim.hand_pose()
-                if want and stage in ("pregrasp", "close", "hold"):
-                    frames[stage] = sim.picture()
-
-            assert settled is not None  # set with the first condition's selection
-            believed, chosen, chosen_s = settled, selection, select_s
-            pose_error = rotation_error = float("nan")
-            calibration = None
-            t = time.perf_counter()
-            if cfg.get("perception"):
-                believed, pose_error, rotation_error = first_look if first_look is not None else \
-                    _perceive(sim, database, name, settled, robot, here, placement, mesh)
-                if believed is not None and cfg["servo"] and cfg.get("calibrate", True):
-                    # the self-calibration finds the cameras' turn on their mount: look again
-                    # through the corrected cameras, or the object would stay where the
-                    # turned ones put it while the servo puts the hand where it is (the first
-                    # look keeps the calibration's arm off the object)
-                    from matgrasp.execution.calibration import CalibratedDriver, calibrate_arm
-                    calibration = calibrate_arm(sim, robot, scene=here, object_mesh=mesh, object_pose=believed)
-                    calibrated_at = chain_q(sim, chain)
-                    believed, pose_error, rotation_error = _perceive(
-                        CalibratedDriver(sim, calibration.offsets, calibration.camera_rotation), database, name,
-                        settled, robot, here, placement, mesh)
-                    # back where the calibration left the arm, high over the table: the paths to
-                    # the pre-grasp start there, as without perception (from out of view they
-                    # collided more often)
-                    move_chain(sim, chain, calibrated_at, execution.joint_speed, execution.min_move_time)
-                if believed is None:
-                    trial = Trial(p, c, settled, AttemptRecord(), False, "not_recognized", platform_turn=turn,
-                                  stands=stands)
-                    out.append(trial)
-                    sim.close()
-                    if progress:
-                        progress(trial)
-                    continue
-                t_select = time.perf_counter()
-                chosen = select_for_execution(grasp_set, believed, robot, execution, scene=here, object_mesh=mesh,
-                                              base=placement.base_box())
-                chosen_s = time.perf_counter() - t_select
-            if calibration is None:
-                t = time.perf_counter()
-            rec = execute_grasp(sim, grasp_set, believed, robot, scene=here, object_mesh=mesh, selection=chosen,
-                                options=dataclasses.replace(execution, visual_servoing=cfg["servo"],
-                                                            self_calibration=cfg.get("calibrate", True)),
-                                calibration=calibration, on_stage=on_stage)
-            trial = Trial(p, c, settled, rec, False, rec.reason or "incomplete",
-                          select_seconds=chosen_s, pose_error=pose_error, rotation_error=rotation_error,
-                          platform_turn=turn, stands=stands)
-            trial.physics_check = _physics_score(chosen, rec.grasp)
-            if "q_close" in at_grasp:
-                trial.hand_error = _model_error(chain, at_grasp, None)
-                if rec.calibration:
-                    trial.calibrated_hand_error = _model_error(chain, at_grasp, rec.calibration["offsets"])
-            if at_grasp and rec.grasp >= 0:
-                wanted = at_grasp["object"] @ grasp_set.poses[rec.grasp]
-                trial.grasp_error = float(np.linalg.norm(at_grasp["hand"][:3, 3] - wanted[:3, 3]))
-                cos = (np.trace(wanted[:3, :3].T @ at_grasp["hand"][:3, :3]) - 1) / 2
-                trial.grasp_rotation_error = float(np.arccos(np.clip(cos, -1.0, 1.0)))
-            if rec.completed:
-                gt = monitor.judge()
-                trial.success, trial.reason = gt.success, gt.reason
-                trial.rise, trial.slip, trial.contacts = gt.rise, gt.slip, gt.contacts
-                if o.shake and gt.success:
-                    trial.shake_held = monitor.shake(gt).shake_held
-            trial.wall_seconds = time.perf_counter() - t
-            if frames and pictures is not None:
-                _save_frames(Path(pictures) / f"execution_{name}_{c}.png", frames,
-                             f"{name}, placement {p}, {c}: {'success' if trial.success else 'FAIL'} ({trial.reason})")
-            sim.close()
+            trial = _attempt(world, p, c, rest, selections)
             out.append(trial)
             if progress:
                 progress(trial)
     return out
+
+
+@dataclasses.dataclass
+class _TrialWorld:
+    """What every attempt of one run_trials call shares: the object (mesh, grasps, name, its
+    simulated body and placement), the robot and its errors, the perception database, the
+    options and where pictures go."""
+
+    mesh: Any
+    grasp_set: Any
+    name: str
+    database: Any
+    robot: Any
+    scene: Any
+    placement: Any
+    obj: Any
+    chain: Any
+    std: float
+    extra: Dict[str, Any]
+    seed: int
+    execution: ExecutionOptions
+    shake: bool
+    pictures: Optional[Path]
+    picture_conditions: Any
+
+
+def _attempt(w: _TrialWorld, p: int, c: str, rest: np.ndarray, selections: Dict[float, tuple]) -> Trial:
+    """Placement ``p`` (the object at rest at ``rest``) in condition ``c``: the robot with the
+    condition's errors, the platform's stand, selection (kept in ``selections`` per stand
+    for the conditions after it), perception, execution and the judgement."""
+    from matgrasp.sim.monitor import HoldMonitor
+    # the world's parts by the names the steps below use
+    mesh, grasp_set, name, database, robot = w.mesh, w.grasp_set, w.name, w.database, w.robot
+    placement, chain, execution, pictures, picture_conditions = w.placement, w.chain, w.execution, w.pictures, \
+        w.picture_conditions
+
+    cfg = CONDITIONS[c]
+    sim, here, turn, stands, first_look, stand_s = _robot_at_its_stand(w, p, cfg, rest, selections)
+    selection, settled, select_s = selections[turn]
+    select_s += stand_s
+    monitor = HoldMonitor(sim)
+    frames: Dict[str, np.ndarray] = {}
+    want_pictures = pictures is not None and p == 0 and (picture_conditions is None or c in picture_conditions)
+    at_grasp: Dict[str, np.ndarray] = {}
+
+    def on_stage(stage, sim=sim, monitor=monitor, frames=frames, want=want_pictures, at=at_grasp):
+        if stage == "approach":
+            at["hand"], at["object"] = sim.hand_pose(), sim.object_pose()
+        if stage == "close":
+            monitor.grasped()
+            # the encoders and the true hand when closing: the calibration error there
+            at["q_close"] = np.array([sim.joint_state().position(n) for n in chain.joint_names])
+            at["hand_close"] = sim.hand_pose()
+        if want and stage in ("pregrasp", "close", "hold"):
+            frames[stage] = sim.picture()
+
+    assert settled is not None  # set with the first condition's selection
+    believed, chosen, chosen_s = settled, selection, select_s
+    pose_error = rotation_error = float("nan")
+    calibration = None
+    t = time.perf_counter()
+    if cfg.get("perception"):
+        believed, pose_error, rotation_error = first_look if first_look is not None else \
+            _perceive(sim, database, name, settled, robot, here, placement, mesh)
+        if believed is not None and cfg["servo"] and cfg.get("calibrate", True):
+            # the self-calibration finds the cameras' turn on their mount: look again
+            # through the corrected cameras, or the object would stay where the
+            # turned ones put it while the servo puts the hand where it is (the first
+            # look keeps the calibration's arm off the object)
+            from matgrasp.execution.calibration import CalibratedDriver, calibrate_arm
+            calibration = calibrate_arm(sim, robot, scene=here, object_mesh=mesh, object_pose=believed)
+            calibrated_at = chain_q(sim, chain)
+            believed, pose_error, rotation_error = _perceive(
+                CalibratedDriver(sim, calibration.offsets, calibration.camera_rotation), database, name,
+                settled, robot, here, placement, mesh)
+            # back where the calibration left the arm, high over the table: the paths to
+            # the pre-grasp start there, as without perception (from out of view they
+            # collided more often)
+            move_chain(sim, chain, calibrated_at, execution.joint_speed, execution.min_move_time)
+        if believed is None:
+            sim.close()
+            return Trial(p, c, settled, AttemptRecord(), False, "not_recognized", platform_turn=turn,
+                         stands=stands)
+        t_select = time.perf_counter()
+        chosen = select_for_execution(grasp_set, believed, robot, execution, scene=here, object_mesh=mesh,
+                                      base=placement.base_box())
+        chosen_s = time.perf_counter() - t_select
+    if calibration is None:
+        t = time.perf_counter()
+    rec = execute_grasp(sim, grasp_set, believed, robot, scene=here, object_mesh=mesh, selection=chosen,
+                        options=dataclasses.replace(execution, visual_servoing=cfg["servo"],
+                                                    self_calibration=cfg.get("calibrate", True)),
+                        calibration=calibration, on_stage=on_stage)
+    trial = Trial(p, c, settled, rec, False, rec.reason or "incomplete",
+                  select_seconds=chosen_s, pose_error=pose_error, rotation_error=rotation_error,
+                  platform_turn=turn, stands=stands)
+    trial.physics_check = _physics_score(chosen, rec.grasp)
+    _judge(trial, rec, at_grasp, monitor, chain, grasp_set, w.shake)
+    trial.wall_seconds = time.perf_counter() - t
+    if frames and pictures is not None:
+        _save_frames(Path(pictures) / f"execution_{name}_{c}.png", frames,
+                     f"{name}, placement {p}, {c}: {'success' if trial.success else 'FAIL'} ({trial.reason})")
+    sim.close()
+    return trial
+
+def _robot_at_its_stand(w: _TrialWorld, p: int, cfg: dict, rest: np.ndarray, selections: Dict[float, tuple]):
+    """The simulated robot with condition ``cfg``'s errors, where it stands: moved beside the
+    table (select_at_stand) when no grasp selected from its own stand passes the physics
+    check. Fills ``selections`` for that stand (selection, settled pose, seconds) when not
+    yet there. Returns (sim, scene there, turn, stands tried, perception's first look or
+    None, seconds spent choosing the stand)."""
+    from matgrasp.sim.armar import SimulatedArmar
+    mesh, grasp_set, name, database, robot, scene = w.mesh, w.grasp_set, w.name, w.database, w.robot, w.scene
+    placement, obj, std, extra, seed, execution = w.placement, w.obj, w.std, w.extra, w.seed, w.execution
+
+    def robot_at(stand_scene, pose, cfg=cfg, p=p):
+        return SimulatedArmar(obj, pose, scene=stand_scene, joint_offset_std=std if cfg["error"] else 0.0,
+                              seed=seed * 1000 + p, **(extra if cfg["error"] else {}))
+
+    sim, here, turn, stand_s = robot_at(scene, rest), scene, 0.0, 0.0
+    stands: Dict[float, tuple] = {}
+    first_look = None   # perception's look from where the robot stood, kept while it stays
+    if execution.move_platform:
+        # where the object is, as this condition knows it: the truth, or a first look
+        t = time.perf_counter()
+        if cfg.get("perception"):
+            first_look = _perceive(sim, database, name, sim.object_pose(), robot, scene, placement, mesh)
+        known = first_look[0] if first_look is not None else sim.object_pose()
+        if known is not None:
+            cache: Dict[tuple, tuple] = {}   # physics scores: the same at every stand
+
+            def select_here(stand_scene, pose, cache=cache):
+                return select_for_execution(grasp_set, pose, robot, execution, scene=stand_scene,
+                                            object_mesh=mesh, base=placement.base_box(), physics_cache=cache)
+
+            stand = select_at_stand(grasp_set, known, robot, scene, select_here, object_mesh=mesh)
+            stands = stand.tried
+            if stand.turn:
+                sim.close()
+                turn, here, first_look = stand.turn, scene.moved(stand.world_change), None
+                sim = robot_at(here, stand.world_change @ rest)
+            if not cfg.get("perception") and turn not in selections:
+                # selected for the true pose at that stand (its seconds are stand_s)
+                selections[turn] = (stand.selection, sim.object_pose(), 0.0)
+        stand_s = time.perf_counter() - t
+    if turn not in selections:
+        settled = sim.object_pose()
+        t = time.perf_counter()
+        selections[turn] = (select_for_execution(grasp_set, settled, robot, execution, scene=here,
+                                                 object_mesh=mesh, base=placement.base_box()),
+                            settled, time.perf_counter() - t)
+    return sim, here, turn, stands, first_look, stand_s
+
+
+def _judge(trial: Trial, rec: AttemptRecord, at_grasp: Dict[str, np.ndarray], monitor, chain, grasp_set,
+           shake: bool) -> None:
+    """Fill ``trial`` with the ground truth: the calibration error at the grasp (with and
+    without the self-calibration's offsets), how far the hand ended from where the grasp wants
+    it, and, for an attempt that completed, the monitor's judgement (and the shake after a
+    success when ``shake``)."""
+    if "q_close" in at_grasp:
+        trial.hand_error = _model_error(chain, at_grasp, None)
+        if rec.calibration:
+            trial.calibrated_hand_error = _model_error(chain, at_grasp, rec.calibration["offsets"])
+    if at_grasp and rec.grasp >= 0:
+        wanted = at_grasp["object"] @ grasp_set.poses[rec.grasp]
+        trial.grasp_error = float(np.linalg.norm(at_grasp["hand"][:3, 3] - wanted[:3, 3]))
+        cos = (np.trace(wanted[:3, :3].T @ at_grasp["hand"][:3, :3]) - 1) / 2
+        trial.grasp_rotation_error = float(np.arccos(np.clip(cos, -1.0, 1.0)))
+    if rec.completed:
+        gt = monitor.judge()
+        trial.success, trial.reason = gt.success, gt.reason
+        trial.rise, trial.slip, trial.contacts = gt.rise, gt.slip, gt.contacts
+        if shake and gt.success:
+            trial.shake_held = monitor.shake(gt).shake_held
 
 
 def _physics_score(selection, grasp: int) -> str:
