@@ -31,6 +31,11 @@ _HEADER = struct.Struct("<Q")
 _START_LIMIT = 120.0  # seconds for a child to import matgrasp, even on a loaded machine
 
 
+class BatchStopped(KeyboardInterrupt):
+    """run_isolated's ``should_stop`` said stop: the batch was interrupted (a KeyboardInterrupt,
+    so that code which stops on Ctrl-C stops on it too)."""
+
+
 @dataclasses.dataclass
 class Outcome:
     """What became of an isolated call. kind: "ok" (value holds the return value), "error"
@@ -140,7 +145,7 @@ class _Child:
                 if len(buf) >= need > _HEADER.size:
                     return pickle.loads(bytes(buf[_HEADER.size:need]))
             elif should_stop is not None and should_stop():
-                raise KeyboardInterrupt("stopped by the batch")
+                raise BatchStopped("stopped by the batch")
 
 
 _local = threading.local()
@@ -192,7 +197,7 @@ def run_isolated(fn: Callable, args: tuple = (), *, timeout: Optional[float] = N
     sys.path). timeout: seconds before the child is killed (Outcome "timeout"); memory_limit:
     bytes of address space of the child (an allocation beyond it fails as MemoryError in the
     call); should_stop: polled every ``poll`` seconds while waiting; when it returns True the
-    child is killed and KeyboardInterrupt is raised. An interrupt or error in the waiting
+    child is killed and BatchStopped (a KeyboardInterrupt) is raised. An interrupt or error in the waiting
     parent kills the child too (it is mid-call); the next call starts a fresh one.
     """
     if timeout is not None and not timeout > 0:

@@ -21,7 +21,7 @@ import numpy as np
 
 import matgrasp
 from matgrasp.batch.inputs import Units
-from matgrasp.batch.isolation import run_isolated
+from matgrasp.batch.isolation import BatchStopped, run_isolated
 from matgrasp.batch.manifest import PARTIAL_DIR
 
 #: Seconds between looks at the batch's stop event while a child plans (one scheduler round
@@ -131,11 +131,21 @@ def _stop_signal(stop_event: Optional[str]) -> Optional[Callable[[], bool]]:
 
 def run_task(task: Task, stop_event: Optional[str] = None) -> dict:
     """Plan one task in an isolated child; always returns a record (status ok, skipped,
-    failed, timeout or crashed), except when the batch is stopped (KeyboardInterrupt)."""
+    failed, timeout or crashed). When the batch's stop event is set, the child is killed and
+    the record says failed, "stopped: the batch was interrupted" (the batch no longer reads
+    it); a KeyboardInterrupt of this process still propagates."""
     t0 = time.perf_counter()
     try:
         outcome = run_isolated(plan_object, (task,), timeout=task.timeout, memory_limit=task.memory_limit,
                                should_stop=_stop_signal(stop_event), poll=STOP_POLL)
+    except BatchStopped:
+        # Returned, not raised: a KeyboardInterrupt out of a Dask executor thread is printed as
+        # an unhandled error with its traceback when the worker shuts down (Ctrl-C test, load 3).
+        shutil.rmtree(task.partial_dir, ignore_errors=True)
+        record = base_record(task)
+        record.update(status="failed", error="stopped: the batch was interrupted",
+                      seconds=time.perf_counter() - t0, worker=socket.gethostname())
+        return record
     except BaseException:
         shutil.rmtree(task.partial_dir, ignore_errors=True)
         raise

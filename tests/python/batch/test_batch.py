@@ -278,6 +278,21 @@ def test_timeout_is_recorded_and_leaves_no_partial_file(tmp_path, client):
     assert leftovers(out) == [] and not list(out.glob("*.npz"))
 
 
+def test_a_task_stopped_by_the_batch_returns_a_record_and_leaves_nothing(tmp_path, monkeypatch):
+    # The batch's stop event set while a worker plans: the child is killed and the task ends
+    # with a record (a KeyboardInterrupt out of a Dask executor thread would be printed as an
+    # unhandled error with its traceback). The mug with 200,000 samples cannot finish before
+    # the first poll of the event (see the timeout test).
+    from matgrasp.batch import task as task_module
+    from matgrasp.batch.runner import make_tasks
+    out = tmp_path / "out"
+    (task,) = make_tasks([bundled_objects()["mug"]], str(out), samples=200000)
+    monkeypatch.setattr(task_module, "_stop_signal", lambda event: (lambda: True))
+    record = task_module.run_task(task, "matgrasp-batch-stop-test")
+    assert record["status"] == "failed" and record["error"] == "stopped: the batch was interrupted"
+    assert not os.path.exists(task.partial_dir) and not list(out.glob("*.npz"))
+
+
 # --- the command line: a killed run and Ctrl-C ------------------------------------------------
 
 def _batch_process(args, **kw):
