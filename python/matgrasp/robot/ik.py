@@ -153,14 +153,19 @@ def solve_ik(chain: KinematicChain, target, frame: str = "gcp", q0=None, *, opti
     return IKResult(False, q, ep, eo, iterations, n_restarts, clock() - start, reason)
 
 
+_EYE6 = np.eye(6)
+
+
 def _limited_step(q, J, e, lam, lo, hi):
     """One damped step dq = J^T (J J^T + lam I)^-1 e with the joint-limit active set: a joint
     at its limit that the step pushes further is taken out of J and the step solved again.
     One pose (q (D,), J (6, D), e (6,), lam scalar) or many ((N, D), (N, 6, D), (N, 6), (N,))."""
-    lam_i = np.asarray(lam, dtype=float)[..., None, None] * np.eye(6)
+    one = J.ndim == 2   # (the plain 2D forms keep one pose's step as fast as before it served both)
+    lam_i = lam * _EYE6 if one else np.asarray(lam)[:, None, None] * _EYE6
+    rhs = e[..., None]
     for _ in range(3):
-        y = np.linalg.solve(J @ np.swapaxes(J, -1, -2) + lam_i, e[..., None])
-        qn = q + (np.swapaxes(J, -1, -2) @ y)[..., 0]
+        Jt = J.T if one else np.swapaxes(J, 1, 2)
+        qn = q + (Jt @ np.linalg.solve(J @ Jt + lam_i, rhs))[..., 0]
         blocked = ((qn < lo) & (q <= lo + 1e-12)) | ((qn > hi) & (q >= hi - 1e-12))
         if not blocked.any():
             break
