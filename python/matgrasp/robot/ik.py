@@ -88,11 +88,10 @@ class IKOptions:
                 raise ValueError(f"IKOptions.{name}: expected a positive number, got {v!r}")
         if not (np.isfinite(self.error_damping) and self.error_damping >= 0):
             raise ValueError(f"IKOptions.error_damping: expected a number >= 0, got {self.error_damping!r}")
-        for name in ("max_restarts", "iterations_per_start"):
+        for name, least in (("max_restarts", 0), ("iterations_per_start", 1)):
             v = getattr(self, name)
-            if int(v) != v or v < (0 if name == "max_restarts" else 1):
-                raise ValueError(f"IKOptions.{name}: expected a{' non-negative' if name == 'max_restarts' else ' positive'} "
-                                 f"integer, got {v!r}")
+            if int(v) != v or v < least:
+                raise ValueError(f"IKOptions.{name}: expected an integer >= {least}, got {v!r}")
 
 
 def solve_ik(chain: KinematicChain, target, frame: str = "gcp", q0=None, *, options: Optional[IKOptions] = None,
