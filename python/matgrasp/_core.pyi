@@ -1080,6 +1080,14 @@ class CandidateOptions:
     @top_down_rolls.setter
     def top_down_rolls(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
+    @property
+    def top_down_tilt(self) -> float:
+        """
+        radians, 0 = off: each top-down approach also tilted by +- this about the hand's +y
+        """
+    @top_down_tilt.setter
+    def top_down_tilt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class Candidates:
     """
     Candidate grasps: target, approach and hand orientation.

@@ -16,6 +16,8 @@ void expose_candidates(py::module_& m) {
                      "against it; zero = off")
       .def_readwrite("top_down_rolls", &CandidateOptions::top_down_rolls,
                      "hand orientations of the top-down approaches over a half turn (twins with flipped)")
+      .def_readwrite("top_down_tilt", &CandidateOptions::top_down_tilt,
+                     "radians, 0 = off: each top-down approach also tilted by +- this about the hand's +y")
       .def_readwrite("spread", &CandidateOptions::spread, "metres, 0 = off")
       .def_readwrite("max_seeds", &CandidateOptions::max_seeds, "0 = all seed spheres")
       .def_readwrite("seed", &CandidateOptions::seed);

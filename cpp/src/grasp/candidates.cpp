@@ -75,7 +75,8 @@ Candidates candidate_grasps(const MedialAxis& ma, const LocalSymmetry& sym, cons
   auto per_seed = [&](std::int32_t i) -> Eigen::Index {
     const bool axis = static_cast<SymmetryClass>(sym.classes[i]) == SymmetryClass::axis;
     const int n = axis ? o.axis_directions : (o.plane_normal_approaches ? 3 : 1);
-    return twins * (n + (has_top_down ? o.top_down_rolls : 0));
+    const int per_roll = o.top_down_tilt > 0 ? 3 : 1;
+    return twins * (n + (has_top_down ? o.top_down_rolls * per_roll : 0));
   };
   Eigen::Index unthinned = 0;
   for (std::int32_t i : seeds) unthinned += per_seed(i);
@@ -134,7 +135,13 @@ Candidates candidate_grasps(const MedialAxis& ma, const LocalSymmetry& sym, cons
       const Vec3 g = up.cross(h);
       for (int k = 0; k < o.top_down_rolls; ++k) {
         const double t = M_PI * k / o.top_down_rolls;
-        add(i, -up, (std::cos(t) * h + std::sin(t) * g).normalized());
+        const Vec3 y = (std::cos(t) * h + std::sin(t) * g).normalized();
+        add(i, -up, y);
+        if (o.top_down_tilt > 0) {
+          const Vec3 side = y.cross(up);  // horizontal, across the hand's +y
+          for (double s : {1.0, -1.0})
+            add(i, (-std::cos(o.top_down_tilt) * up + s * std::sin(o.top_down_tilt) * side).normalized(), y);
+        }
       }
     }
   }
@@ -167,6 +174,8 @@ void check(const CandidateOptions& o) {
           o.top_down.norm());
   require(o.top_down_rolls >= 1 && o.top_down_rolls <= 36, "candidate_grasps", "top_down_rolls", "be in 1..36",
           o.top_down_rolls);
+  require(o.top_down_tilt >= 0 && o.top_down_tilt <= 1.4, "candidate_grasps", "top_down_tilt",
+          "be an angle in [0, 1.4] radians (0 = off)", o.top_down_tilt);
 }
 
 Candidates candidate_grasps(const MedialAxis& ma, const CandidateOptions& o) {

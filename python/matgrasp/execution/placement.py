@@ -87,6 +87,13 @@ TABLE_MAX_SEEDS = 256
 #: candidates; a grasp for 7 and 6 of 10 placements), with every seed 276 of 45,258 and 511 of
 #: 11,244 in 7-9 s.
 TABLE_MIN_FORCE_CLOSURE = 100
+#: ... first, before every seed: the same seeds with the top-down approaches at this many rolls,
+#: each also tilted by TABLE_TILT (radians) about the hand's +y (candidate_grasps'
+#: top_down_tilt; a superset of the first pass's candidates). Why: the moon lying flat (2.3 cm)
+#: got 0 force-closure grasps of 45,000 straight down with every seed (450 s CPU), 171 of 8,820
+#: this way (102 s): a pinch of a thin object needs the thumb lower than the fingers.
+TABLE_TILT_ROLLS = 6
+TABLE_TILT = 0.6
 
 
 #: ... and the hand is kept this far above the table (m): a hand planned to graze it ends a
@@ -102,8 +109,11 @@ def plan_for_placement(mesh, placement: Placement, hand="armar3_right", seed: in
     """``plan_grasps`` for the object standing as ``placement`` says: the table as support
     plane raised by ``clearance`` (m), top grasps of flat parts (plane_normal_approaches), every
     seed also approached from straight above at several hand rolls (top_down), and
-    TABLE_MAX_SEEDS seeds, or every seed when those give fewer than TABLE_MIN_FORCE_CLOSURE
-    force-closure grasps (keyword arguments override); neighbours: where even every seed gives
+    TABLE_MAX_SEEDS seeds; where those give fewer than TABLE_MIN_FORCE_CLOSURE force-closure
+    grasps, the same seeds again with the top-down approaches at TABLE_TILT_ROLLS rolls and
+    tilted by +-TABLE_TILT, and where that is still too few, every seed (the pass with more
+    force-closure grasps is kept; keyword arguments override, and giving max_seeds,
+    top_down_rolls or top_down_tilt turns these fallbacks off); neighbours: where even every seed gives
     fewer than TABLE_MIN_FORCE_CLOSURE, add the force-closure neighbours of those found
     (planning.neighbours; off by default: on the held-out split, seed 2, it turned one attempt
     into a success and one success into no grasp selected, and on the dev split it changed
@@ -121,9 +131,14 @@ def plan_for_placement(mesh, placement: Placement, hand="armar3_right", seed: in
                               max_seeds=TABLE_MAX_SEEDS)
     kw.update(options)
     gs = matgrasp.plan_grasps(mesh, hand=hand, seed=seed, **kw)
-    if "max_seeds" not in options and gs.force_closure.sum() < TABLE_MIN_FORCE_CLOSURE:
+    fallback = not {"max_seeds", "top_down_rolls", "top_down_tilt"} & set(options)
+    if fallback and gs.force_closure.sum() < TABLE_MIN_FORCE_CLOSURE:
+        tilted: Dict[str, Any] = dict(kw, top_down_rolls=TABLE_TILT_ROLLS, top_down_tilt=TABLE_TILT)
+        gs = matgrasp.plan_grasps(mesh, hand=hand, seed=seed, **tilted)
+    if fallback and gs.force_closure.sum() < TABLE_MIN_FORCE_CLOSURE:
         every_seed: Dict[str, Any] = dict(kw, max_seeds=None)
-        gs = matgrasp.plan_grasps(mesh, hand=hand, seed=seed, **every_seed)
+        more = matgrasp.plan_grasps(mesh, hand=hand, seed=seed, **every_seed)
+        gs = more if more.force_closure.sum() > gs.force_closure.sum() else gs
     if neighbours:
         gs = with_neighbours(gs, mesh, hand, below=TABLE_MIN_FORCE_CLOSURE)
     if top is not None:
@@ -217,4 +232,5 @@ def placement_for(mesh, name: Optional[str] = None) -> Placement:
 
 
 __all__ = ["Placement", "by_resting_pose", "default_placement", "dropped_placements", "upright_equivalent", "placement_for", "plan_for_placement", "bundled_placements", "stable_up_axes",
-           "MIN_TIPPING_ANGLE", "TABLE_CLEARANCE", "TABLE_MAX_SEEDS", "TABLE_MIN_FORCE_CLOSURE"]
+           "MIN_TIPPING_ANGLE", "TABLE_CLEARANCE", "TABLE_MAX_SEEDS", "TABLE_MIN_FORCE_CLOSURE",
+           "TABLE_TILT", "TABLE_TILT_ROLLS"]

@@ -54,6 +54,7 @@ def candidate_options(r_n: Optional[float] = None, k: Optional[float] = None,
                       flipped: bool = _C.flipped, plane_normal_approaches: bool = _C.plane_normal_approaches,
                       spread: Optional[float] = None, max_seeds: Optional[int] = None, seed: int = _C.seed,
                       top_down=None, top_down_rolls: int = _C.top_down_rolls,
+                      top_down_tilt: float = _C.top_down_tilt,
                       threads: int = _S.threads, symmetry: Optional[_core.LocalSymmetry] = None,
                       stage: str = "candidate_grasps") -> _core.CandidateOptions:
     """A checked CandidateOptions. Symmetry parameters left None come from ``symmetry`` (when
@@ -74,7 +75,7 @@ def candidate_options(r_n: Optional[float] = None, k: Optional[float] = None,
         if up.shape != (3,) or not np.all(np.isfinite(up)) or np.linalg.norm(up) == 0:
             raise ValueError(f"{stage}: top_down must be a non-zero (3,) direction (the table's up) or None, got {top_down!r}")
         o.top_down = up / np.linalg.norm(up)
-    arguments.fill(o, stage, top_down_rolls=top_down_rolls)
+    arguments.fill(o, stage, top_down_rolls=top_down_rolls, top_down_tilt=top_down_tilt)
     return arguments.checked(o)
 
 
@@ -91,7 +92,9 @@ def candidate_grasps(medial_axis: _core.MedialAxis, r_n: Optional[float] = None,
     table; with a ``support`` in the trial the one from below is dropped). ``top_down`` (the
     table's up direction in the object frame; None: off, the paper's rules) also approaches
     every seed straight down, the hand at ``top_down_rolls`` orientations over a half turn
-    (reachable at any yaw of the object on the table). ``flipped`` adds each candidate with the orientation
+    (reachable at any yaw of the object on the table), and with ``top_down_tilt`` (radians,
+    0 = off) each of those also tilted by +- that angle about the hand's +y (a pinch of a
+    thin object lying flat). ``flipped`` adds each candidate with the orientation
     negated. ``spread`` (metres) keeps at most one seed sphere per cube of that size and
     ``max_seeds`` caps their number (spatially even, seeded by ``seed``): the sphere filter
     keeps thousands of seeds on real objects, and each seed gives up to 8 candidates.

@@ -32,6 +32,7 @@ def planner_options(r_n: float = _P.candidates.symmetry.r_n, k: float = _P.candi
                     max_extent: float = _P.max_extent, support=None,
                     plane_normal_approaches: bool = _P.candidates.plane_normal_approaches, top_down=None,
                     top_down_rolls: int = _P.candidates.top_down_rolls,
+                    top_down_tilt: float = _P.candidates.top_down_tilt,
                     patch_grid: int = _P.trial.patch_grid,
                     lift_off_support: bool = _P.trial.lift_off_support) -> _core.PlannerOptions:
     """A checked PlannerOptions from the keyword arguments of ``plan_grasps``."""
@@ -39,7 +40,8 @@ def planner_options(r_n: float = _P.candidates.symmetry.r_n, k: float = _P.candi
     o.medial_axis = medial_axis_options(samples, seed, stage="plan_grasps")
     o.candidates = candidate_options(r_n, k, min_object_angle, max_diameter, max_seeds=max_seeds,
                                      spread=spread, seed=seed, plane_normal_approaches=plane_normal_approaches,
-                                     top_down=top_down, top_down_rolls=top_down_rolls, stage="plan_grasps")
+                                     top_down=top_down, top_down_rolls=top_down_rolls,
+                                     top_down_tilt=top_down_tilt, stage="plan_grasps")
     if max_seeds is None:
         o.candidates.max_seeds = 0  # every candidate
     o.trial = trial_options(mu, cone_edges, method=method, support=support, patch_grid=patch_grid,
@@ -95,7 +97,8 @@ def plan_grasps(mesh: MeshLike, hand="armar3_right", r_n: float = _P.candidates.
     normals (top grasps of flat objects; off by default, the paper's candidates). top_down,
     top_down_rolls: every seed also approached straight down against ``top_down`` (the
     table's up in the object frame; None: off) at that many hand rolls over a half turn (see
-    candidate_grasps). patch_grid n > 0: a touching box shape (a flat fingertip or jaw pad)
+    candidate_grasps); top_down_tilt (radians, 0 = off): each also tilted by +- that angle
+    about the hand's +y. patch_grid n > 0: a touching box shape (a flat fingertip or jaw pad)
     contacts the object at n x n points over the touching area, not one (see try_grasps).
     lift_off_support (default on, with a support): a grasp the table stopped is tried again
     with the hand lifted off it (see try_grasps).
@@ -144,6 +147,7 @@ def grasp_set(plan: _core.Plan, mesh: _core.TriangleMesh, hand: _core.HandModel,
                            "top_down": (None if not np.any(o.candidates.top_down) else
                                         [float(x) for x in o.candidates.top_down]),
                            "top_down_rolls": int(o.candidates.top_down_rolls),
+                           "top_down_tilt": float(o.candidates.top_down_tilt),
                            "patch_grid": int(o.trial.patch_grid),
                            "lift_off_support": bool(o.trial.lift_off_support)},
             "counts": {"spheres": len(plan.medial_axis), "candidates_all": int(plan.candidates.unthinned),

@@ -201,6 +201,45 @@ def test_top_down_approaches_come_from_above_at_spread_rolls():
         matgrasp.candidate_grasps(ma, top_down=(0, 0, 0))
 
 
+def test_tilted_top_down_approaches_lean_about_the_hand_y_axis():
+    # top_down_tilt t adds, per straight-down approach, two leaning by exactly +-t from
+    # straight down about the hand's +y: the same orientation, the approach still
+    # perpendicular to it, one leaning to each side; the count is the plain one x 3.
+    mesh = box_mesh()
+    ma = matgrasp.medial_axis(mesh, seed=0)
+    up = np.array([0.3, -0.2, 0.93])
+    up /= np.linalg.norm(up)
+    straight = matgrasp.candidate_grasps(ma, top_down=up, top_down_rolls=3)
+    tilt = 0.6
+    tilted = matgrasp.candidate_grasps(ma, top_down=up, top_down_rolls=3, top_down_tilt=tilt)
+    down = lambda c: np.flatnonzero(c.approaches @ up < -1 + 1e-9)
+    lean = np.flatnonzero(np.abs(tilted.approaches @ up + np.cos(tilt)) < 1e-9)
+    assert len(down(tilted)) == len(down(straight)) and len(lean) == 2 * len(down(straight))
+    assert len(tilted) == len(straight) + len(lean) and tilted.unthinned == len(tilted)
+    a, o = tilted.approaches[lean], tilted.orientations[lean]
+    assert np.abs(np.einsum("ij,ij->i", a, o)).max() < 1e-9 and np.abs(o @ up).max() < 1e-9
+    side = np.einsum("ij,ij->i", a, np.cross(o, up))
+    assert np.allclose(np.sort(side), np.repeat([-np.sin(tilt), np.sin(tilt)], len(lean) // 2), atol=1e-9)
+    with pytest.raises(ValueError, match="top_down_tilt"):
+        matgrasp.candidate_grasps(ma, top_down=up, top_down_tilt=-0.1)
+
+
+def test_tilted_approaches_pinch_the_moon_lying_flat():
+    # The bundled moon lying flat is 2.3 cm high: straight down the open hand closes above it
+    # (3 force-closure grasps of 234 with 16 seeds at 6 rolls); leaning 0.6 rad about the
+    # hand's +y brings the thumb down to its rim (10 of 546 when written; the bar is half that).
+    mesh = matgrasp.load_mesh(bundled_objects()["moon"])
+    r = resting_poses(mesh)[0]
+    assert abs(r.normal[2]) > 0.99  # lying on one of its flat faces
+    counts = {}
+    for tilt in (0.0, 0.6):
+        gs = matgrasp.plan_grasps(mesh, support=(r.normal, r.offset + 0.01), plane_normal_approaches=True,
+                                  top_down=r.normal, max_seeds=16, top_down_rolls=6, top_down_tilt=tilt)
+        counts[tilt] = int(gs.force_closure.sum())
+        assert gs.info["parameters"]["top_down_tilt"] == tilt
+    assert counts[0.6] >= 5 and counts[0.6] >= 2 * counts[0.0], counts
+
+
 def test_base_plate_holds_a_toppling_figure_upright():
     pytest.importorskip("mujoco")
     from matgrasp.execution.placement import Placement, placement_for

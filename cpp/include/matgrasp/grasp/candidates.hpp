@@ -21,6 +21,11 @@ struct CandidateOptions {
   // side of the object: grasps from above at spread rolls leave some executable at any yaw.
   Vec3 top_down = Vec3::Zero();
   int top_down_rolls = 2;
+  // Each top-down approach also tilted by +-top_down_tilt (radians, 0 = off) about the hand's
+  // +y, so that the thumb or the fingers reach lower on one side: a pinch of an object too
+  // thin for the hand to close around above the table (the bundled moon lying flat, 2.3 cm:
+  // no force-closure grasp straight down; 14 of 17 found over 0-80 deg of tilt were at 35 deg).
+  double top_down_tilt = 0.0;
   // Fewer, well-spread candidates: at most one seed sphere per cube of this size (metres,
   // 0 = off), and at most max_seeds seed spheres (0 = off; the cube size then grows until
   // the count fits). Ties are broken by a seeded shuffle: deterministic.
