@@ -9,9 +9,10 @@ run on the same placements.
 Per object, ``--drops`` resting poses are drawn with their probabilities (as bench_unseen
 draws them, with its seed per object; until commit 31661bc every object was drawn with
 ``--seed`` itself, so those runs planned other tables than bench_unseen's) and planned with ``plan_for_placement`` (the table 1 cm raised, top-down and
-plane-normal approaches, every seed where 256 give fewer than 100 force-closure grasps; no
-robustness rating). The tried counts differ where one way reaches 100 force-closure grasps
-with 256 seeds and the other falls back to every seed. Reports, per hand, the force-closure grasps per table both ways, the
+plane-normal approaches; where 256 seeds give fewer than 100 force-closure grasps, the same
+seeds with leaning top-down approaches, then every seed; no robustness rating). The tried
+counts differ where one way reaches 100 force-closure grasps in a pass and the other falls
+back to the next. Reports, per hand, the force-closure grasps per table both ways, the
 tables with none, and the planning time. The header names the commit, the load and whether
 the split was tuned on.
 """

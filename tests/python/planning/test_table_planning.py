@@ -423,3 +423,34 @@ def test_a_gripper_stopped_by_the_table_is_lifted_until_its_closed_pads_clear_it
     assert np.array_equal(lifted.poses[kept], stopped.poses[kept])
     for g in down:
         assert lowest_above(hand, lifted.poses[g], lifted.joint_values[g], *table) >= -1e-9
+
+
+@pytest.mark.parametrize("counts, passes, kept", [
+    ((150,), ["first"], "first"),                               # enough: no fallback
+    ((20, 120), ["first", "tilted"], "tilted"),                 # the leaning pass suffices
+    ((20, 40, 300), ["first", "tilted", "every"], "every"),     # every seed, which found more
+    ((20, 60, 30), ["first", "tilted", "every"], "tilted"),     # every seed found fewer: kept out
+])
+def test_plan_for_placement_falls_back_to_leaning_then_every_seed(monkeypatch, counts, passes, kept):
+    # The passes' order and which is kept, with plan_grasps replaced by a recorder that
+    # returns a set with the given number of force-closure grasps per pass.
+    from types import SimpleNamespace
+    from matgrasp.execution import placement as P
+    calls = []
+
+    def fake_plan(mesh, **kw):
+        name = ("every" if kw["max_seeds"] is None else "tilted" if kw.get("top_down_tilt") else "first")
+        calls.append((name, kw))
+        return SimpleNamespace(force_closure=np.ones(counts[len(calls) - 1], bool), name=name)
+
+    monkeypatch.setattr(matgrasp, "plan_grasps", fake_plan)
+    mesh = box_mesh()
+    gs = P.plan_for_placement(mesh, P.Placement(pose_with_up(mesh)), robustness=False)
+    assert [c[0] for c in calls] == passes and gs.name == kept
+    if len(calls) > 1:
+        tilted = calls[1][1]
+        assert tilted["top_down_tilt"] == P.TABLE_TILT and tilted["top_down_rolls"] == P.TABLE_TILT_ROLLS
+        assert tilted["max_seeds"] == P.TABLE_MAX_SEEDS
+    calls.clear()
+    P.plan_for_placement(mesh, P.Placement(pose_with_up(mesh)), robustness=False, top_down_rolls=4)
+    assert [c[0] for c in calls] == ["first"]  # a caller's own rolls turn the fallbacks off
