@@ -48,6 +48,22 @@ HEAD_MOVE_TIME = 0.5
 PATH_STEP = 0.02
 
 
+def chain_within_encoder_limits(chain, offsets: Mapping[str, float]):
+    """A copy of ``chain`` whose joint limits are those a CalibratedDriver with ``offsets`` can
+    really reach, in its (model) angles: the encoder's command is clamped to the URDF's limits,
+    so a model angle q needs q - offset within them, and the joint's own stop holds the true
+    angle (~ q) within them too: [lo + max(off, 0), hi + min(off, 0)] per joint.
+
+    Why: with the URDF's limits, IK after calibration found approach waypoints whose command
+    the driver clamped: on the clown lying down hip_yaw stopped 2.1 deg short of the approach's
+    last waypoint (its offset) and the hand closed 30 mm beside the grasp."""
+    copy = type(chain)(chain.robot, chain.name, chain.reference_q)
+    off = np.array([float(offsets.get(n, 0.0)) for n in chain.joint_names])
+    copy.lower_limits = chain.lower_limits + np.maximum(off, 0.0)
+    copy.upper_limits = chain.upper_limits + np.minimum(off, 0.0)
+    return copy
+
+
 class CalibratedDriver:
     """An ArmarDriver seen through joint offset estimates ``offsets`` {joint: rad}: the true
     angle is taken to be the encoder's plus the offset."""
@@ -347,5 +363,5 @@ def calibrate_arm(driver: ArmarDriver, robot, *, scene=None, object_mesh=None, o
                           driver.time() - t0, w.tolist(), w_std.tolist(), est.translations.tolist())
 
 
-__all__ = ["HEAD_VIEWS", "HEAD_TURN", "CalibratedDriver", "OffsetEstimate", "ArmCalibration", "estimate_joint_offsets", "calibration_poses",
+__all__ = ["HEAD_VIEWS", "HEAD_TURN", "CalibratedDriver", "chain_within_encoder_limits", "OffsetEstimate", "ArmCalibration", "estimate_joint_offsets", "calibration_poses",
            "calibrate_arm", "marker_model", "PRIOR_STD", "MARKER_STD", "LINK_PRIOR_STD", "OUTLIER"]

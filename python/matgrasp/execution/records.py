@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
-from typing import Dict, List, Tuple
+from typing import Dict, List, Optional, Tuple
 
 #: The stages of an attempt in order; ``AttemptRecord.stage`` is the last one reached.
 STAGES = ("select", "calibrate", "pregrasp", "servo", "approach", "close", "lift", "hold", "done")
@@ -19,7 +19,8 @@ class AttemptRecord:
     target after closing (the driver's own sign of holding something); holding: the driver's
     judgement after the hold (at least two DoFs still blocked); calibration: the arm's
     self-calibration used (``ArmCalibration.as_dict()``; empty when none); sim_seconds /
-    wall_seconds per stage and in total."""
+    wall_seconds per stage and in total; arrival_error: the largest joint error (rad) left
+    when the hand closes, at the approach's last waypoint (None: the approach was not reached)."""
 
     grasp: int = -1
     tried: List[Tuple[int, str]] = dataclasses.field(default_factory=list)
@@ -30,6 +31,7 @@ class AttemptRecord:
     fingers_blocked: Tuple[str, ...] = ()
     holding: bool = False
     calibration: Dict[str, object] = dataclasses.field(default_factory=dict)
+    arrival_error: Optional[float] = None
     sim_seconds: Dict[str, float] = dataclasses.field(default_factory=dict)
     wall_seconds: Dict[str, float] = dataclasses.field(default_factory=dict)
 

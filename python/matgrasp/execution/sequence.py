@@ -29,7 +29,7 @@ from matgrasp.execution.gaze import gaze_angles, marker_in_view
 from matgrasp.execution.physics_check import PhysicsCheck, rank_by_physics
 from matgrasp.execution.records import AttemptRecord
 from matgrasp.execution.servo import (CHAIN, HAND_FRAME, EXECUTION_IK, SERVO_THRESHOLD, chain_q, local_ik, move_chain,
-                                      servo_to, step_failed)
+                                      servo_to, step_failed, wait_until_arrived)
 from matgrasp.execution.sweep import HandSweep
 from matgrasp.planning.hand import SQUEEZE, closing_targets
 from matgrasp.robot.driver import ArmarDriver
@@ -315,7 +315,8 @@ def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=N
     if len(selection) == 0:
         record.reason = "no_grasp_selected"
         return record
-    driver = _calibrated(driver, robot, scene, object_mesh, T_obj, calibration, options, record, clock, notify)
+    driver, chain = _calibrated(driver, chain, robot, scene, object_mesh, T_obj, calibration, options, record, clock,
+                                notify)
     dofs = list(driver.hand_dof_names())
     names = list(getattr(grasp_set, "dof_names", []) or dofs)
     if sorted(names) != sorted(dofs):
@@ -361,19 +362,22 @@ class _HandDofs:
         return np.array([v[self.planned.index(d)] for d in self.driver])
 
 
-def _calibrated(driver, robot, scene, object_mesh, T_obj, calibration, o: ExecutionOptions, record, clock, notify):
+def _calibrated(driver, chain, robot, scene, object_mesh, T_obj, calibration, o: ExecutionOptions, record, clock,
+                notify):
     """The driver corrected by ``calibration``, or by calibrate_arm here (visual servoing with
-    self-calibration), or ``driver`` itself when neither applies."""
+    self-calibration), with the chain limited to the joint angles it can reach through it; or
+    ``driver`` and ``chain`` themselves when neither applies."""
     if calibration is None and o.visual_servoing and o.self_calibration:
         from matgrasp.execution.calibration import calibrate_arm
         calibration = calibrate_arm(driver, robot, scene=scene, object_mesh=object_mesh, object_pose=T_obj)
     if calibration is None:
-        return driver
-    from matgrasp.execution.calibration import CalibratedDriver
+        return driver, chain
+    from matgrasp.execution.calibration import CalibratedDriver, chain_within_encoder_limits
     record.calibration = calibration.as_dict()
     clock.stage("calibrate")
     notify("calibrate")
-    return CalibratedDriver(driver, calibration.offsets, calibration.camera_rotation)
+    return (CalibratedDriver(driver, calibration.offsets, calibration.camera_rotation),
+            chain_within_encoder_limits(chain, calibration.offsets))
 
 
 def _drive_to_pregrasp(driver, robot, chain, selection, hand: _HandDofs, checker, object_mesh, T_obj,
@@ -464,7 +468,7 @@ def _approach(driver, chain, T_grasp, waypoints, offset, o: ExecutionOptions, re
     more there (the calibration error changes along the approach)."""
     for q in waypoints:
         move_chain(driver, chain, q, o.joint_speed, o.approach_time / len(waypoints), settle=0.0)
-    driver.wait(0.3)
+    record.arrival_error = wait_until_arrived(driver, chain, waypoints[-1])
     if o.visual_servoing and o.servo_at_grasp:
         final = servo_to(driver, chain, T_grasp, threshold=o.servo_threshold, max_iterations=2,
                          joint_speed=o.joint_speed, min_time=0.3, offset=offset)

@@ -71,6 +71,34 @@ def move_chain(driver: ArmarDriver, chain, q, joint_speed: float, min_time: floa
     return duration
 
 
+#: A chain has arrived when every joint is this close to its command (rad): 1 mrad, 0.6 mm at
+#: the hand from hip_yaw 0.6 m away.
+ARRIVAL_TOLERANCE = 1e-3
+
+
+def wait_until_arrived(driver: ArmarDriver, chain, q, *, tolerance: float = ARRIVAL_TOLERANCE,
+                       timeout: float = 1.5, step: float = 0.05, stalled: float = 0.01) -> float:
+    """Wait (robot time, in ``step`` s) until every joint of the chain is within ``tolerance``
+    rad of ``q``, or the chain has stopped short of it (every joint slower than ``stalled``
+    rad/s: held by contact or a joint limit), at most ``timeout`` s; returns the largest joint
+    error left (rad).
+
+    Why: the arm's position servos lag a moving command; after the approach's last waypoint
+    hip_yaw was measured 2.1 deg behind (the hand 30 mm across the approach line) when the
+    hand closed after a fixed 0.3 s."""
+    q = np.asarray(q, dtype=float)
+    waited = 0.0
+    while True:
+        state = driver.joint_state()
+        index = [state.names.index(n) for n in chain.joint_names]
+        error = float(np.max(np.abs(state.positions[index] - q)))
+        speed = float(np.max(np.abs(state.velocities[index])))
+        if error <= tolerance or waited >= timeout or (waited > 0 and speed < stalled):
+            return error
+        driver.wait(step)
+        waited += step
+
+
 def marker_in_hand(chain) -> np.ndarray:
     """(4, 4) the marker frame in the hand base frame (both on the wrist's last link)."""
     q = (chain.lower_limits + chain.upper_limits) / 2

@@ -262,3 +262,39 @@ def test_marker_located_to_a_fraction_of_a_millimetre_at_the_calibration_poses()
         shifts.append(np.linalg.norm(sphere_image_centre(cam, truth, 0.02) - cam.project([truth])[0]))
     assert 0.01 < np.median(shifts) < 1.0           # pixels: small, but 7.5 mm of depth per pixel of disparity
     sim.close()
+
+
+def test_calibrated_chain_limits_are_what_the_driver_can_reach(chain):
+    from matgrasp.execution.calibration import chain_within_encoder_limits
+    offsets = {"hip_yaw": 0.04, "right_shoulder_2": -0.03}
+    lo, hi = chain.lower_limits.copy(), chain.upper_limits.copy()
+    narrowed = chain_within_encoder_limits(chain, offsets)
+    off = np.array([offsets.get(n, 0.0) for n in chain.joint_names])
+    # a positive offset raises the lower limit (the command q - off must stay above lo), a
+    # negative one lowers the upper; the other joints keep the URDF's
+    assert narrowed.lower_limits == pytest.approx(lo + np.maximum(off, 0))
+    assert narrowed.upper_limits == pytest.approx(hi + np.minimum(off, 0))
+    assert chain.lower_limits == pytest.approx(lo) and chain.upper_limits == pytest.approx(hi)   # not changed
+    q = np.random.default_rng(0).uniform(narrowed.lower_limits, narrowed.upper_limits, (1000, chain.num_dofs))
+    assert chain.within_limits(q - off).all() and chain.within_limits(q).all()
+    assert narrowed.fk(q[0], "hand_base") == pytest.approx(chain.fk(q[0], "hand_base"))   # same kinematics
+
+
+def test_a_command_past_the_calibrated_limit_stops_short_in_the_simulator(chain):
+    pytest.importorskip("mujoco", reason="the sim extra (mujoco) is not installed")
+    import matgrasp.sim  # noqa: F401
+    from matgrasp.execution.calibration import chain_within_encoder_limits
+    from matgrasp.execution.servo import ARRIVAL_TOLERANCE, move_chain, wait_until_arrived
+    from matgrasp.sim.armar import SimulatedArmar
+    sim = SimulatedArmar(None, settle=0.0)
+    sim.joint_offsets[sim.body_joints.index("hip_yaw")] = -0.04     # the encoder reads 0.04 rad high
+    d = CalibratedDriver(sim, {"hip_yaw": -0.04})                 # ... and the calibration knows it
+    narrowed = chain_within_encoder_limits(chain, d.offsets)
+    q = np.zeros(chain.num_dofs)
+    q[0] = narrowed.upper_limits[0]                                 # reachable: arrives
+    move_chain(d, chain, q, joint_speed=0.6, min_time=0.5, settle=0.0)
+    assert wait_until_arrived(d, chain, q) <= ARRIVAL_TOLERANCE
+    q[0] = chain.upper_limits[0]                                    # the URDF's limit: the command is clamped
+    move_chain(d, chain, q, joint_speed=0.6, min_time=0.5, settle=0.0)
+    assert wait_until_arrived(d, chain, q) == pytest.approx(0.04, abs=2 * ARRIVAL_TOLERANCE)
+    sim.close()

@@ -60,6 +60,9 @@ def test_known_good_grasp_lifts_the_bottle(bottle):
     assert rec.completed and rec.reason == "" and rec.grasp >= 0
     assert stages == ["calibrate", "pregrasp", "servo", "approach", "close", "hold"]
     assert rec.calibration["shown"] >= 4                          # the marker seen at most poses
+    # the arm arrived before closing: a quarter of the 37 mrad hip_yaw lagged on the clown
+    # after the fixed 0.3 s wait (the thumb may touch the bottle and stop the arm short)
+    assert rec.arrival_error is not None and rec.arrival_error < 0.01
     truth = monitor.judge()
     assert truth.success, truth
     assert truth.rise > 0.09 and truth.slip < 0.02 and len(truth.contacts) >= 2
