@@ -32,12 +32,18 @@ from matgrasp.execution.servo import (CHAIN, HAND_FRAME, EXECUTION_IK, SERVO_THR
                                       servo_to, step_failed, wait_until_arrived)
 from matgrasp.execution.sweep import HandSweep
 from matgrasp.planning.hand import SQUEEZE, closing_targets
+from matgrasp.robot.camera import rotation_from_vector
 from matgrasp.robot.driver import ArmarDriver
 from matgrasp.robot.selection import hand_joints
 
 #: The largest joint change (rad) between approach waypoints 2.5 cm apart that is still the
 #: same arm configuration (a restarted IK may find another one).
 MAX_APPROACH_JOINT_STEP = 0.3
+#: Where the hand cannot rise straight up in its grasp orientation, it may turn by one of these
+#: (rad) about a horizontal axis while lifting: a held object does not mind. Why: on the test
+#: split (seed 5) two grasps closed on the object, then could not lift 10 cm with a joint on
+#: its limit (``lift_ik_failed``); the arm could lift the hand 8 cm, or 10 cm turned.
+LIFT_TILTS = (0.1, 0.2)
 #: When the physics check finds no grasp the head sees that lifts every time among the first
 #: ``max_grasps`` selected, this many times as many are selected and checked.
 WIDER_SELECTION = 4
@@ -274,11 +280,21 @@ def _ik_near(chain, target, q):
 
 
 def _lift_q(chain, q, height: float):
-    """The chain's joints with the hand ``height`` m above where it is at ``q`` (same
-    orientation), or None when the arm cannot lift there."""
-    target = chain.fk(q, HAND_FRAME)
+    """The chain's joints with the hand ``height`` m above where it is at ``q``, in the same
+    orientation or else turned by one of LIFT_TILTS about a horizontal axis; None when the arm
+    cannot lift there."""
+    start = chain.fk(q, HAND_FRAME)
+    target = start.copy()
     target[2, 3] += height
-    return _ik_near(chain, target, q)
+    q_lift = _ik_near(chain, target, q)
+    for tilt in LIFT_TILTS:
+        for axis in ((1.0, 0.0, 0.0), (-1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, -1.0, 0.0)):
+            if q_lift is not None:
+                return q_lift
+            target[:3, :3] = rotation_from_vector(tilt * np.array(axis)) @ start[:3, :3]
+            r = local_ik(chain, target, q)
+            q_lift = None if step_failed(r) or np.max(np.abs(r.q - q)) > MAX_APPROACH_JOINT_STEP else r.q
+    return q_lift
 
 
 def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=None, object_mesh=None,
