@@ -26,6 +26,13 @@ def axis_angle(axis, angle: float) -> np.ndarray:
     return np.eye(3) + np.sin(angle) * k + (1 - np.cos(angle)) * k @ k
 
 
+def nearest_rotation(m) -> np.ndarray:
+    """The rotation matrix nearest (Frobenius) to the 3 x 3 matrix ``m``."""
+    u, _, vt = np.linalg.svd(np.asarray(m, dtype=float))
+    d = np.sign(np.linalg.det(u @ vt))
+    return u @ np.diag([1.0, 1.0, d]) @ vt
+
+
 @dataclasses.dataclass
 class ObjectSymmetry:
     """Rotations (S, 3, 3) about `center` (3,) (object frame) that map the object onto itself
@@ -34,6 +41,12 @@ class ObjectSymmetry:
     center: np.ndarray
     rotations: np.ndarray
     axis: np.ndarray | None = None
+
+    def __post_init__(self):
+        # each rotation projected onto SO(3): the group's closure composes rotations found to
+        # ~1e-7 thousands of times; the star's 48 drifted 2e-4 from orthonormal, and a
+        # perceived pose turned by one of them was refused by grasp selection
+        self.rotations = np.array([nearest_rotation(r) for r in np.asarray(self.rotations, dtype=float)])
 
     @property
     def label(self) -> str:

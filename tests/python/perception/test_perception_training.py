@@ -98,6 +98,30 @@ def test_detected_symmetries_of_the_bundled_objects(name, label, count):
         assert angles == pytest.approx([0, 180, 180, 180], abs=0.5)
 
 
+def _orthonormality_error(rotations) -> float:
+    return max(float(np.abs(r @ r.T - np.eye(3)).max()) for r in rotations)
+
+
+def test_symmetry_rotations_are_projected_onto_rotations():
+    from matgrasp.perception.symmetry import ObjectSymmetry
+    drifted = axis_angle([0, 0, 1], 0.3) * (1 + 2e-4)            # 2e-4 off, as a long closure drifts
+    sym = ObjectSymmetry(np.zeros(3), np.array([np.eye(3), drifted]))
+    assert _orthonormality_error(sym.transforms()[:, :3, :3]) < 1e-12
+    assert np.linalg.det(sym.rotations[1]) == pytest.approx(1.0, abs=1e-12)
+    assert sym.rotations[1] == pytest.approx(axis_angle([0, 0, 1], 0.3), abs=1e-9)   # the same turn
+
+
+def test_a_long_group_closure_stays_orthonormal(shared_meshes):
+    # the shared star's near-symmetries do not close: the closure stops at its cap of 48
+    # products, which drifted 2e-4 from orthonormal before each was projected
+    star = [p for p in shared_meshes if p.stem == "star"]
+    if not star:
+        pytest.skip("../shared/meshes has no star")
+    mesh = matgrasp.load_mesh(star[0], target_size=0.12)
+    sym = detect_symmetry(SilhouetteModel(np.asarray(mesh.vertices), np.asarray(mesh.faces)))
+    assert len(sym.rotations) > 10 and _orthonormality_error(sym.rotations) < 1e-12
+
+
 def test_chiral_tripod_has_no_symmetry_and_errors_count_modulo_symmetry():
     assert detect_symmetry(SilhouetteModel(*pf.tripod_mesh())).label == "none"
     box = detect_symmetry(model("box"))
