@@ -287,14 +287,15 @@ def _lift_q(chain, q, height: float):
     target = start.copy()
     target[2, 3] += height
     q_lift = _ik_near(chain, target, q)
+    if q_lift is not None:
+        return q_lift
     for tilt in LIFT_TILTS:
         for axis in ((1.0, 0.0, 0.0), (-1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, -1.0, 0.0)):
-            if q_lift is not None:
-                return q_lift
             target[:3, :3] = rotation_from_vector(tilt * np.array(axis)) @ start[:3, :3]
             r = local_ik(chain, target, q)
-            q_lift = None if step_failed(r) or np.max(np.abs(r.q - q)) > MAX_APPROACH_JOINT_STEP else r.q
-    return q_lift
+            if not step_failed(r) and np.max(np.abs(r.q - q)) <= MAX_APPROACH_JOINT_STEP:
+                return r.q
+    return None
 
 
 def execute_grasp(driver: ArmarDriver, grasp_set, object_pose, robot, *, scene=None, object_mesh=None,

@@ -87,10 +87,11 @@ def wait_until_arrived(driver: ArmarDriver, chain, q, *, tolerance: float = ARRI
     hip_yaw was measured 2.1 deg behind (the hand 30 mm across the approach line) when the
     hand closed after a fixed 0.3 s."""
     q = np.asarray(q, dtype=float)
-    waited = 0.0
+    waited, index = 0.0, None
     while True:
         state = driver.joint_state()
-        index = [state.names.index(n) for n in chain.joint_names]
+        if index is None:
+            index = [state.names.index(n) for n in chain.joint_names]
         error = float(np.max(np.abs(state.positions[index] - q)))
         speed = float(np.max(np.abs(state.velocities[index])))
         if error <= tolerance or waited >= timeout or (waited > 0 and speed < stalled):

@@ -18,6 +18,7 @@ import numpy as np
 
 from matgrasp.perception._opencv import cv2
 from matgrasp.perception.silhouette import SilhouetteModel
+from matgrasp.perception.symmetry import nearest_rotation
 
 
 @dataclasses.dataclass
@@ -148,8 +149,7 @@ def refine_pose(model: SilhouetteModel, pose: np.ndarray, observations, iteratio
         t_ro[:3, 3] = rot @ (t_ro[:3, 3] - c_r) + c_r + v
         if np.linalg.norm(w) < 5e-4 and np.linalg.norm(v) < 1e-4:  # 0.03 deg, 0.1 mm
             break
-    u, s, vt = np.linalg.svd(t_ro[:3, :3])  # keep the rotation orthonormal
-    t_ro[:3, :3] = u @ vt
+    t_ro[:3, :3] = nearest_rotation(t_ro[:3, :3])  # keep the rotation orthonormal
     return RefineResult(t_ro, rms, used, it)
 
 
