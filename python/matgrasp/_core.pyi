@@ -1339,6 +1339,14 @@ class GraspTrialOptions:
     def max_retract(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def palm_clearance(self) -> float:
+        """
+        metres: the palm and base (no DoF moves them) are kept this much farther above the support than the fingers
+        """
+    @palm_clearance.setter
+    def palm_clearance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def patch_grid(self) -> int:
         """
         0 = point contacts; n = n x n grid per touching box face

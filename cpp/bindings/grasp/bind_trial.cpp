@@ -40,6 +40,8 @@ void expose_trial(py::module_& m) {
                      "(3,) the table's plane normal in the object frame, pointing into the object's side; zero = no table")
       .def_readwrite("support_offset", &GraspTrialOptions::support_offset,
                      "metres: the table is the plane support_normal . x = support_offset")
+      .def_readwrite("palm_clearance", &GraspTrialOptions::palm_clearance,
+                     "metres: the palm and base (no DoF moves them) are kept this much farther above the support than the fingers")
       .def_readwrite("threads", &GraspTrialOptions::threads);
   m.def("_check", py::overload_cast<const GraspTrialOptions&>(&check), py::arg("options"));
 

@@ -196,9 +196,10 @@ Trial run_trial(const detail::TrialScene& scene, const Candidates& c, Eigen::Ind
   Vector q = setup.open;
   detail::LinkPoses links = scene.hand.link_poses(q);
   // With a support (a table), the hand at retract distance d is also lifted along the table's
-  // normal just enough for its palm to clear it: a side approach to an object lower than the
-  // palm is wide becomes a grasp at table height instead of a collision. Fingers that cross
-  // the table are curled off it (curl_off_support), as part of the retract's test below.
+  // normal just enough for its palm to clear it by palm_clearance: a side approach to an
+  // object lower than the palm is wide becomes a grasp at table height instead of a
+  // collision. Fingers that cross the table are curled off it (curl_off_support), as part of
+  // the retract's test below.
   const Vec3 n = scene.support_normal;
   const double target_height = scene.has_support ? n.dot(gcp.translation()) - scene.support_offset : 0.0;
   const double max_lift = std::max(0.0, scene.object_top - target_height);
@@ -206,7 +207,7 @@ Trial run_trial(const detail::TrialScene& scene, const Candidates& c, Eigen::Ind
   auto placed = [&](double d) {
     Eigen::Isometry3d t = retracted(d);
     if (!scene.has_support) return t;
-    const double lift = std::max(0.0, -scene.support_clearance(scene.palm_shapes, links, t));
+    const double lift = std::max(0.0, o.palm_clearance - scene.support_clearance(scene.palm_shapes, links, t));
     if (lift > max_lift + 1e-12) support_blocked = true;
     t.translation() += lift * n;
     return t;

@@ -41,6 +41,8 @@ void check(const GraspTrialOptions& o) {
   require(o.support_normal.allFinite() && (o.support_normal.isZero(0) || o.support_normal.norm() > 1e-9), at,
           "support_normal", "be finite: zero (no support) or a direction", o.support_normal.norm());
   require(finite(o.support_offset), at, "support_offset", "be finite, metres", o.support_offset);
+  require(finite(o.palm_clearance) && o.palm_clearance >= 0, at, "palm_clearance", "be a length >= 0 in metres",
+          o.palm_clearance);
   require(o.threads >= 0 && o.threads <= 1024, at, "threads", "be in 0..1024 (0 = all cores)", o.threads);
 }
 

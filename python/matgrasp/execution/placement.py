@@ -96,18 +96,26 @@ TABLE_TILT_ROLLS = 6
 TABLE_TILT = 0.6
 
 
-#: ... and the hand is kept this far above the table (m): a hand planned to graze it ends a
+#: ... and the palm is kept this far above the table (m): a hand planned to graze it ends a
 #: few millimetres lower under the arm's calibration error and drags its palm on the table,
 #: stalling the approach (the bottle: 3 of 10 attempts with the error and servoing). 2 cm
 #: cost the clown on its pedestal 5 of 10 placements (no grasp left).
 TABLE_CLEARANCE = 0.01
+#: ... and the fingers this far (m): a finger the arm's error lowers onto the table stops
+#: there; the palm does not. With the fingers also kept 1 cm above, the moon lying flat
+#: (2.3 cm, a rounded rim) was pinched above its widest line and slid out downward: its best
+#: grasps held 0.5 kg in at most 3.1 of the physics check's 5 trials, and the arm lifted it
+#: in 0 of 3 placements; with 5 mm 60 of 60 checked grasps held in all 5 (2 mm and 0 mm the
+#: same) and the tilted and every-seed passes were no longer needed (4 s instead of 25 s).
+FINGER_TABLE_CLEARANCE = 0.005
 
 
 def plan_for_placement(mesh, placement: Placement, hand="armar3_right", seed: int = 0,
-                       top: Optional[int] = None, clearance: float = TABLE_CLEARANCE, robustness: bool = True,
+                       top: Optional[int] = None, clearance: float = TABLE_CLEARANCE,
+                       finger_clearance: float = FINGER_TABLE_CLEARANCE, robustness: bool = True,
                        neighbours: bool = False, **options):
     """``plan_grasps`` for the object standing as ``placement`` says: the table as support
-    plane raised by ``clearance`` (m), top grasps of flat parts (plane_normal_approaches), every
+    plane, the palm kept ``clearance`` (m) above it and the fingers ``finger_clearance``, top grasps of flat parts (plane_normal_approaches), every
     seed also approached from straight above at several hand rolls (top_down), and
     TABLE_MAX_SEEDS seeds; where those give fewer than TABLE_MIN_FORCE_CLOSURE force-closure
     grasps, the same seeds again with the top-down approaches at TABLE_TILT_ROLLS rolls and
@@ -124,10 +132,14 @@ def plan_for_placement(mesh, placement: Placement, hand="armar3_right", seed: in
     from matgrasp.planning.neighbours import with_neighbours
     from matgrasp.planning.robustness import with_robustness
     import matgrasp
-    if not (np.isfinite(clearance) and clearance >= 0):
-        raise ValueError(f"plan_for_placement: clearance must be >= 0 m, got {clearance!r}")
-    support = (placement.pose.normal, placement.pose.offset + clearance)
-    kw: Dict[str, Any] = dict(support=support, plane_normal_approaches=True, top_down=placement.pose.normal,
+    if not (np.isfinite(finger_clearance) and finger_clearance >= 0):
+        raise ValueError(f"plan_for_placement: finger_clearance must be >= 0 m, got {finger_clearance!r}")
+    if not (np.isfinite(clearance) and clearance >= finger_clearance):
+        raise ValueError(f"plan_for_placement: clearance (the palm's) must be >= finger_clearance "
+                         f"({finger_clearance!r} m), got {clearance!r}")
+    support = (placement.pose.normal, placement.pose.offset + finger_clearance)
+    kw: Dict[str, Any] = dict(support=support, palm_clearance=clearance - finger_clearance,
+                              plane_normal_approaches=True, top_down=placement.pose.normal,
                               max_seeds=TABLE_MAX_SEEDS)
     kw.update(options)
     gs = matgrasp.plan_grasps(mesh, hand=hand, seed=seed, **kw)

@@ -467,7 +467,12 @@ def _stands_text(t: Trial) -> str:
     return ", stands tried: " + ", ".join(parts)
 
 
+#: The sequence's stages before the servo: an attempt stopped there has no servo to report.
+BEFORE_SERVO = ("select", "calibrate", "pregrasp")
+
+
 def trial_line(t: Trial) -> str:
+    """One line per attempt: outcome, stage, and what was measured (nothing that was not)."""
     r = t.record
     if r.grasp < 0 and r.stage == "select":  # nothing moved: no measurements to print
         return (f"placement {t.placement} {t.condition}: FAIL ({t.reason}) before any motion: no grasp selected"
@@ -475,19 +480,25 @@ def trial_line(t: Trial) -> str:
                 + (f", platform turned the table {np.degrees(t.platform_turn):+.0f} deg" if t.platform_turn else "")
                 + _stands_text(t))
     servo = (f" servo {1000 * r.servo_errors[0]:.1f}->{1000 * r.servo_errors[-1]:.1f} mm" if r.servo_errors else
-             " servo: marker not seen" if t.condition.startswith("servo") else "")
+             " servo: marker not seen" if t.condition.startswith("servo") and r.stage not in BEFORE_SERVO else "")
+    # what was measured, and only that: an attempt that stopped before the lift has no rise
+    lift = (f" rise {t.rise:.3f} m slip {1000 * t.slip:.1f} mm" if np.isfinite(t.rise) else " never lifted")
+    hand = ""
+    if np.isfinite(t.hand_error):
+        hand = f" calibration error {1000 * t.hand_error:.1f} mm" + (
+            f" ({1000 * t.calibrated_hand_error:.1f} mm calibrated)" if np.isfinite(t.calibrated_hand_error) else "")
+    if np.isfinite(t.grasp_error):
+        hand += (f"{',' if hand else ''} hand off the grasp {1000 * t.grasp_error:.1f} mm "
+                 f"{np.degrees(t.grasp_rotation_error):.1f} deg")
     return (f"placement {t.placement} {t.condition}: {'success' if t.success else 'FAIL'} ({t.reason}) grasp {r.grasp} "
-            f"stage {r.stage} rise {t.rise:.3f} m slip {1000 * t.slip:.1f} mm contacts {','.join(t.contacts) or '-'}"
-            f" shake {t.shake_held} calibration error {1000 * t.hand_error:.1f} mm"
-            + (f" ({1000 * t.calibrated_hand_error:.1f} mm calibrated)" if np.isfinite(t.calibrated_hand_error) else "")
-            + ", hand off the grasp "
-            f"{1000 * t.grasp_error:.1f} mm {np.degrees(t.grasp_rotation_error):.1f} deg{servo} sim {r.total_sim_seconds:.1f} s "
-            f"wall {t.wall_seconds:.1f} s (+ select {t.select_seconds:.1f} s)"
+            f"stage {r.stage}{lift} contacts {','.join(t.contacts) or '-'}"
+            + (f" shake {'held' if t.shake_held else 'dropped'}" if t.shake_held is not None else "")
+            + hand
+            + f"{servo} sim {r.total_sim_seconds:.1f} s wall {t.wall_seconds:.1f} s (+ select {t.select_seconds:.1f} s)"
             + (f", physics check {t.physics_check}" if t.physics_check else "")
             + (f", platform turned the table {np.degrees(t.platform_turn):+.0f} deg" if t.platform_turn else "")
             + _stands_text(t)
             + (f" perceived pose off by {1000 * t.pose_error:.1f} mm, {np.degrees(t.rotation_error):.1f} deg"
                if np.isfinite(t.pose_error) else ""))
-
 
 __all__ = ["CONDITIONS", "Trial", "check_support", "placements", "run_trials", "trial_line", "unstarted"]

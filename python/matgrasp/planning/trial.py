@@ -25,7 +25,8 @@ def trial_options(mu: float = _T.quality.mu, cone_edges: int = _T.quality.cone_e
                   gap_tolerance: float = _T.gap_tolerance, contact_distance: float = _T.contact_distance,
                   cluster_radius: float = _T.cluster_radius, patch_grid: int = _T.patch_grid,
                   self_collision: bool = _T.self_collision, lift_off_support: bool = _T.lift_off_support,
-                  method: str = "expanding", threads: int = _T.threads, support=None, stage: str = "try_grasps") -> _core.GraspTrialOptions:
+                  method: str = "expanding", threads: int = _T.threads, support=None,
+                  palm_clearance: float = _T.palm_clearance, stage: str = "try_grasps") -> _core.GraspTrialOptions:
     """A checked GraspTrialOptions from keyword arguments (see ``try_grasps``)."""
     if method not in METHODS:
         raise ValueError(f"{stage}: method must be one of {sorted(METHODS)}, got {method!r}")
@@ -33,7 +34,8 @@ def trial_options(mu: float = _T.quality.mu, cone_edges: int = _T.quality.cone_e
     o = arguments.fill(_core.GraspTrialOptions(), stage, **{"quality.mu": mu, "quality.cone_edges": cone_edges},
                        retract_step=retract_step, max_retract=max_retract, gap_tolerance=gap_tolerance,
                        contact_distance=contact_distance, cluster_radius=cluster_radius, patch_grid=patch_grid,
-                       self_collision=self_collision, lift_off_support=lift_off_support, threads=threads)
+                       self_collision=self_collision, lift_off_support=lift_off_support,
+                       palm_clearance=palm_clearance, threads=threads)
     o.quality.method = METHODS[method]
     o.support_normal, o.support_offset = normal, offset
     return arguments.checked(o)
@@ -78,7 +80,9 @@ def try_grasps(mesh: MeshLike, hand: _core.HandModel, candidates, mu: float = _T
     ``cluster_radius``. ``support``: a table the object rests on, (normal, offset) in the
     object frame (the plane normal . x = offset, normal into the object's side) or a
     RestingPose; no hand link may cross it (status "support_collision" when the hand cannot be
-    placed clear of it). ``patch_grid`` n > 0: a touching box shape also adds the object points
+    placed clear of it); ``palm_clearance`` (m, default 0): the palm and base, which no DoF
+    moves, are kept that much farther above the table than the fingers (a hand lowered by the
+    arm's error stalls on its palm, a finger only stops). ``patch_grid`` n > 0: a touching box shape also adds the object points
     nearest an n x n grid over its face toward the object. ``self_collision``: a closing DoF
     also stops when its links touch other links of the hand. ``lift_off_support`` (default on,
     with a support): a grasp that is not force closure because the table stopped a closing

@@ -445,6 +445,51 @@ TEST(GraspTrial, SupportPlaneKeepsTheHandAboveTheTable) {
   EXPECT_THROW(try_grasps(PreparedObject(box), *hand, top, bad), std::invalid_argument);
 }
 
+// palm_clearance: a 10 x 6 x 12 cm box standing on the table plane z = -0.06, the ARMAR hand
+// from the side 3 cm above the table, where its palm would reach under the table top: the
+// hand is lifted until the shapes no DoF moves (palm, base: the same at the open and the
+// closed preshape) clear the table by palm_clearance; the fingers only have to clear it.
+// Without the option the palm ends lower than that.
+TEST(GraspTrial, PalmClearanceKeepsThePalmThatFarAboveTheTable) {
+  const auto hand = load_hand("armar3_right", kHandsDir);
+  const TriangleMesh box = test::box(0.05, 0.03, 0.06);
+  const auto open_links = hand->link_poses(hand->open_preshape());
+  const auto closed_links = hand->link_poses(hand->closed_preshape());
+  auto palm_low = [&](const OneTrial& r) {
+    const auto boxes = shape_boxes(*hand, r);
+    double low = 1e9;
+    int palm_shapes = 0;
+    for (size_t i = 0; i < boxes.size(); ++i) {
+      const int link = hand->collision_shapes()[i].link;
+      if (!open_links[link].isApprox(closed_links[link], 1e-12)) continue;  // a finger
+      low = std::min(low, boxes[i].min().z());
+      ++palm_shapes;
+    }
+    EXPECT_GT(palm_shapes, 0);
+    return low;
+  };
+  GraspTrialOptions flat, raised;
+  flat.support_normal = raised.support_normal = Vec3::UnitZ();
+  flat.support_offset = raised.support_offset = -0.06;
+  raised.palm_clearance = 0.01;
+  const Candidates side = one_candidate(Vec3(0, 0, -0.03), Vec3::UnitY(), Vec3::UnitX());
+  const OneTrial a = run_trials(box, *hand, side, flat)[0];
+  const OneTrial b = run_trials(box, *hand, side, raised)[0];
+  ASSERT_NE(a.status, GraspStatus::support_collision);
+  ASSERT_NE(b.status, GraspStatus::support_collision);
+  EXPECT_GE(palm_low(a), -0.06 - 1e-9);
+  EXPECT_LT(palm_low(a), -0.05 - 1e-3);
+  EXPECT_GE(palm_low(b), -0.05 - 1e-9);
+  EXPECT_GE(lowest_z(*hand, b), -0.06 - 1e-9);
+  EXPECT_GT(b.pose(2, 3), a.pose(2, 3) + 1e-3);
+
+  for (double bad : {-0.001, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    GraspTrialOptions o = raised;
+    o.palm_clearance = bad;
+    EXPECT_THROW(try_grasps(PreparedObject(box), *hand, side, o), std::invalid_argument);
+  }
+}
+
 // A support plane given with a non-unit normal means the same plane (n . x = offset scaled).
 TEST(GraspTrial, SupportPlaneNormalIsNormalised) {
   const auto hand = load_hand("armar3_right", kHandsDir);

@@ -24,7 +24,7 @@ def test_bottle_executed_on_its_perceived_pose(database):
     from matgrasp.execution.placement import placement_for
     from matgrasp.execution.trials import run_trials
     mesh = matgrasp.load_mesh(bundled_objects()["bottle"])
-    # planned for the table it stands on, with its 1 cm clearance (plan_for_placement's)
+    # planned for the table it stands on, the whole hand kept 1 cm above it
     upright = placement_for(mesh, "bottle").pose
     # all of its 124 force-closure grasps: of its best 20 none is within the arm's reach at
     # these two placements (IK), and which of the next ones is depends on the perceived pose

@@ -284,8 +284,8 @@ def test_trials_warn_when_grasps_ignore_the_table():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         gs = plan_for_placement(mesh, pl, max_seeds=8)
-        check_support(gs, pl)   # the 1 cm clearance is the same table
-    assert gs.info["parameters"]["support"][3] == pytest.approx(pl.pose.offset + 0.01)
+        check_support(gs, pl)   # the fingers' 5 mm clearance is the same table
+    assert gs.info["parameters"]["support"][3] == pytest.approx(pl.pose.offset + 0.005)
 
 
 def test_robustness_shares_and_limits():

@@ -48,6 +48,12 @@ struct GraspTrialOptions {
   // default) means no support: the paper's planner, which plans for the object alone.
   Vec3 support_normal = Vec3::Zero();
   double support_offset = 0.0;
+  // With a support: the shapes no DoF moves (palm, base) are kept this much farther above it
+  // than the fingers, metres. The arm's error lowers the whole hand a few millimetres: a palm
+  // on the table stalls the approach, a finger there only stops (plan_for_placement: the palm
+  // 1 cm above the table, the fingers 5 mm, so fingertips reach under the rounded rim of an
+  // object 2-3 cm thick: docs/grasp-trial.md).
+  double palm_clearance = 0.0;
   // With a support: a grasp that is not force closure because the support stopped a closing
   // finger is tried again with the hand lifted until the posture it closes to against the
   // object alone clears the support (fingers that sweep down as they close: four-bar gripper
