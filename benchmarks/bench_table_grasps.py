@@ -8,8 +8,9 @@ run on the same placements.
 
 Per object, ``--drops`` resting poses are drawn with their probabilities (as bench_unseen
 draws them, with its seed per object; until commit 31661bc every object was drawn with
-``--seed`` itself, so those runs planned other tables than bench_unseen's) and planned with ``plan_for_placement`` (the table 1 cm raised, top-down and
-plane-normal approaches; where 256 seeds give fewer than 100 force-closure grasps, the same
+``--seed`` itself, so those runs planned other tables than bench_unseen's) and planned with
+``plan_for_placement`` (fingers 5 mm and the palm 1 cm above the table since commit 2e4f74c,
+the whole hand 1 cm before; top-down and plane-normal approaches; where 256 seeds give fewer than 100 force-closure grasps, the same
 seeds with leaning top-down approaches, then every seed; no robustness rating). The tried
 counts differ where one way reaches 100 force-closure grasps in a pass and the other falls
 back to the next. Reports, per hand, the force-closure grasps per table both ways, the
