@@ -475,10 +475,16 @@ def trial_line(t: Trial) -> str:
     """One line per attempt: outcome, stage, and what was measured (nothing that was not)."""
     r = t.record
     if r.grasp < 0 and r.stage == "select":  # nothing moved: no measurements to print
+        perceived = np.isfinite(t.pose_error)
         return (f"placement {t.placement} {t.condition}: FAIL ({t.reason}) before any motion: no grasp selected"
+                + (" on the perceived pose" if perceived else "")
                 + (f" ({len(r.tried)} passed over)" if r.tried else "")
                 + (f", platform turned the table {np.degrees(t.platform_turn):+.0f} deg" if t.platform_turn else "")
-                + _stands_text(t))
+                # with perception the stand is chosen on the first look, selection on the second
+                + (_stands_text(t).replace(", stands tried:", ", stands tried on the first look:") if perceived
+                   else _stands_text(t))
+                + (f"; perceived pose off by {1000 * t.pose_error:.1f} mm, {np.degrees(t.rotation_error):.1f} deg"
+                   if perceived else ""))
     servo = (f" servo {1000 * r.servo_errors[0]:.1f}->{1000 * r.servo_errors[-1]:.1f} mm" if r.servo_errors else
              " servo: marker not seen" if t.condition.startswith("servo") and r.stage not in BEFORE_SERVO else "")
     # what was measured, and only that: an attempt that stopped before the lift has no rise

@@ -33,3 +33,18 @@ def test_a_servoed_attempt_whose_marker_was_never_seen_says_so():
     rec.grasp, rec.stage = 2, "close"
     line = trial_line(Trial(2, "servo_error", np.eye(4), rec, False, "not_lifted"))
     assert "servo: marker not seen" in line and "never lifted" in line
+
+
+def test_no_grasp_on_the_perceived_pose_says_the_stands_were_chosen_on_the_first_look():
+    # With perception the platform's stand is chosen on a first look and selection runs on
+    # the pose perceived again after the cameras' calibration: "64 selected" at a stand and
+    # "no grasp selected" are then two different poses, and the line says so.
+    rec = AttemptRecord()
+    rec.stage = "select"
+    t = Trial(0, "servo_error_perception", np.eye(4), rec, False, "no_grasp_selected", pose_error=0.0021,
+              rotation_error=np.radians(1.5), stands={0.0: (64, 5.0), 15.0: (80, 5.0)})
+    line = trial_line(t)
+    assert "no grasp selected on the perceived pose, stands tried on the first look: +0 deg 64 selected" in line
+    assert line.endswith("; perceived pose off by 2.1 mm, 1.5 deg"), line
+    truth = trial_line(Trial(0, "servo_error", np.eye(4), rec, False, "no_grasp_selected"))
+    assert truth.endswith("no grasp selected") and "perceived" not in truth
