@@ -75,7 +75,7 @@ def main(argv=None) -> int:
                 totals[k] += (planned, robust)
                 cells.append(f"{int(gs.force_closure.sum())}, {passes(gs)}, {planned:.1f} + {robust:.1f}")
             print(f"| {obj.name} | {d} | " + " | ".join(cells) + " |", flush=True)
-    n = sum(1 for _ in objs) * args.drops
+    n = len(objs) * args.drops
     print()
     for (name, _), (planned, robust) in zip(settings, totals):
         print(f"{name}: planning {planned:.1f} s + robustness {robust:.1f} s for {n} tables, "

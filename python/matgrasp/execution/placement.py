@@ -105,8 +105,9 @@ TABLE_CLEARANCE = 0.01
 #: there; the palm does not. With the fingers also kept 1 cm above, the moon lying flat
 #: (2.3 cm, a rounded rim) was pinched above its widest line and slid out downward: its best
 #: grasps held 0.5 kg in at most 3.1 of the physics check's 5 trials, and the arm lifted it
-#: in 0 of 3 placements; with 5 mm 60 of 60 checked grasps held in all 5 (2 mm and 0 mm the
-#: same) and the tilted and every-seed passes were no longer needed (4 s instead of 25 s).
+#: in 0 of 3 placements; with 5 mm (the palm still 1 cm) 44 of the first 60 checked grasps
+#: held in all 5 (the fingers at 2 mm and 0 mm the same), the tilted and every-seed passes
+#: were no longer needed (6 s instead of 25 s) and the arm lifted it in 3 of 3.
 FINGER_TABLE_CLEARANCE = 0.005
 
 
@@ -115,20 +116,20 @@ def plan_for_placement(mesh, placement: Placement, hand="armar3_right", seed: in
                        finger_clearance: float = FINGER_TABLE_CLEARANCE, robustness: bool = True,
                        neighbours: bool = False, **options):
     """``plan_grasps`` for the object standing as ``placement`` says: the table as support
-    plane, the palm kept ``clearance`` (m) above it and the fingers ``finger_clearance``, top grasps of flat parts (plane_normal_approaches), every
-    seed also approached from straight above at several hand rolls (top_down), and
-    TABLE_MAX_SEEDS seeds; where those give fewer than TABLE_MIN_FORCE_CLOSURE force-closure
-    grasps, the same seeds again with the top-down approaches at TABLE_TILT_ROLLS rolls and
-    tilted by +-TABLE_TILT, and where that is still too few, every seed (the pass with more
-    force-closure grasps is kept; keyword arguments override, and giving max_seeds,
-    top_down_rolls or top_down_tilt turns these fallbacks off); neighbours: where even every seed gives
-    fewer than TABLE_MIN_FORCE_CLOSURE, add the force-closure neighbours of those found
-    (planning.neighbours; off by default: on the held-out split, seed 2, it turned one attempt
-    into a success and one success into no grasp selected, and on the dev split it changed
-    nothing, benchmarks/README_unseen.md); with ``top``, only its ``top``
-    force-closure grasps of largest epsilon (None: all tried grasps; selection with
-    max_selected tries them best first and stops early); robustness: rate each force-closure
-    grasp's robustness to a 1 cm pose error (selection ranks by it first)."""
+    plane, the palm kept ``clearance`` (m) above it and the fingers ``finger_clearance``, top
+    grasps of flat parts (plane_normal_approaches), every seed also approached from straight
+    above at several hand rolls (top_down), and TABLE_MAX_SEEDS seeds; where those give fewer
+    than TABLE_MIN_FORCE_CLOSURE force-closure grasps, the same seeds again with the top-down
+    approaches at TABLE_TILT_ROLLS rolls and tilted by +-TABLE_TILT, and where that is still too
+    few, every seed (the pass with more force-closure grasps is kept; keyword arguments
+    override, and giving max_seeds, top_down_rolls or top_down_tilt turns these fallbacks off);
+    neighbours: where even every seed gives fewer than TABLE_MIN_FORCE_CLOSURE, add the
+    force-closure neighbours of those found (planning.neighbours; off by default: on the
+    held-out split, seed 2, it turned one attempt into a success and one success into no grasp
+    selected, and on the dev split it changed nothing, benchmarks/README_unseen.md); with
+    ``top``, only its ``top`` force-closure grasps of largest epsilon (None: all tried grasps;
+    selection with max_selected tries them best first and stops early); robustness: rate each
+    force-closure grasp's robustness to a 1 cm pose error (selection ranks by it first)."""
     from matgrasp.planning.neighbours import with_neighbours
     from matgrasp.planning.robustness import with_robustness
     import matgrasp

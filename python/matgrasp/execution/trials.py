@@ -458,13 +458,20 @@ def _perceive(sim, database, name, truth, robot, scene, placement=None, mesh=Non
     return est, float(np.linalg.norm(nearest[:3, 3] - truth[:3, 3])), float(rot)
 
 
-def _stands_text(t: Trial) -> str:
+def _stands_text(t: Trial, label: str = "stands tried") -> str:
     """", stands tried: +0 deg 20 selected (best held 2.5), -30 deg ..." when more than one was."""
     if len(t.stands) < 2:
         return ""
     parts = [f"{a:+.0f} deg {n} selected" + (f" (best held {s:.2f})" if s is not None else "")
              for a, (n, s) in t.stands.items()]
-    return ", stands tried: " + ", ".join(parts)
+    return f", {label}: " + ", ".join(parts)
+
+
+def _perceived_text(t: Trial) -> str:
+    """" perceived pose off by 2.1 mm, 1.5 deg" with perception, else ""."""
+    if not np.isfinite(t.pose_error):
+        return ""
+    return f" perceived pose off by {1000 * t.pose_error:.1f} mm, {np.degrees(t.rotation_error):.1f} deg"
 
 
 #: The sequence's stages before the servo: an attempt stopped there has no servo to report.
@@ -481,10 +488,8 @@ def trial_line(t: Trial) -> str:
                 + (f" ({len(r.tried)} passed over)" if r.tried else "")
                 + (f", platform turned the table {np.degrees(t.platform_turn):+.0f} deg" if t.platform_turn else "")
                 # with perception the stand is chosen on the first look, selection on the second
-                + (_stands_text(t).replace(", stands tried:", ", stands tried on the first look:") if perceived
-                   else _stands_text(t))
-                + (f"; perceived pose off by {1000 * t.pose_error:.1f} mm, {np.degrees(t.rotation_error):.1f} deg"
-                   if perceived else ""))
+                + _stands_text(t, "stands tried on the first look" if perceived else "stands tried")
+                + (";" if perceived else "") + _perceived_text(t))
     servo = (f" servo {1000 * r.servo_errors[0]:.1f}->{1000 * r.servo_errors[-1]:.1f} mm" if r.servo_errors else
              " servo: marker not seen" if t.condition.startswith("servo") and r.stage not in BEFORE_SERVO else "")
     # what was measured, and only that: an attempt that stopped before the lift has no rise
@@ -504,7 +509,7 @@ def trial_line(t: Trial) -> str:
             + (f", physics check {t.physics_check}" if t.physics_check else "")
             + (f", platform turned the table {np.degrees(t.platform_turn):+.0f} deg" if t.platform_turn else "")
             + _stands_text(t)
-            + (f" perceived pose off by {1000 * t.pose_error:.1f} mm, {np.degrees(t.rotation_error):.1f} deg"
-               if np.isfinite(t.pose_error) else ""))
+            + _perceived_text(t))
+
 
 __all__ = ["CONDITIONS", "Trial", "check_support", "placements", "run_trials", "trial_line", "unstarted"]

@@ -73,22 +73,22 @@ def try_grasps(mesh: MeshLike, hand: _core.HandModel, candidates, mu: float = _T
     or a tuple (targets, approaches, orientations) of (M, 3) arrays: target points, unit
     directions from the hand toward the object, the hand's +y.
 
-    The gcp frame is placed at the target with its z axis along the approach; the hand is
-    backed out in ``retract_step`` steps until collision-free, then bisected back to touching
-    within ``gap_tolerance``; every DoF then closes until the links it moves touch. Links
-    within ``contact_distance`` give one contact each (nearest object point), merged within
-    ``cluster_radius``. ``support``: a table the object rests on, (normal, offset) in the
-    object frame (the plane normal . x = offset, normal into the object's side) or a
-    RestingPose; no hand link may cross it (status "support_collision" when the hand cannot be
-    placed clear of it); ``palm_clearance`` (m, default 0): the palm and base, which no DoF
-    moves, are kept that much farther above the table than the fingers (a hand lowered by the
-    arm's error stalls on its palm, a finger only stops). ``patch_grid`` n > 0: a touching box shape also adds the object points
-    nearest an n x n grid over its face toward the object. ``self_collision``: a closing DoF
-    also stops when its links touch other links of the hand. ``lift_off_support`` (default on,
-    with a support): a grasp that is not force closure because the table stopped a closing
-    finger is tried again with the hand lifted until the posture it closes to against the
-    object alone clears the table. method: "expanding" (fast,
-    volume NaN) or "hull" (epsilon and volume). threads: 0 = all cores.
+    The gcp frame is placed at the target with its z axis along the approach; the hand is backed
+    out in ``retract_step`` steps until collision-free, then bisected back to touching within
+    ``gap_tolerance``; every DoF then closes until the links it moves touch. Links within
+    ``contact_distance`` give one contact each (nearest object point), merged within
+    ``cluster_radius``. ``support``: a table the object rests on, (normal, offset) in the object
+    frame (the plane normal . x = offset, normal into the object's side) or a RestingPose; no
+    hand link may cross it (status "support_collision" when the hand cannot be placed clear of
+    it); ``palm_clearance`` (m, default 0): the palm and base, which no DoF moves, are kept that
+    much farther above the table than the fingers (a hand lowered by the arm's error stalls on
+    its palm, a finger only stops). ``patch_grid`` n > 0: a touching box shape also adds the
+    object points nearest an n x n grid over its face toward the object. ``self_collision``: a
+    closing DoF also stops when its links touch other links of the hand. ``lift_off_support``
+    (default on, with a support): a grasp that is not force closure because the table stopped a
+    closing finger is tried again with the hand lifted until the posture it closes to against
+    the object alone clears the table. method: "expanding" (fast, volume NaN) or "hull" (epsilon
+    and volume). threads: 0 = all cores.
 
     Returns GraspTrials: ``poses`` (G, 4, 4) hand base in the object frame, ``joint_values``
     (G, D), ``epsilon``, ``volume``, ``retract`` (G,), ``status`` (G,) names of GraspStatus,
