@@ -91,6 +91,9 @@ def main(argv=None):
     ap.add_argument("--torsional", type=float, default=None, metavar="M",
                     help="contacts with torsional friction M m (condim 4; DexGraspBench's contact model: 0.02) "
                          "instead of sliding friction alone (condim 3, the project's default)")
+    ap.add_argument("--open-by", type=float, default=None, metavar="RAD",
+                    help="start each closing from a pre-grasp, every finger DoF RAD short of its planned value "
+                         "(DexGraspBench's pregrasp_qpos), instead of fully open (the default)")
     ap.add_argument("--quick", action="store_true", help="tiny inputs (seconds): a smoke test that the benchmark still runs, no figure")
     args = ap.parse_args(argv)
     if args.quick:
@@ -104,7 +107,8 @@ def main(argv=None):
     contact = {} if args.torsional is None else dict(condim=4, torsional=args.torsional)
     settings = {f: PhysicsSettings(friction=f, **contact) for f in frictions}
     s0 = settings[frictions[0]]
-    print(f"hand {args.hand}, patch_grid {args.patch_grid}; close {args.close}, frictions {frictions} (planner's mu {PLANNER_MU:g}), "
+    print(f"hand {args.hand}, patch_grid {args.patch_grid}; close {args.close}, frictions {frictions} (planner's mu {PLANNER_MU:g}), " +
+          (f"pre-grasp {args.open_by:g} rad short, " if args.open_by is not None else "from open, ") +
           f"contacts condim {s0.condim}" + (f" torsional {s0.torsional:g} m" if s0.condim == 4 else "") + f", squeeze {args.squeeze} rad, "
           f"hand kp {s0.hand_kp} N m/rad, max torque {s0.hand_max_torque} N m; per object {args.per_object} "
           f"force-closure and {args.non_fc} other grasps drawn at random (seed {args.seed})")
@@ -132,10 +136,10 @@ def main(argv=None):
                 q = gs.joint_values[g][order]
                 if args.close == "full":
                     q = np.where([d != "palm_flexion" for d in rig.dofs], rig.model.actuator_ctrlrange[:, 1], q)
-                results[g] = rig.trial(gs.poses[g], q, squeeze=args.squeeze)
+                results[g] = rig.trial(gs.poses[g], q, squeeze=args.squeeze, open_by=args.open_by)
                 sim_seconds += float(rig.data.time)  # each trial starts from time 0 (mj_resetData)
                 if args.force_test:
-                    forced[g] = rig.force_test(gs.poses[g], q, squeeze=args.squeeze).held()
+                    forced[g] = rig.force_test(gs.poses[g], q, squeeze=args.squeeze, open_by=args.open_by).held()
                     sim_seconds += 6 * float(rig.data.time)  # six runs of the same length
             wall = (time.perf_counter() - t0) / max(1, len(results))
             sim_t = sim_seconds / max(1, len(results))  # measured: simulated seconds per trial

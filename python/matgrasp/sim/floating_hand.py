@@ -184,9 +184,13 @@ class FloatingHandRig:
 
     # -- one trial ------------------------------------------------------------------------
 
-    def _close(self, grasp_pose, joint_values, squeeze, close_time, settle_time, on_stage=None) -> float:
+    def _close(self, grasp_pose, joint_values, squeeze, close_time, settle_time, on_stage=None,
+               open_by: Optional[float] = None) -> float:
         """Reset, place the hand at ``grasp_pose`` around the object (gravity off), close to
-        ``joint_values`` plus ``squeeze`` and settle; returns how far the object moved meanwhile."""
+        ``joint_values`` plus ``squeeze`` and settle; returns how far the object moved meanwhile.
+        The fingers start open (every DoF at 0), or with ``open_by`` (rad) at a pre-grasp: each
+        finger DoF that much short of its planned value (not past open), as DexGraspBench's
+        ``pregrasp_qpos`` puts every contact a margin off the surface before closing."""
         pose = np.asarray(grasp_pose, dtype=float)
         q = np.asarray(joint_values, dtype=float)
         if pose.shape != (4, 4) or not np.all(np.isfinite(pose)):
@@ -202,18 +206,26 @@ class FloatingHandRig:
         d.mocap_quat[0] = matrix_quat(pose[:3, :3])
         lo, hi = m.actuator_ctrlrange[:, 0], m.actuator_ctrlrange[:, 1]
         target = closing_targets(q, self.dofs, squeeze, lo, hi)
+        begin = np.zeros(m.nu)
+        if open_by is not None:
+            if not (np.isfinite(open_by) and open_by >= 0):
+                raise ValueError(f"trial: open_by must be >= 0 rad, got {open_by!r}")
+            fingers = np.array([n != "palm_flexion" for n in self.dofs])
+            begin = np.where(fingers, np.clip(q - open_by, np.minimum(0.0, q), np.maximum(0.0, q)), q)
+            d.qpos[self._dof_qadr] = begin
         mujoco.mj_forward(m, d)
         if on_stage:
             on_stage("grasp")
         start = self.object_pose()[:3, 3].copy()
-        self._run(close_time, ctrl_from=np.zeros(m.nu), ctrl_to=target)
+        self._run(close_time, ctrl_from=begin, ctrl_to=target)
         self._run(settle_time)
         if on_stage:
             on_stage("closed")
         return float(np.linalg.norm(self.object_pose()[:3, 3] - start))
 
     def force_test(self, grasp_pose, joint_values, squeeze: float = SQUEEZE, force_per_kg: float = 10.0,
-                   force_time: float = 2.0, close_time: float = 0.5, settle_time: float = 0.5) -> ForceResult:
+                   force_time: float = 2.0, close_time: float = 0.5, settle_time: float = 0.5,
+                   open_by: Optional[float] = None) -> ForceResult:
         """DexGraspBench's force-closure test of one grasp (its ``fc_mocap`` evaluator and
         ``config/task/eval.yaml``, read in Mingrui-Yu/DexGraspBench): for each of the six
         directions +-x, +-y, +-z the rig is reset, the hand closed with the squeeze (gravity off,
@@ -225,7 +237,7 @@ class FloatingHandRig:
         moved, turned = [], []
         touching: Optional[tuple] = None
         for axis, sign in ((0, 1), (0, -1), (1, 1), (1, -1), (2, 1), (2, -1)):
-            self._close(grasp_pose, joint_values, squeeze, close_time, settle_time)
+            self._close(grasp_pose, joint_values, squeeze, close_time, settle_time, open_by=open_by)
             if touching is None:
                 touching = self.fingers_in_contact()
             start = np.linalg.solve(self.hand_pose(), self.object_pose())
@@ -243,13 +255,14 @@ class FloatingHandRig:
     def trial(self, grasp_pose, joint_values, squeeze: float = SQUEEZE, close_time: float = 0.5,
               settle_time: float = 0.5, lift: float = 0.10, lift_time: float = 1.0, hold_time: float = 1.0,
               shake_time: float = 0.5, min_rise: float = 0.08, max_slip: float = 0.02, shake: bool = True,
-              on_stage=None) -> HoldResult:
+              on_stage=None, open_by: Optional[float] = None) -> HoldResult:
         """Run one grasp: ``grasp_pose`` (4, 4) hand base in the object frame (the object
         starts at the world origin), ``joint_values`` (D,) the planned closed DoFs, ``squeeze``
         rad added to every finger DoF (clipped to its limit). DoFs in ``self.dofs`` order (the
         URDF's, which is HandModel.dof_names' and GraspSet.dof_names'). ``on_stage(name)`` is called at
         "grasp", "closed" and "lifted" (for pictures)."""
-        closing_shift = self._close(grasp_pose, joint_values, squeeze, close_time, settle_time, on_stage)
+        closing_shift = self._close(grasp_pose, joint_values, squeeze, close_time, settle_time, on_stage,
+                                    open_by=open_by)
         m, d = self.model, self.data
         m.opt.gravity[:] = (0, 0, -9.81)
         held, reason, rise, slip, end_touch, in_hand0 = self._lift_and_judge(

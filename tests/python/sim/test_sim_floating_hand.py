@@ -72,6 +72,22 @@ def test_trial_rejects_bad_input(box_rig):
         rig.trial(np.eye(4), np.zeros(3))
 
 
+def test_closing_from_a_pregrasp_starts_each_finger_that_far_short(box_rig):
+    # DexGraspBench's pregrasp_qpos: every finger DoF open_by short of its planned value, never
+    # past open (0); palm_flexion, not a finger, at its planned value
+    rig, gs = box_rig
+    g = gs.best(1)[0]
+    q = gs.joint_values[g]
+    seen = {}
+    r = rig.trial(gs.poses[g], q, open_by=0.2, on_stage=lambda s: seen.setdefault(s, rig.data.qpos[rig._dof_qadr].copy()))
+    fingers = np.array([d != "palm_flexion" for d in rig.dofs])
+    np.testing.assert_allclose(seen["grasp"][fingers], np.maximum(q[fingers] - 0.2, 0.0), atol=1e-12)
+    np.testing.assert_allclose(seen["grasp"][~fingers], q[~fingers], atol=1e-12)
+    assert r.held and r.closing_shift < 0.01   # the best box grasp holds from there as from open
+    with pytest.raises(ValueError, match="open_by"):
+        rig.trial(gs.poses[g], q, open_by=-0.1)
+
+
 def test_mimic_joints_follow_their_master(box_rig):
     rig, _ = box_rig
     m, d = rig.model, rig.data
