@@ -51,6 +51,10 @@ def add_execute_command(subparsers, parents=()) -> argparse.ArgumentParser:
     p.add_argument("--no-physics-check", action="store_true",
                    help="execute the selected grasps in the selection's order, without first trying them in physics "
                         "(the hand alone on the table: matgrasp.execution.physics_check)")
+    p.add_argument("--no-reachability-map", action="store_true",
+                   help="select grasps by IK alone, without first dropping those the arm's reachability map never "
+                        "reached (the map is built once per robot model, 1-2 min, and cached: "
+                        "matgrasp.robot.execution_map)")
     p.add_argument("--fixed-platform", action="store_true",
                    help="keep the robot's platform where it stands instead of turning it beside the table to where "
                         "a grasp that passes the physics check is reachable, when none is from where it stands "
@@ -101,9 +105,16 @@ def run_execute(args, out=print) -> int:
     database = (_perception_database(paths, args.units, out, target_size) if condition.endswith("perception")
                 else None)
     from matgrasp.execution.sequence import ExecutionOptions
+    from matgrasp.robot.execution_map import EXECUTION_MAP_SAMPLES
     options = ExecutionOptions(
         physics_check=None if getattr(args, "no_physics_check", False) else ExecutionOptions().physics_check,
-        move_platform=not getattr(args, "fixed_platform", False))
+        move_platform=not getattr(args, "fixed_platform", False),
+        reachability_map_samples=0 if getattr(args, "no_reachability_map", False) else EXECUTION_MAP_SAMPLES)
+    if options.reachability_map_samples:
+        from matgrasp.robot import load_robot
+        from matgrasp.robot.execution_map import execution_map
+        # if not cached, built (one line on stderr) before the attempts time anything
+        execution_map(load_robot(), joint_samples=options.reachability_map_samples)
     rows, all_trials = [], []
     for path in paths:
         name = Path(path).stem
@@ -260,11 +271,10 @@ def _perception_database(paths, units, out, target_size=None):
     the package version (training takes tens of seconds; a cached database loads in a fraction
     of one)."""
     import hashlib
-    import os
 
     import matgrasp
     from matgrasp.perception import ObjectDatabase
-    from matgrasp.resources import bundled_objects
+    from matgrasp.resources import bundled_objects, user_cache_dir
     meshes = {name: matgrasp.load_mesh(str(p)) for name, p in bundled_objects().items()}
     for p in paths:
         meshes.setdefault(Path(p).stem, matgrasp.load_mesh(str(p), units=units, target_size=target_size))
@@ -277,9 +287,7 @@ def _perception_database(paths, units, out, target_size=None):
     key = hashlib.sha256(";".join([f"{n}={matgrasp.mesh_hash(m)}" for n, m in sorted(meshes.items())] +
                                   [repr(dataclasses.asdict(TrainOptions())), matgrasp.__version__,
                                    code.hexdigest()]).encode())
-    base = os.environ.get("MATGRASP_CACHE") or os.path.join(os.environ.get("XDG_CACHE_HOME") or
-                                                              os.path.expanduser("~/.cache"), "matgrasp")
-    cached = Path(base) / "perception" / f"objects-{key.hexdigest()[:16]}.npz"
+    cached = user_cache_dir("perception") / f"objects-{key.hexdigest()[:16]}.npz"
     if cached.is_file():
         return ObjectDatabase.load(cached)
     out(f"perception: training the view database of {len(meshes)} objects (once; cached in {cached})")

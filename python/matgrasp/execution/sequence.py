@@ -28,6 +28,7 @@ import numpy as np
 from matgrasp.execution.gaze import gaze_angles, marker_in_view
 from matgrasp.execution.physics_check import PhysicsCheck, rank_by_physics
 from matgrasp.execution.records import AttemptRecord
+from matgrasp.robot.execution_map import EXECUTION_MAP_SAMPLES, execution_map
 from matgrasp.execution.servo import (CHAIN, HAND_FRAME, EXECUTION_IK, SERVO_THRESHOLD, chain_q, local_ik, move_chain,
                                       servo_to, step_failed, wait_until_arrived)
 from matgrasp.execution.sweep import HandSweep
@@ -91,6 +92,11 @@ class ExecutionOptions:
     #: platform beside the table to a stand where one does (execution/platform.select_at_stand:
     #: a lying object's top-down grasps are reachable over ~30 deg of its yaw); run_trials applies it
     move_platform: bool = True
+    #: joint samples of the arm's reachability map, with which grasp selection drops the grasps
+    #: the map never reached before their IK (robot/execution_map: built once per robot model
+    #: and sample count, 1-2 min at the default, then cached; where measured it lost no grasp
+    #: IK reaches and halved selection's time); 0: IK only
+    reachability_map_samples: int = EXECUTION_MAP_SAMPLES
 
     def __post_init__(self):
         for name in ("servo_threshold", "joint_speed", "min_move_time", "approach_time", "hand_effort",
@@ -103,6 +109,9 @@ class ExecutionOptions:
         if not all(0 < d < self.pregrasp_distance for d in self.pregrasp_fallbacks):
             raise ValueError(f"ExecutionOptions.pregrasp_fallbacks: expected distances in (0, pregrasp_distance), "
                              f"got {self.pregrasp_fallbacks!r}")
+        if int(self.reachability_map_samples) != self.reachability_map_samples or self.reachability_map_samples < 0:
+            raise ValueError(f"ExecutionOptions.reachability_map_samples: expected an integer >= 0, "
+                             f"got {self.reachability_map_samples!r}")
         if self.max_grasps < 1 or self.path_samples < 2 or self.approach_waypoints < 1:
             raise ValueError("ExecutionOptions: max_grasps >= 1, path_samples >= 2, approach_waypoints >= 1")
 
@@ -127,7 +136,9 @@ def select_for_execution(grasp_set, object_pose, robot, options: "ExecutionOptio
         return _pregrasp_on_the_approach_line(chain, T_pre, T_grasp, q_pre, q_grasp, options.approach_waypoints)
 
     def select(count):
-        kw = dict(scene=scene, object_mesh=object_mesh, max_selected=count, approach_check=on_the_line)
+        kw = dict(scene=scene, object_mesh=object_mesh, max_selected=count, approach_check=on_the_line,
+                  reachability=(execution_map(robot, CHAIN, joint_samples=options.reachability_map_samples)
+                                if options.reachability_map_samples else None))
         selection = select_grasps(grasp_set, object_pose, robot, pregrasp_distance=options.pregrasp_distance, **kw)
         if len(selection) == 0 and options.pregrasp_fallbacks and \
                 any(selection.dropped().get(r, 0) for r in ("pregrasp_unreachable", "approach_unreachable",

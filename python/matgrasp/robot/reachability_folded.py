@@ -134,8 +134,9 @@ class FoldedReachabilityMap:
 
     # --- geometry -------------------------------------------------------------------------
 
-    def _canonical(self, T):
-        """(N,) canonical cell ids (-1 outside) and (N,) azimuths of (N, 4, 4) poses."""
+    def _coordinates(self, T):
+        """(N, 5) continuous cell coordinates (rho, z, roll, pitch, yaw of the canonical pose,
+        in cells: the integer part is the cell) and (N,) azimuths of (N, 4, 4) poses."""
         d = T[:, :2, 3] - self.axis_xy
         rho = np.hypot(d[:, 0], d[:, 1])
         phi = np.arctan2(d[:, 1], d[:, 0])
@@ -150,18 +151,47 @@ class FoldedReachabilityMap:
         e[:, 0] += np.pi
         e[:, 1] += np.pi / 2
         e[:, 2] += np.pi
-        shape = self.shape.astype(np.int64)
-        ip = np.floor((np.stack([rho, T[:, 2, 3]], axis=1) - self.origin) / self.position_resolution).astype(np.int64)
-        io = np.minimum(np.floor(e / self.orientation_resolution).astype(np.int64), shape[2:] - 1)
-        inside = np.all((ip >= 0) & (ip < shape[:2]), axis=1)
-        idx = np.where(inside[:, None], np.concatenate([ip, io], axis=1), 0)
-        ids = np.ravel_multi_index(tuple(idx.T), tuple(shape))
-        return np.where(inside, ids, -1), phi
+        pos = (np.stack([rho, T[:, 2, 3]], axis=1) - self.origin) / self.position_resolution
+        return np.concatenate([pos, e / self.orientation_resolution], axis=1), phi
 
-    def _rows(self, poses):
-        """(N,) row of each pose's canonical cell (-1: never reached) and (N,) azimuths."""
-        T = check_pose(poses, "poses").reshape(-1, 4, 4)
-        ids, phi = self._canonical(T)
+    def _ids(self, cells):
+        """(N,) ids of (N, 5) integer cells, -1 outside the position grid."""
+        shape = self.shape.astype(np.int64)
+        io = np.minimum(cells[:, 2:], shape[2:] - 1)
+        inside = np.all((cells[:, :2] >= 0) & (cells[:, :2] < shape[:2]), axis=1)
+        idx = np.where(inside[:, None], np.concatenate([cells[:, :2], io], axis=1), 0)
+        return np.where(inside, np.ravel_multi_index(tuple(idx.T), tuple(shape)), -1)
+
+    def _canonical(self, T):
+        """(N,) canonical cell ids (-1 outside) and (N,) azimuths of (N, 4, 4) poses."""
+        x, phi = self._coordinates(T)
+        return self._ids(np.floor(x).astype(np.int64)), phi
+
+    def _neighbourhood(self, T):
+        """(N, 64) ids (-1 outside; repeats allowed) of the cells around each pose's point: its
+        own and, per axis, the next cell on the side its point is nearer to (2^5 cells; roll and
+        yaw wrap, pitch stays in range), and (N,) azimuths. The last roll and yaw cells end at
+        2 pi, short of a whole cell, so a point in one is within half a cell of both
+        neighbours: the 32 cells are taken again with that axis's other neighbour."""
+        x, phi = self._coordinates(T)
+        base = np.floor(x).astype(np.int64)
+        shape = self.shape.astype(np.int64)
+        span = np.r_[np.inf, np.inf, 2 * np.pi, np.pi, 2 * np.pi] / np.r_[1.0, 1.0, [self.orientation_resolution] * 3]
+        upper = np.minimum(base + 1, span)           # the cell's upper border (the last ones are short)
+        step = np.where(upper - x < x - base, 1, -1)
+        partial = (base == shape - 1) & (span < shape) & np.isin(np.arange(5), (2, 4))
+        other = np.where(partial, -step, step)
+        ids = np.empty((len(x), 64), np.int64)
+        for k in range(64):
+            bits = (k >> np.arange(5)) & 1
+            cell = base + bits * (step if k < 32 else other)
+            cell[:, 2] %= shape[2]
+            cell[:, 4] %= shape[4]
+            cell[:, 3] = np.clip(cell[:, 3], 0, shape[3] - 1)
+            ids[:, k] = self._ids(cell)
+        return ids, phi
+
+    def _row_table(self):
         # A dense cell -> row table (4 bytes per canonical cell, 31 MB at the default
         # resolution), made on the first query: one lookup instead of a binary search over
         # the keys (measured 4.7 vs ~1 us per pose here).
@@ -170,18 +200,38 @@ class FoldedReachabilityMap:
             table = np.full(int(np.prod(self.shape.astype(np.int64))), -1, np.int32)
             table[self.keys] = np.arange(len(self.keys), dtype=np.int32)
             self._table, self._table_for = table, self.keys
-        return np.where(ids >= 0, table[np.maximum(ids, 0)], -1), phi
+        return table
 
-    def is_reachable(self, poses) -> np.ndarray:
+    def _rows(self, poses):
+        """(N,) row of each pose's canonical cell (-1: never reached) and (N,) azimuths."""
+        T = check_pose(poses, "poses").reshape(-1, 4, 4)
+        ids, phi = self._canonical(T)
+        return np.where(ids >= 0, self._row_table()[np.maximum(ids, 0)], -1), phi
+
+    def is_reachable(self, poses, neighbours: bool = False) -> np.ndarray:
         """(N,) bool: the canonical cell was reached by the arm alone at an azimuth that some
-        yaw within the limits turns into the pose's azimuth."""
-        rows, phi = self._rows(poses)
-        return (rows >= 0) & (self.sectors[np.maximum(rows, 0)] & self._window(phi) != 0)
+        yaw within the limits turns into the pose's azimuth. With ``neighbours``, a pose also
+        counts where a cell around its point was reached (``_neighbourhood``: every pose within
+        half a cell of a sample's canonical coordinates, at its azimuth, is accepted), at an
+        azimuth one sector wider on each side: a filter that misses fewer reachable poses (a
+        reachable pose near a cell's border whose own cell no sample hit) and lets more
+        unreachable ones through."""
+        if not neighbours:
+            rows, phi = self._rows(poses)
+            return (rows >= 0) & (self.sectors[np.maximum(rows, 0)] & self._window(phi) != 0)
+        T = check_pose(poses, "poses").reshape(-1, 4, 4)
+        ids, phi = self._neighbourhood(T)
+        rows = np.where(ids >= 0, self._row_table()[np.maximum(ids, 0)], -1)
+        masks = np.where(rows >= 0, self.sectors[np.maximum(rows, 0)], np.uint64(0))
+        reached = np.bitwise_or.reduce(masks, axis=1)
+        return reached & self._window(phi, widen=1) != 0
 
-    def _window(self, phi):
-        """(N,) uint64 masks of the sectors of the arm-alone azimuths phi - yaw, yaw in limits."""
-        a = _sector(phi - self.yaw_limits[1])
-        b = _sector(phi - self.yaw_limits[0])
+    def _window(self, phi, widen: int = 0):
+        """(N,) uint64 masks of the sectors of the arm-alone azimuths phi - yaw, yaw in limits
+        (and ``widen`` sectors more on each side)."""
+        w = widen * 2 * np.pi / _SECTORS
+        a = _sector(phi - self.yaw_limits[1] - w)
+        b = _sector(phi - self.yaw_limits[0] + w)
         width = (b - a) % _SECTORS + 1
         ones = np.where(width >= _SECTORS, np.uint64(0xFFFFFFFFFFFFFFFF),
                         np.left_shift(np.uint64(1), np.minimum(width, 63).astype(np.uint64)) - np.uint64(1))

@@ -121,7 +121,10 @@ class SelectionOptions:
     max_selected: stop once this many grasps passed, trying them in rank order (robustness
     when the set has it, then epsilon; the best ones are the same as without the cap, up to
     ties; the untried ones get the reason "not_needed"): a GraspSet of hundreds of
-    force-closure grasps then costs the IK of a few dozen."""
+    force-closure grasps then costs the IK of a few dozen. map_neighbours: a
+    FoldedReachabilityMap is asked with ``neighbours=True`` (a pose counts where a cell around
+    its point was reached; matgrasp.robot.execution_map says why); False: the pose's own cell
+    only. Other maps are asked about the pose's own cell."""
 
     chain: str = ARM_CHAIN
     pregrasp_distance: Union[float, Tuple[float, ...]] = 0.1
@@ -130,6 +133,7 @@ class SelectionOptions:
     ik: Optional[IKOptions] = SELECTION_IK
     seed: int = 0
     max_selected: Optional[int] = None
+    map_neighbours: bool = True
 
     def __post_init__(self):
         d = np.atleast_1d(np.asarray(self.pregrasp_distance, dtype=float))
@@ -181,7 +185,7 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, *, scene=Non
     if o.force_closure_only:
         _drop(~np.asarray(grasp_set.force_closure, dtype=bool), "not_force_closure", reasons, open_)
     if reachability is not None and open_.any():
-        _filter_by_map(reachability, o.chain, kc, hand, reasons, open_)
+        _filter_by_map(reachability, o.chain, kc, hand, reasons, open_, o.map_neighbours)
     confirmed = _Confirmed.empty(len(grasp_set), kc.num_dofs)
     if o.ik is not None and open_.any():
         checker = scene.collision_checker(kc, object_mesh=object_mesh, object_pose=T_obj) if o.collision else None
@@ -207,8 +211,10 @@ def _drop(rows_mask: np.ndarray, reason: str, reasons: np.ndarray, open_: np.nda
     open_[hit] = False
 
 
-def _filter_by_map(reachability, chain: str, kc, hand: np.ndarray, reasons, open_) -> None:
-    """Drop the open grasps whose pose's cell the map never reached ("unreachable_map")."""
+def _filter_by_map(reachability, chain: str, kc, hand: np.ndarray, reasons, open_, neighbours: bool) -> None:
+    """Drop the open grasps whose pose's cell (or, with ``neighbours`` and a folded map, any
+    cell around its point) the map never reached ("unreachable_map")."""
+    from matgrasp.robot.reachability_folded import FoldedReachabilityMap
     if reachability.chain != chain or reachability.frame not in ("gcp", "hand_base"):
         raise ValueError(f"reachability: a map of chain {chain!r} for frame gcp or hand_base is needed, "
                          f"got chain {reachability.chain!r}, frame {reachability.frame!r}")
@@ -219,7 +225,10 @@ def _filter_by_map(reachability, chain: str, kc, hand: np.ndarray, reasons, open
     else:
         query = hand
     rows = np.flatnonzero(open_)
-    ok = reachability.is_reachable(query[rows])
+    if neighbours and isinstance(reachability, FoldedReachabilityMap):
+        ok = reachability.is_reachable(query[rows], neighbours=True)
+    else:
+        ok = reachability.is_reachable(query[rows])
     mask = np.zeros(len(open_), bool)
     mask[rows[~ok]] = True
     _drop(mask, "unreachable_map", reasons, open_)

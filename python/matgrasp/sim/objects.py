@@ -22,7 +22,7 @@ from typing import Dict, List, Optional, Protocol, Tuple, Union
 import numpy as np
 
 import matgrasp
-from matgrasp.resources import data_dir
+from matgrasp.resources import data_dir, user_cache_dir
 
 #: Decomposition methods and their parameters; the tag is part of the cache file name.
 METHODS: Dict[str, Dict[str, Union[int, float]]] = {
@@ -57,11 +57,7 @@ def shipped_dir() -> Path:
 
 def cache_dir() -> Path:
     """The user cache folder for decompositions (created on first write)."""
-    base = os.environ.get("MATGRASP_CACHE")
-    if base:
-        return Path(base) / "decompositions"
-    xdg = os.environ.get("XDG_CACHE_HOME")
-    return Path(xdg if xdg else Path.home() / ".cache") / "matgrasp" / "decompositions"
+    return user_cache_dir("decompositions")
 
 
 def _hull_volume(points: np.ndarray) -> float:

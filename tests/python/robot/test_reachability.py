@@ -161,3 +161,48 @@ def test_folded_map_save_load_and_bad_chain(tmp_path, robot, folded):
         FoldedReachabilityMap.build(robot, chain="head", frame="left_camera_optical", joint_samples=100)
     frac, xs, ys = m.slice_fraction(1.05)
     assert frac.shape == (len(xs), len(ys)) and 0 < frac.max() <= 1
+
+
+def _rotations(e):
+    """(N, 3, 3) Rz(yaw) Ry(pitch) Rx(roll) of (N, 3) extrinsic XYZ angles (euler_xyz's inverse)."""
+    (cr, cp, cy), (sr, sp, sy) = np.cos(e).T, np.sin(e).T
+    one, zero = np.ones(len(e)), np.zeros(len(e))
+    Rx = np.stack([one, zero, zero, zero, cr, -sr, zero, sr, cr], 1).reshape(-1, 3, 3)
+    Ry = np.stack([cp, zero, sp, zero, one, zero, -sp, zero, cp], 1).reshape(-1, 3, 3)
+    Rz = np.stack([cy, -sy, zero, sy, cy, zero, zero, zero, one], 1).reshape(-1, 3, 3)
+    return Rz @ Ry @ Rx
+
+
+def test_folded_neighbours_accept_every_pose_within_half_a_cell_of_a_sample(robot, folded):
+    # A pose whose canonical coordinates (rho, z, roll, pitch, yaw) lie less than half a cell
+    # from a sampled pose's, at the same azimuth, has the sample's cell among the 32 cells
+    # around its point; its own cell is often another one, which the plain query misses.
+    small, _ = folded
+    chain = robot.chain("torso_right_arm")
+    rng = np.random.default_rng(4)
+    q = rng.uniform(chain.lower_limits, chain.upper_limits, (reach._STREAM_CHUNK, chain.num_dofs))[:30_000:10]
+    T = chain.batch_fk(q, "gcp")
+    d = T[:, :2, 3] - small.axis_xy
+    rho, phi = np.hypot(d[:, 0], d[:, 1]), np.arctan2(d[:, 1], d[:, 0])
+    c, s = np.cos(phi), np.sin(phi)
+    Rz_phi = _rotations(np.stack([0 * phi, 0 * phi, phi], 1))
+    e = reach.euler_xyz(np.transpose(Rz_phi, (0, 2, 1)) @ T[:, :3, :3])
+    keep = np.abs(e[:, 1]) < np.pi / 2 - 0.2          # away from the Euler angles' gimbal lock
+    r, a = small.position_resolution, small.orientation_resolution
+    shift = rng.uniform(-0.45, 0.45, (len(T), 5)) * np.r_[r, r, a, a, a]
+    rho2, z2, e2 = rho + shift[:, 0], T[:, 2, 3] + shift[:, 1], e + shift[:, 2:]
+    keep &= rho2 > 0
+    T2 = np.tile(np.eye(4), (len(T), 1, 1))
+    T2[:, 0, 3], T2[:, 1, 3] = small.axis_xy[0] + rho2 * c, small.axis_xy[1] + rho2 * s
+    T2[:, 2, 3] = z2
+    T2[:, :3, :3] = Rz_phi @ _rotations(e2)
+    T2 = T2[keep]
+    grown, plain = small.is_reachable(T2, neighbours=True), small.is_reachable(T2)
+    assert grown.all()
+    assert plain.mean() < 0.9                        # the own cell alone misses many of them
+    # ... and it accepts everything the plain query does, on any poses.
+    far = np.tile(np.eye(4), (4000, 1, 1))
+    far[:, :3, 3] = rng.uniform([-0.5, -0.5, 0.8], [0.9, 1.0, 1.6], (4000, 3))
+    far[:, :3, :3] = _rotations(rng.uniform(-np.pi, np.pi, (4000, 3)))
+    p, g = small.is_reachable(far), small.is_reachable(far, neighbours=True)
+    assert np.all(g[p]) and g.sum() > p.sum()
