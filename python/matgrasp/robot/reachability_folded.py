@@ -181,15 +181,12 @@ class FoldedReachabilityMap:
         step = np.where(upper - x < x - base, 1, -1)
         partial = (base == shape - 1) & (span < shape) & np.isin(np.arange(5), (2, 4))
         other = np.where(partial, -step, step)
-        ids = np.empty((len(x), 64), np.int64)
-        for k in range(64):
-            bits = (k >> np.arange(5)) & 1
-            cell = base + bits * (step if k < 32 else other)
-            cell[:, 2] %= shape[2]
-            cell[:, 4] %= shape[4]
-            cell[:, 3] = np.clip(cell[:, 3], 0, shape[3] - 1)
-            ids[:, k] = self._ids(cell)
-        return ids, phi
+        bits = (np.arange(32)[:, None] >> np.arange(5)) & 1                    # (32, 5)
+        cells = base[:, None, :] + np.concatenate([bits[None] * step[:, None], bits[None] * other[:, None]], axis=1)
+        cells[..., 2] %= shape[2]
+        cells[..., 4] %= shape[4]
+        cells[..., 3] = np.clip(cells[..., 3], 0, shape[3] - 1)
+        return self._ids(cells.reshape(-1, 5)).reshape(len(x), 64), phi
 
     def _row_table(self):
         # A dense cell -> row table (4 bytes per canonical cell, 31 MB at the default

@@ -33,6 +33,7 @@ def test_parser_defaults_and_options():
         parser().parse_args(["execute", "mug.obj", "--condition", "telepathy"])
     assert not args.no_physics_check and parser().parse_args(["execute", "mug.obj", "--no-physics-check"]).no_physics_check
     assert not args.fixed_platform and parser().parse_args(["execute", "mug.obj", "--fixed-platform"]).fixed_platform
+    assert not args.no_reachability_map and parser().parse_args(["execute", "mug.obj", "--no-reachability-map"]).no_reachability_map
 
 
 def test_one_attempt_on_the_bottle(tmp_path):
@@ -96,6 +97,30 @@ def test_dropped_objects_success_floor():
         ok, n = map(int, re.fullmatch(r"success (\d+)/(\d+)", lines[-1]).groups())
         lifted, total = lifted + ok, total + n
     assert total == 9 and lifted >= 5, (lifted, total)
+
+
+#: three scans of the test split of benchmarks/unseen_objects.py (the even-numbered shared meshes),
+#: never tuned on: (file, largest extent in m, or None for a YCB scan in metres at its true size)
+HELD_OUT = (("koala_low_resolution.obj", 0.12), ("star.off", 0.12), ("power_drill.obj", None))
+
+
+def test_held_out_scans_success_floor(shared_meshes):
+    # Put down as they fall, two placements each (seed 11), the default errors, self-calibration
+    # and servoing, through the command a user runs. Measured at 6 of 6 (commit d99cef3: each
+    # grasp held 5 of 5 in the physics check; the star's second placement after the platform
+    # turned the table -30 deg), as the benchmark's four test draws lift 95 % with the true
+    # pose. A floor of 4 of 6 fails if the held-out rate falls to about half, and leaves room
+    # for one attempt on a threshold.
+    by_name = {p.name: p for p in shared_meshes}
+    lifted = total = 0
+    for name, size in HELD_OUT:
+        lines = []
+        argv = ["execute", str(by_name[name]), "--trials", "2", "--seed", "11"]
+        args = parser().parse_args(argv + (["--target-size", str(size)] if size else []))
+        assert run_execute(args, out=lines.append) == 0
+        ok, n = map(int, re.fullmatch(r"success (\d+)/(\d+)", lines[-1]).groups())
+        lifted, total = lifted + ok, total + n
+    assert total == 6 and lifted >= 4, (lifted, total)
 
 
 def test_saved_grasp_set_is_executed_on_its_own_table_and_checked(tmp_path):
