@@ -85,13 +85,15 @@ def stand_change(turn: float, object_xy, target_x: float) -> np.ndarray:
 
 def choose_stand(grasp_set, object_pose, robot, scene, *, object_mesh=None, chain: str = ARM_CHAIN,
                  turns: Sequence[float] = TURNS, checked: int = CHECKED, enough: int = ENOUGH,
-                 ik: IKOptions = STAND_IK, target_x: Optional[float] = None) -> PlatformStand:
+                 ik: IKOptions = STAND_IK, target_x: Optional[float] = None, reachability=None) -> PlatformStand:
     """The platform stand (one of ``turns``) from which the most of the ``checked`` best
     force-closure grasps of ``grasp_set`` are reachable for the object at ``object_pose`` (4,
     4, robot frame) on ``scene``'s table; the current stand (turn 0) while ``enough`` of them
     are reachable there or no other stand reaches more (the turns are tried in order and the
     first of the most taken). ``target_x``: where the object comes to lie to the robot's right (default the
-    scene's object spot). ``ik``: the IK per grasp and stand."""
+    scene's object spot). ``ik``: the IK per grasp and stand. ``reachability``: a
+    FoldedReachabilityMap of the chain (frame gcp, asked with its neighbours): the grasps it never
+    reached at a stand count as unreachable there without their IK."""
     T_obj = check_pose(object_pose, "object_pose")
     if checked < 1 or not len(turns):
         raise ValueError("choose_stand: expected checked >= 1 and at least one turn")
@@ -109,7 +111,8 @@ def choose_stand(grasp_set, object_pose, robot, scene, *, object_mesh=None, chai
         checker = moved.collision_checker(kc, object_mesh=object_mesh, object_pose=T) if object_mesh is not None \
             else moved.collision_checker(kc)
         count = 0
-        for g in best:
+        maybe = _map_reachable(reachability, kc, T @ np.asarray(grasp_set.poses)[best])
+        for g in best[maybe]:
             checker.set_hand(hand_joints(grasp_set.dof_names, grasp_set.approach_joint_values[g], robot))
             r = solve_ik(kc, T @ grasp_set.poses[g], frame="hand_base", collision=checker, options=ik,
                          seed=int(g))
@@ -120,6 +123,15 @@ def choose_stand(grasp_set, object_pose, robot, scene, *, object_mesh=None, chai
         if count == len(best) or (not turn and count >= min(enough, len(best))):
             break
     return PlatformStand(float(choice), chosen_W, reachable, len(best), time.perf_counter() - t0)
+
+
+def _map_reachable(reachability, kc, hand_poses) -> np.ndarray:
+    """(N,) bool: the map reached these hand-base poses' GCP (every True without a map)."""
+    if reachability is None or not len(hand_poses):
+        return np.ones(len(hand_poses), bool)
+    q_ref = (kc.lower_limits + kc.upper_limits) / 2
+    gcp = hand_poses @ (np.linalg.inv(kc.fk(q_ref, "hand_base")) @ kc.fk(q_ref, "gcp"))
+    return np.asarray(reachability.is_reachable(gcp, neighbours=True), dtype=bool)
 
 
 @dataclasses.dataclass
@@ -163,14 +175,15 @@ def _merit(selection) -> tuple:
 
 def select_at_stand(grasp_set, object_pose, robot, scene, select: Callable, *, object_mesh=None,
                     stands: int = STANDS_SELECTED, turns: Sequence[float] = TURNS, checked: int = CHECKED,
-                    ik: IKOptions = STAND_IK, target_x: Optional[float] = None) -> StandSelection:
+                    ik: IKOptions = STAND_IK, target_x: Optional[float] = None,
+                    reachability=None) -> StandSelection:
     """Select where the robot stands; when that selection does not ``pass`` (no grasp, or the
     first fails the physics check), count the reachable grasps at the other ``turns``
     (choose_stand), select at up to ``stands`` of them with any reachable, the most first, and
     take the first stand whose selection passes, else the best (a grasp, its class of score,
     seen, its score; the robot's own stand on a tie). ``select(scene, object_pose)`` selects
     for the object at ``object_pose`` (robot frame of ``scene``); the caller gives it one
-    physics cache (the scores hold at every stand)."""
+    physics cache (the scores hold at every stand). ``reachability``: choose_stand's map."""
     T_obj = check_pose(object_pose, "object_pose")
     t0 = time.perf_counter()
     here = select(scene, T_obj)
@@ -178,7 +191,8 @@ def select_at_stand(grasp_set, object_pose, robot, scene, select: Callable, *, o
     best = StandSelection(0.0, np.eye(4), here, tried, {}, 0.0)
     if not passes(here):
         counts = choose_stand(grasp_set, T_obj, robot, scene, object_mesh=object_mesh, turns=turns,
-                              checked=checked, enough=checked + 1, ik=ik, target_x=target_x)
+                              checked=checked, enough=checked + 1, ik=ik, target_x=target_x,
+                              reachability=reachability)
         best.reachable = counts.reachable
         target = scene.object_xy[0] if target_x is None else float(target_x)
         reach = {t: counts.reachable.get(round(math.degrees(t), 3), 0) for t in turns if t}

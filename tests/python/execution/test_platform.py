@@ -64,6 +64,10 @@ def test_turned_platform_reaches_a_lying_bottle_the_fixed_one_cannot():
     stand = choose_stand(gs, pose, robot, scene, object_mesh=mesh, checked=10)
     assert stand.turn != 0 and stand.reachable[0.0] == 0
     assert stand.reachable[round(math.degrees(stand.turn), 3)] == max(stand.reachable.values()) > 0
+    # the execution's reachability map spares the IK of grasps it never reached, and counts the same
+    from matgrasp.robot.execution_map import execution_map
+    mapped = choose_stand(gs, pose, robot, scene, object_mesh=mesh, checked=10, reachability=execution_map(robot))
+    assert mapped.reachable == stand.reachable and mapped.turn == stand.turn
     after = select_grasps(gs, stand.world_change @ pose, robot, scene=scene.moved(stand.world_change),
                           object_mesh=mesh)
     assert len(after) > 0
