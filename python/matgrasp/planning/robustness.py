@@ -3,8 +3,8 @@
 A grasp planned to the millimetre is executed by an arm with a calibration error: after
 visual servoing the hand is still 2-10 mm off (benchmarks/README_execution.md). Each
 force-closure grasp is tried again with its target shifted by ``shift`` along the two axes
-across the approach (the retract finds the touch along it), with the plan's table plane and
-friction; its robustness is the share of those trials that are still force closure (after
+across the approach (the retract finds the touch along it), with the plan's table plane,
+friction and trial rules; its robustness is the share of those trials that are still force closure (after
 the pose-error robust metrics of Weisz and Allen, ICRA 2012, by sampling). On the simulated
 ARMAR-IIIb, grasps robust to 1 cm held 9 of 10 executions with the calibration error against
 46 of 58 for the others (bundled objects, servo_error). Ranking by robustness before epsilon
@@ -46,9 +46,13 @@ def with_robustness(grasp_set, mesh: MeshLike, hand="armar3_right", shift: float
         y /= np.linalg.norm(y, axis=1, keepdims=True)
         x = np.cross(y, a)
         held = np.zeros(len(fc))
+        # the plan's own trial: its friction, contacts and table rules (a palm kept higher
+        # than the fingers, flat pads' patches), so a shifted grasp is judged as planned
+        same = {k: params[k] for k in ("mu", "cone_edges", "patch_grid", "lift_off_support", "palm_clearance")
+                if k in params}
         for d in (x, -x, y, -y):
-            trials = try_grasps(obj, hand, (targets + shift * d, a, o), mu=params.get("mu", 0.5),
-                                support=None if support is None else (support[:3], support[3]))
+            trials = try_grasps(obj, hand, (targets + shift * d, a, o),
+                                support=None if support is None else (support[:3], support[3]), **same)
             held += np.asarray(trials.force_closure, dtype=float)
         rob[fc] = held / 4
     info = dict(grasp_set.info)

@@ -305,6 +305,20 @@ def test_robustness_shares_and_limits():
         with_robustness(gs, box_mesh(0.05, 0.03, 0.025))
 
 
+def test_robustness_trials_follow_the_plans_trial_rules():
+    # A flat jaw is force closure only with patch contacts (planned with patch_grid=3): the
+    # shifted trials use the plan's rules, so a shift far below the bisection tolerance keeps
+    # its grasps force closure (with point contacts none would be: a flat pad touches at one point).
+    from matgrasp.planning.robustness import with_robustness
+    mesh = box_mesh()
+    gs = matgrasp.plan_grasps(mesh, hand="parallel_jaw", seed=0, max_seeds=16, patch_grid=3)
+    fc = gs.force_closure
+    assert fc.sum() > 3
+    assert with_robustness(gs, mesh, "parallel_jaw", shift=1e-7).robustness[fc].mean() > 0.95
+    point = matgrasp.plan_grasps(mesh, hand="parallel_jaw", seed=0, max_seeds=16)
+    assert point.force_closure.sum() < fc.sum() / 2      # what point contacts would have made of them
+
+
 def test_graspset_keeps_robustness_through_subset_and_files(tmp_path):
     from matgrasp.planning.graspset import GraspSet
     from matgrasp.planning.robustness import with_robustness
