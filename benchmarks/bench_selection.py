@@ -38,7 +38,7 @@ from matgrasp.execution.sequence import ExecutionOptions, select_for_execution  
 from matgrasp.robot import load_robot, standard_scene  # noqa: E402
 from matgrasp.robot.execution_map import EXECUTION_MAP_SAMPLES, execution_map  # noqa: E402
 from matgrasp.robot.ik import solve_ik  # noqa: E402
-from matgrasp.robot.selection import SelectionOptions, grasp_poses_in  # noqa: E402
+from matgrasp.robot.selection import SelectionOptions, grasp_poses_in, map_reachable  # noqa: E402
 
 
 def ik_truth(gs, object_pose, robot) -> np.ndarray:
@@ -53,15 +53,9 @@ def ik_truth(gs, object_pose, robot) -> np.ndarray:
 
 def map_verdict(gs, object_pose, robot, rmap) -> np.ndarray:
     """(F,) the map's verdict on each force-closure grasp, as selection asks it."""
-    from matgrasp.robot.selection import _filter_by_map
     o = SelectionOptions()
     hand, _, _ = grasp_poses_in(gs, object_pose, o.distances[0])
-    fc = np.flatnonzero(gs.force_closure)
-    reasons = np.full(len(gs), "selected", dtype=object)
-    open_ = np.zeros(len(gs), bool)
-    open_[fc] = True
-    _filter_by_map(rmap, o.chain, robot.chain(o.chain), hand, reasons, open_, o.map_neighbours)
-    return open_[fc]
+    return map_reachable(rmap, robot.chain(o.chain), hand[np.flatnonzero(gs.force_closure)], o.map_neighbours)
 
 
 def main(argv=None) -> int:

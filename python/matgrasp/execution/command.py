@@ -53,7 +53,7 @@ def add_execute_command(subparsers, parents=()) -> argparse.ArgumentParser:
                         "(the hand alone on the table: matgrasp.execution.physics_check)")
     p.add_argument("--no-reachability-map", action="store_true",
                    help="select grasps by IK alone, without first dropping those the arm's reachability map never "
-                        "reached (the map is built once per robot model, 1-2 min, and cached: "
+                        "reached (the map is built once per robot model, about 2 min, and cached: "
                         "matgrasp.robot.execution_map)")
     p.add_argument("--fixed-platform", action="store_true",
                    help="keep the robot's platform where it stands instead of turning it beside the table to where "
@@ -111,10 +111,9 @@ def run_execute(args, out=print) -> int:
         move_platform=not getattr(args, "fixed_platform", False),
         reachability_map_samples=0 if getattr(args, "no_reachability_map", False) else EXECUTION_MAP_SAMPLES)
     if options.reachability_map_samples:
+        from matgrasp.execution.sequence import selection_map
         from matgrasp.robot import load_robot
-        from matgrasp.robot.execution_map import execution_map
-        # if not cached, built (one line on stderr) before the attempts time anything
-        execution_map(load_robot(), joint_samples=options.reachability_map_samples)
+        selection_map(load_robot(), options)   # if not cached, built (one line on stderr) before any attempt is timed
     rows, all_trials = [], []
     for path in paths:
         name = Path(path).stem

@@ -37,7 +37,7 @@ from matgrasp.execution.physics_check import score_class
 from matgrasp.robot.ik import IKOptions, check_pose, solve_ik
 from matgrasp.robot.model import ARM_CHAIN
 from matgrasp.robot.scene import HIP
-from matgrasp.robot.selection import hand_joints, rank_order
+from matgrasp.robot.selection import hand_joints, map_reachable, rank_order
 
 #: Candidate turns of the table in the robot's view (rad), the robot's preference first: the
 #: platform turns the other way.
@@ -111,8 +111,9 @@ def choose_stand(grasp_set, object_pose, robot, scene, *, object_mesh=None, chai
         checker = moved.collision_checker(kc, object_mesh=object_mesh, object_pose=T) if object_mesh is not None \
             else moved.collision_checker(kc)
         count = 0
-        maybe = _map_reachable(reachability, kc, T @ np.asarray(grasp_set.poses)[best])
-        for g in best[maybe]:
+        maybe = best if reachability is None else \
+            best[map_reachable(reachability, kc, T @ np.asarray(grasp_set.poses)[best])]
+        for g in maybe:
             checker.set_hand(hand_joints(grasp_set.dof_names, grasp_set.approach_joint_values[g], robot))
             r = solve_ik(kc, T @ grasp_set.poses[g], frame="hand_base", collision=checker, options=ik,
                          seed=int(g))
@@ -123,15 +124,6 @@ def choose_stand(grasp_set, object_pose, robot, scene, *, object_mesh=None, chai
         if count == len(best) or (not turn and count >= min(enough, len(best))):
             break
     return PlatformStand(float(choice), chosen_W, reachable, len(best), time.perf_counter() - t0)
-
-
-def _map_reachable(reachability, kc, hand_poses) -> np.ndarray:
-    """(N,) bool: the map reached these hand-base poses' GCP (every True without a map)."""
-    if reachability is None or not len(hand_poses):
-        return np.ones(len(hand_poses), bool)
-    q_ref = (kc.lower_limits + kc.upper_limits) / 2
-    gcp = hand_poses @ (np.linalg.inv(kc.fk(q_ref, "hand_base")) @ kc.fk(q_ref, "gcp"))
-    return np.asarray(reachability.is_reachable(gcp, neighbours=True), dtype=bool)
 
 
 @dataclasses.dataclass

@@ -28,10 +28,10 @@ import numpy as np
 from matgrasp.execution.gaze import gaze_angles, marker_in_view
 from matgrasp.execution.physics_check import PhysicsCheck, rank_by_physics
 from matgrasp.execution.records import AttemptRecord
-from matgrasp.robot.execution_map import EXECUTION_MAP_SAMPLES, execution_map
 from matgrasp.execution.servo import (CHAIN, HAND_FRAME, EXECUTION_IK, SERVO_THRESHOLD, chain_q, local_ik, move_chain,
                                       servo_to, step_failed, wait_until_arrived)
 from matgrasp.execution.sweep import HandSweep
+from matgrasp.robot.execution_map import EXECUTION_MAP_SAMPLES, execution_map
 from matgrasp.planning.hand import SQUEEZE, closing_targets
 from matgrasp.robot.camera import rotation_from_vector
 from matgrasp.robot.driver import ArmarDriver
@@ -94,7 +94,7 @@ class ExecutionOptions:
     move_platform: bool = True
     #: joint samples of the arm's reachability map, with which grasp selection drops the grasps
     #: the map never reached before their IK (robot/execution_map: built once per robot model
-    #: and sample count, 1-2 min at the default, then cached; where measured it lost no grasp
+    #: and sample count, about 2 min at the default, then cached; where measured it lost no grasp
     #: IK reaches and halved selection's time); 0: IK only
     reachability_map_samples: int = EXECUTION_MAP_SAMPLES
 
@@ -114,6 +114,13 @@ class ExecutionOptions:
                              f"got {self.reachability_map_samples!r}")
         if self.max_grasps < 1 or self.path_samples < 2 or self.approach_waypoints < 1:
             raise ValueError("ExecutionOptions: max_grasps >= 1, path_samples >= 2, approach_waypoints >= 1")
+
+
+def selection_map(robot, options: "ExecutionOptions"):
+    """The reachability map execution's grasp selection filters with under ``options``
+    (robot/execution_map), or None for IK alone (``reachability_map_samples`` 0)."""
+    n = options.reachability_map_samples
+    return execution_map(robot, CHAIN, joint_samples=n) if n else None
 
 
 def select_for_execution(grasp_set, object_pose, robot, options: "ExecutionOptions", scene=None, object_mesh=None,
@@ -137,8 +144,7 @@ def select_for_execution(grasp_set, object_pose, robot, options: "ExecutionOptio
 
     def select(count):
         kw = dict(scene=scene, object_mesh=object_mesh, max_selected=count, approach_check=on_the_line,
-                  reachability=(execution_map(robot, CHAIN, joint_samples=options.reachability_map_samples)
-                                if options.reachability_map_samples else None))
+                  reachability=selection_map(robot, options))
         selection = select_grasps(grasp_set, object_pose, robot, pregrasp_distance=options.pregrasp_distance, **kw)
         if len(selection) == 0 and options.pregrasp_fallbacks and \
                 any(selection.dropped().get(r, 0) for r in ("pregrasp_unreachable", "approach_unreachable",
@@ -524,4 +530,4 @@ def _fingers_short_of(driver, hand: _HandDofs, target: Dict[str, float], margin:
     return [d for j, d in enumerate(hand.driver) if d != "palm_flexion" and hs.angles[j] < target[d] - margin]
 
 
-__all__ = ["ExecutionOptions", "execute_grasp", "select_for_execution", "CHAIN"]
+__all__ = ["ExecutionOptions", "execute_grasp", "select_for_execution", "selection_map", "CHAIN"]

@@ -25,9 +25,9 @@ from matgrasp.fileio import atomic_write
 from matgrasp.overrides import with_overrides
 
 from matgrasp.execution.platform import select_at_stand
-from matgrasp.robot.execution_map import execution_map
 from matgrasp.execution.records import AttemptRecord
-from matgrasp.execution.sequence import CHAIN, ExecutionOptions, execute_grasp, select_for_execution
+from matgrasp.execution.sequence import (CHAIN, ExecutionOptions, execute_grasp, select_for_execution,
+                                         selection_map)
 from matgrasp.execution.servo import chain_q, move_chain
 
 CONDITIONS = {
@@ -336,9 +336,7 @@ def _robot_at_its_stand(w: _TrialWorld, p: int, cfg: dict, rest: np.ndarray, sel
                                             object_mesh=mesh, base=placement.base_box(), physics_cache=cache)
 
             stand = select_at_stand(grasp_set, known, robot, scene, select_here, object_mesh=mesh,
-                                    reachability=(execution_map(robot, CHAIN,
-                                                                joint_samples=execution.reachability_map_samples)
-                                                  if execution.reachability_map_samples else None))
+                                    reachability=selection_map(robot, execution))
             stands = stand.tried
             if stand.turn:
                 sim.close()

@@ -13,7 +13,7 @@ as grasp selection's first filter".
 - Without the neighbours, or with fewer samples or coarser cells, it either lost reachable
   grasps or rejected less. With 10 M samples at 0.4 rad, each pose's own cell only, it missed
   15 % of the reachable poses and changed the grasps chosen on 8 of 16 tables.
-- Building it takes 1-2 min on two cores. The file (5 MB) is cached, keyed by the robot's URDF,
+- Building it takes about 105 s of one core. The file (5 MB) is cached, keyed by the robot's URDF,
   chain, frame and settings, so a changed robot gets a new map.
 """
 
@@ -36,7 +36,7 @@ EXECUTION_MAP_RESOLUTION = (0.05, 0.2)
 #: measured: 40 M samples in 105 s of one core (FK in numpy, binning, merges)
 BUILD_SECONDS_PER_SAMPLE = 2.7e-6
 
-_loaded: Dict[Path, FoldedReachabilityMap] = {}
+_loaded: Dict[tuple, FoldedReachabilityMap] = {}
 _lock = threading.Lock()
 
 
@@ -56,10 +56,15 @@ def execution_map(robot, chain: str = ARM_CHAIN, frame: str = "gcp", joint_sampl
     through ``say``, default stderr, naming the time and the file) and cached atomically. A cached
     file that does not load (truncated, another format) is built again. Kept in memory per
     process after the first call."""
-    path = execution_map_path(robot, chain, frame, joint_samples, resolution, seed)
+    urdf = Path(robot.urdf_path)
+    stat = urdf.stat()
+    # in memory by file and settings, so a repeated call neither reads nor hashes the URDF
+    memo = (str(urdf.resolve()), stat.st_mtime_ns, stat.st_size, chain, frame, int(joint_samples),
+            tuple(float(r) for r in resolution), int(seed))
     with _lock:
-        if path in _loaded:
-            return _loaded[path]
+        if memo in _loaded:
+            return _loaded[memo]
+        path = execution_map_path(robot, chain, frame, joint_samples, resolution, seed)
         m = None
         if path.is_file():
             try:
@@ -74,7 +79,7 @@ def execution_map(robot, chain: str = ARM_CHAIN, frame: str = "gcp", joint_sampl
                                             resolution=resolution, seed=seed)
             path.parent.mkdir(parents=True, exist_ok=True)
             m.save(path)
-        _loaded[path] = m
+        _loaded[memo] = m
         return m
 
 

@@ -185,7 +185,7 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, *, scene=Non
     if o.force_closure_only:
         _drop(~np.asarray(grasp_set.force_closure, dtype=bool), "not_force_closure", reasons, open_)
     if reachability is not None and open_.any():
-        _filter_by_map(reachability, o.chain, kc, hand, reasons, open_, o.map_neighbours)
+        _filter_by_map(reachability, kc, hand, reasons, open_, o.map_neighbours)
     confirmed = _Confirmed.empty(len(grasp_set), kc.num_dofs)
     if o.ik is not None and open_.any():
         checker = scene.collision_checker(kc, object_mesh=object_mesh, object_pose=T_obj) if o.collision else None
@@ -211,24 +211,28 @@ def _drop(rows_mask: np.ndarray, reason: str, reasons: np.ndarray, open_: np.nda
     open_[hit] = False
 
 
-def _filter_by_map(reachability, chain: str, kc, hand: np.ndarray, reasons, open_, neighbours: bool) -> None:
-    """Drop the open grasps whose pose's cell (or, with ``neighbours`` and a folded map, any
-    cell around its point) the map never reached ("unreachable_map")."""
+def map_reachable(reachability, kc, hand_poses: np.ndarray, neighbours: bool = True) -> np.ndarray:
+    """(N,) bool: ``reachability`` (a map of ``kc``'s chain for frame gcp or hand_base) reached
+    the (N, 4, 4) hand-base poses; with ``neighbours`` a FoldedReachabilityMap is asked about
+    the cells around each pose's point, any other map about the pose's own cell."""
     from matgrasp.robot.reachability_folded import FoldedReachabilityMap
-    if reachability.chain != chain or reachability.frame not in ("gcp", "hand_base"):
-        raise ValueError(f"reachability: a map of chain {chain!r} for frame gcp or hand_base is needed, "
+    if reachability.chain != kc.name or reachability.frame not in ("gcp", "hand_base"):
+        raise ValueError(f"reachability: a map of chain {kc.name!r} for frame gcp or hand_base is needed, "
                          f"got chain {reachability.chain!r}, frame {reachability.frame!r}")
+    query = np.asarray(hand_poses, dtype=float)
     if reachability.frame == "gcp":
         # the GCP's fixed offset in the hand base frame (both on the wrist's body)
         q_ref = (kc.lower_limits + kc.upper_limits) / 2
-        query = hand @ (np.linalg.inv(kc.fk(q_ref, "hand_base")) @ kc.fk(q_ref, "gcp"))
-    else:
-        query = hand
-    rows = np.flatnonzero(open_)
+        query = query @ (np.linalg.inv(kc.fk(q_ref, "hand_base")) @ kc.fk(q_ref, "gcp"))
     if neighbours and isinstance(reachability, FoldedReachabilityMap):
-        ok = reachability.is_reachable(query[rows], neighbours=True)
-    else:
-        ok = reachability.is_reachable(query[rows])
+        return np.asarray(reachability.is_reachable(query, neighbours=True), dtype=bool)
+    return np.asarray(reachability.is_reachable(query), dtype=bool)
+
+
+def _filter_by_map(reachability, kc, hand: np.ndarray, reasons, open_, neighbours: bool) -> None:
+    """Drop the open grasps the map never reached ("unreachable_map"; map_reachable)."""
+    rows = np.flatnonzero(open_)
+    ok = map_reachable(reachability, kc, hand[rows], neighbours)
     mask = np.zeros(len(open_), bool)
     mask[rows[~ok]] = True
     _drop(mask, "unreachable_map", reasons, open_)
