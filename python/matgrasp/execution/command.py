@@ -110,11 +110,8 @@ def run_execute(args, out=print) -> int:
         physics_check=None if getattr(args, "no_physics_check", False) else ExecutionOptions().physics_check,
         move_platform=not getattr(args, "fixed_platform", False),
         reachability_map_samples=0 if getattr(args, "no_reachability_map", False) else EXECUTION_MAP_SAMPLES)
-    if options.reachability_map_samples:
-        from matgrasp.execution.sequence import selection_map
-        from matgrasp.robot import load_robot
-        selection_map(load_robot(), options)   # if not cached, built (one line on stderr) before any attempt is timed
     rows, all_trials = [], []
+    map_ready = not options.reachability_map_samples
     for path in paths:
         name = Path(path).stem
         mesh = matgrasp.load_mesh(str(path), units=args.units, target_size=target_size)
@@ -127,6 +124,12 @@ def run_execute(args, out=print) -> int:
                     out(f"  {line}")
                 trials += unstarted(condition, count, first=len(trials))
                 continue
+            if not map_ready:
+                # once there is a grasp to select (a bad mesh is refused without waiting for the
+                # map) and before any attempt is timed: if not cached, built here (one line on stderr)
+                from matgrasp.execution.sequence import selection_map
+                from matgrasp.robot import load_robot
+                map_ready = selection_map(load_robot(), options) is not None
             got = run_trials(mesh, gs, name=name, trials=count, seed=seed, conditions=(condition,),
                              pictures=output, progress=lambda t: out(trial_line(t)), database=database,
                              placement=placement, first=len(trials), execution=options)
