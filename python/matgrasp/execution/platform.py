@@ -34,6 +34,7 @@ from typing import Callable, Dict, List, Optional, Sequence
 import numpy as np
 
 from matgrasp.execution.physics_check import score_class
+from matgrasp.execution.sweep import HandSweep
 from matgrasp.robot.ik import IKOptions, check_pose, solve_ik
 from matgrasp.robot.model import ARM_CHAIN
 from matgrasp.robot.scene import HIP
@@ -83,9 +84,23 @@ def stand_change(turn: float, object_xy, target_x: float) -> np.ndarray:
     return W
 
 
+def rest_touches_object(kc, checker, object_mesh, object_pose, rest_q) -> bool:
+    """Does the robot at ``rest_q`` (chain angles, hand open) touch the object at
+    ``object_pose``: the arm by ``checker`` (the scene's, with the object), the hand within
+    HandSweep's 5 mm margin?
+
+    Why: the platform moves with the arm at rest. Slid along the table edge to a turned stand,
+    the object can come to lie where the hanging hand is: the upright bottle of the paper's
+    set-up at the -30 deg stand came 67 mm nearer the robot, into the open ring and little
+    fingers (7-15 mm deep), and the simulator threw it off the table (the demo's one failure
+    at commit b3f7dff)."""
+    return bool(checker.in_collision(rest_q) or HandSweep(kc, None, object_mesh, object_pose).collides(rest_q))
+
+
 def choose_stand(grasp_set, object_pose, robot, scene, *, object_mesh=None, chain: str = ARM_CHAIN,
                  turns: Sequence[float] = TURNS, checked: int = CHECKED, enough: int = ENOUGH,
-                 ik: IKOptions = STAND_IK, target_x: Optional[float] = None, reachability=None) -> PlatformStand:
+                 ik: IKOptions = STAND_IK, target_x: Optional[float] = None, reachability=None,
+                 rest_q=None) -> PlatformStand:
     """The platform stand (one of ``turns``) from which the most of the ``checked`` best
     force-closure grasps of ``grasp_set`` are reachable for the object at ``object_pose`` (4,
     4, robot frame) on ``scene``'s table; the current stand (turn 0) while ``enough`` of them
@@ -93,13 +108,16 @@ def choose_stand(grasp_set, object_pose, robot, scene, *, object_mesh=None, chai
     first of the most taken). ``target_x``: where the object comes to lie to the robot's right (default the
     scene's object spot). ``ik``: the IK per grasp and stand. ``reachability``: a
     FoldedReachabilityMap of the chain (frame gcp, asked with its neighbours): the grasps it never
-    reached at a stand count as unreachable there without their IK."""
+    reached at a stand count as unreachable there without their IK. With ``object_mesh``, a
+    stand where the robot at ``rest_q`` (chain angles the platform moves with; default zeros,
+    the arm hanging) would touch the object reaches none (rest_touches_object)."""
     T_obj = check_pose(object_pose, "object_pose")
     if checked < 1 or not len(turns):
         raise ValueError("choose_stand: expected checked >= 1 and at least one turn")
     t0 = time.perf_counter()
     kc = robot.chain(chain)
     target_x = scene.object_xy[0] if target_x is None else float(target_x)
+    rest = np.zeros(kc.num_dofs) if rest_q is None else kc.check_q(np.asarray(rest_q, dtype=float), "rest_q")
     fc = np.flatnonzero(np.asarray(grasp_set.force_closure, dtype=bool))
     best = fc[rank_order(grasp_set, fc)][:checked]
     reachable: Dict[float, int] = {}
@@ -113,6 +131,8 @@ def choose_stand(grasp_set, object_pose, robot, scene, *, object_mesh=None, chai
         count = 0
         maybe = best if reachability is None else \
             best[map_reachable(reachability, kc, T @ np.asarray(grasp_set.poses)[best])]
+        if turn and object_mesh is not None and rest_touches_object(kc, checker, object_mesh, T, rest):
+            maybe = best[:0]
         for g in maybe:
             checker.set_hand(hand_joints(grasp_set.dof_names, grasp_set.approach_joint_values[g], robot))
             r = solve_ik(kc, T @ grasp_set.poses[g], frame="hand_base", collision=checker, options=ik,
@@ -207,5 +227,5 @@ def _summary(selection) -> tuple:
     return (len(selection), None if check is None else check["scores"][0])
 
 
-__all__ = ["PlatformStand", "StandSelection", "choose_stand", "passes", "select_at_stand", "stand_change", "TURNS",
+__all__ = ["PlatformStand", "StandSelection", "choose_stand", "passes", "rest_touches_object", "select_at_stand", "stand_change", "TURNS",
            "CHECKED", "ENOUGH", "STAND_IK", "STANDS_SELECTED"]

@@ -144,3 +144,30 @@ def test_a_stand_that_only_ties_does_not_move_the_robot(lying_bottle):
     select, asked = _selecting(gs, robot, mesh, {0.0: 2.0, -15.0: 2.0, 15.0: 2.0, -30.0: 2.0, 30.0: 2.0})
     chosen = select_at_stand(gs, pose, robot, scene, select, object_mesh=mesh)
     assert len(asked) >= 2 and chosen.turn == 0.0 and chosen.tried[0.0] == (3, 2.0)
+
+
+def test_no_stand_puts_the_object_where_the_resting_hand_is():
+    # the paper's upright bottle: slid to the -30 deg stand it comes 67 mm nearer the robot,
+    # into the hanging hand's ring and little fingers (7-15 mm deep in MuJoCo), and the
+    # simulator threw it off the table; that stand must reach nothing, a stand clear of it keeps its grasps
+    from matgrasp.execution.placement import placement_for
+    from matgrasp.execution.platform import rest_touches_object
+    from matgrasp.robot.model import ARM_CHAIN
+    mesh = matgrasp.load_mesh(bundled_objects()["bottle"])
+    placement = placement_for(mesh, "bottle")
+    gs = plan_for_placement(mesh, placement, seed=0, max_seeds=8)
+    robot, scene = load_robot(), standard_scene()
+    pose = placement.object_pose(scene.object_xy, 0.0, scene.table_top_height)
+    kc = robot.chain(ARM_CHAIN)
+    rest = np.zeros(kc.num_dofs)
+    touching = {}
+    for deg in (0, -30, 15):
+        W = stand_change(math.radians(deg), pose[:2, 3], scene.object_xy[0]) if deg else np.eye(4)
+        moved = scene.moved(W)
+        checker = moved.collision_checker(kc, object_mesh=mesh, object_pose=W @ pose)
+        touching[deg] = rest_touches_object(kc, checker, mesh, W @ pose, rest)
+    assert touching == {0: False, -30: True, 15: False}
+    stand = choose_stand(gs, pose, robot, scene, object_mesh=mesh, checked=10, enough=11,
+                         turns=[0.0, math.radians(-30), math.radians(15)])
+    # (IK reached one of the 10 best there before)
+    assert stand.reachable[-30.0] == 0 and stand.reachable[15.0] > 0 and stand.turn == pytest.approx(math.radians(15))
