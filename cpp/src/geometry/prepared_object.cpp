@@ -1,5 +1,6 @@
 // PreparedObject: validation, queries, normals, centroid once; the FCL BVH on first use.
 #include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/math/bv/OBB.h>
 #include <fcl/math/bv/OBBRSS.h>
 
 #include <cmath>
@@ -53,21 +54,33 @@ PreparedObject::Impl::Impl(TriangleMesh m)
   diagonal = report.diagonal();
 }
 
+namespace {
+
+template <class BV>
+std::shared_ptr<fcl::CollisionGeometryd> make_bvh(const TriangleMesh& mesh) {
+  std::vector<fcl::Vector3d> v(mesh.vertices.rows());
+  for (Eigen::Index i = 0; i < mesh.vertices.rows(); ++i) v[i] = mesh.vertices.row(i).transpose();
+  std::vector<fcl::Triangle> t(mesh.faces.rows());
+  for (Eigen::Index f = 0; f < mesh.faces.rows(); ++f)
+    t[f] = fcl::Triangle(mesh.faces(f, 0), mesh.faces(f, 1), mesh.faces(f, 2));
+  auto bvh = std::make_shared<fcl::BVHModel<BV>>();
+  bvh->beginModel(static_cast<int>(t.size()), static_cast<int>(v.size()));
+  bvh->addSubModel(v, t);
+  bvh->endModel();
+  bvh->computeLocalAABB();
+  return bvh;
+}
+
+}  // namespace
+
 const std::shared_ptr<fcl::CollisionGeometryd>& PreparedObject::Impl::collision_geometry() const {
-  std::call_once(bvh_once_, [this] {
-    std::vector<fcl::Vector3d> v(mesh.vertices.rows());
-    for (Eigen::Index i = 0; i < mesh.vertices.rows(); ++i) v[i] = mesh.vertices.row(i).transpose();
-    std::vector<fcl::Triangle> t(mesh.faces.rows());
-    for (Eigen::Index f = 0; f < mesh.faces.rows(); ++f)
-      t[f] = fcl::Triangle(mesh.faces(f, 0), mesh.faces(f, 1), mesh.faces(f, 2));
-    auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-    bvh->beginModel(static_cast<int>(t.size()), static_cast<int>(v.size()));
-    bvh->addSubModel(v, t);
-    bvh->endModel();
-    bvh->computeLocalAABB();
-    bvh_ = bvh;
-  });
+  std::call_once(bvh_once_, [this] { bvh_ = make_bvh<fcl::OBBRSSd>(mesh); });
   return bvh_;
+}
+
+const std::shared_ptr<fcl::CollisionGeometryd>& PreparedObject::Impl::collision_obb() const {
+  std::call_once(obb_once_, [this] { obb_ = make_bvh<fcl::OBBd>(mesh); });
+  return obb_;
 }
 
 PreparedObject::PreparedObject(TriangleMesh mesh) : impl_(std::make_shared<Impl>(std::move(mesh))) {}

@@ -1,5 +1,6 @@
 // The contacts of a closed hand: nearest object points of touching shapes (optionally patches
 // over touching box faces), with the object's inward normals, clustered.
+#include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
 #include <cmath>
@@ -78,9 +79,22 @@ void collect_contacts(const TrialScene& scene, const LinkPoses& links, const Eig
   for (size_t s = 0; s < scene.setup.shapes.size(); ++s) {
     Eigen::Isometry3d t;
     if (!scene.place_near(static_cast<int>(s), links, pose, box, w, t)) continue;
+    if (fcl::CollisionObjectd* grown = w.grown[s].get()) {
+      // nothing of the object within contact_distance of the shape (a shape wholly inside
+      // the object has its distance to the surface, and that is more than contact_distance)
+      grown->setTransform(t);
+      grown->computeAABB();
+      fcl::CollisionRequestd near_req;
+      fcl::CollisionResultd near_out;
+      if (fcl::collide(w.object_obb.get(), grown, near_req, near_out) == 0) continue;
+    }
     fcl::CollisionObjectd& obj = *w.hand[s];
     fcl::DistanceRequestd req(true);  // nearest points
     fcl::DistanceResultd out;
+    // Only a distance under contact_distance matters: starting from it, FCL's traversal
+    // prunes every part of the object's tree farther away (it keeps a triangle only if nearer
+    // than the best so far), instead of finding the nearest triangle of the whole object.
+    out.min_distance = scene.options.contact_distance;
     fcl::distance(w.object.get(), &obj, req, out);
     if (!(out.min_distance < scene.options.contact_distance)) continue;
     const Vec3 p = out.nearest_points[0];  // o1 is the object, at the identity

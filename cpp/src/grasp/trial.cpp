@@ -1,6 +1,9 @@
 // The grasp trial of one candidate: place the hand, retract it out of the object, close the
 // fingers (closing.cpp), collect contacts (contacts.cpp), rate them; and all candidates in
 // parallel, each written to its own row (identical to a serial run).
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 
 #include <algorithm>
@@ -18,8 +21,11 @@ namespace detail {
 TrialWorkspace TrialScene::workspace() const {
   TrialWorkspace w;
   w.hand = make_fcl_objects(setup.shapes);
+  for (const auto& g : grown) w.grown.push_back(g ? std::make_unique<fcl::CollisionObjectd>(g) : nullptr);
   w.object = std::make_unique<fcl::CollisionObjectd>(object.impl().collision_geometry());
   w.object->computeAABB();
+  w.object_obb = std::make_unique<fcl::CollisionObjectd>(object.impl().collision_obb());
+  w.object_obb->computeAABB();
   return w;
 }
 
@@ -47,6 +53,25 @@ TrialScene make_trial_scene(const PreparedObject& object, const HandModel& hand,
   for (int s : scene.setup.all_shapes)
     if (!moved[s]) scene.palm_shapes.push_back(s);
   if (scene.palm_shapes.empty()) scene.palm_shapes = scene.setup.all_shapes;
+  const double d = options.contact_distance;
+  for (const CollisionShape& s : hand.collision_shapes()) {
+    std::shared_ptr<fcl::CollisionGeometryd> g;
+    switch (s.type) {
+      case ShapeType::Box:
+        g = std::make_shared<fcl::Boxd>(s.size.x() + 2 * d, s.size.y() + 2 * d, s.size.z() + 2 * d);
+        break;
+      case ShapeType::Cylinder:
+        g = std::make_shared<fcl::Cylinderd>(s.size.x() + d, s.size.y() + 2 * d);
+        break;
+      case ShapeType::Sphere:
+        g = std::make_shared<fcl::Sphered>(s.size.x() + d);
+        break;
+      case ShapeType::Mesh:
+        break;
+    }
+    if (g) g->computeLocalAABB();
+    scene.grown.push_back(std::move(g));
+  }
   return scene;
 }
 
@@ -102,7 +127,10 @@ bool TrialScene::collides_object(const std::vector<int>& ids, const LinkPoses& l
     if (!place_near(s, links, pose, box, w, t)) continue;
     fcl::CollisionRequestd req;
     fcl::CollisionResultd out;
-    if (fcl::collide(w.object.get(), w.hand[s].get(), req, out) > 0) return true;
+    // (a mesh hull against the OBB tree misses collisions in FCL 0.7: the tri_gripper's
+    // STL fingers planned no force-closure grasp of the box; the OBBRSS tree finds them)
+    fcl::CollisionObjectd* tree = hand.collision_shapes()[s].type == ShapeType::Mesh ? w.object.get() : w.object_obb.get();
+    if (fcl::collide(tree, w.hand[s].get(), req, out) > 0) return true;
     if (object.queries().inside(t * setup.shapes[s].inner)) return true;
   }
   return false;

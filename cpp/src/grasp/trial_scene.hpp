@@ -17,7 +17,9 @@ namespace matgrasp::detail {
 // One thread's FCL objects; the geometries underneath are shared.
 struct TrialWorkspace {
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> hand;
-  std::unique_ptr<fcl::CollisionObjectd> object;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> grown;  // TrialScene::grown's; null where it has none
+  std::unique_ptr<fcl::CollisionObjectd> object;      // for distance queries (OBBRSS tree)
+  std::unique_ptr<fcl::CollisionObjectd> object_obb;  // for collision queries (OBB tree)
 };
 
 using LinkPoses = std::vector<Eigen::Isometry3d>;
@@ -53,6 +55,12 @@ struct TrialScene {
   // The object's highest point above the support, metres (0 without one): a hand lifted off
   // the support keeps its grasp centre below it.
   double object_top = 0.0;
+  // Per shape the same primitive grown by contact_distance (null for a mesh hull): it holds
+  // every point that near the shape, so where it does not collide with the object the shape
+  // has no contact and collect_contacts skips FCL's distance query (half the trial's time
+  // before: a distance query costs several collision queries, and most shapes of a closed
+  // hand touch nothing).
+  std::vector<std::shared_ptr<fcl::CollisionGeometryd>> grown = {};
 };
 
 // The scene of one try_grasps call: the support normal normalised.
