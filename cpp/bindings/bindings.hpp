@@ -7,6 +7,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <array>
 #include <sstream>
 #include <string>
 
@@ -18,6 +19,7 @@ void expose_sphere_grid(py::module_& m);
 void expose_medial_axis(py::module_& m);
 void expose_symmetry(py::module_& m);
 void expose_hand(py::module_& m);
+void expose_folded_map(py::module_& m);
 void expose_candidates(py::module_& m);
 void expose_quality(py::module_& m);
 void expose_trial(py::module_& m);

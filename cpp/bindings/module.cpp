@@ -11,6 +11,7 @@ PYBIND11_MODULE(_core, m) {
   expose_medial_axis(m);
   expose_symmetry(m);
   expose_hand(m);
+  expose_folded_map(m);
   expose_candidates(m);
   expose_quality(m);
   expose_trial(m);

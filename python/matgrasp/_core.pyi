@@ -2,6 +2,7 @@
 matgrasp C++ core: meshes, medial axis, grasp candidates, trials and the planner
 """
 from __future__ import annotations
+import collections.abc
 import numpy
 import numpy.typing
 import typing
@@ -1578,6 +1579,10 @@ def _contact_wrenches(points: typing.Annotated[numpy.typing.ArrayLike, numpy.flo
 def _epsilon_from_wrenches(wrenches: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 6]"], method: EpsilonMethod) -> QualityResult:
     """
     QualityResult of (K, 6) float64 wrenches
+    """
+def _folded_map_reachable(poses: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], axis_xy: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(2)"], yaw_limits: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(2)"], origin: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(2)"], position_resolution: typing.SupportsFloat | typing.SupportsIndex, orientation_resolution: typing.SupportsFloat | typing.SupportsIndex, shape: typing.Annotated[collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], "FixedSize(5)"], table: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], sectors: typing.Annotated[numpy.typing.ArrayLike, numpy.uint64], neighbours: bool) -> numpy.typing.NDArray[numpy.bool]:
+    """
+    (N,) bool: FoldedReachabilityMap.is_reachable's lookup (matgrasp.robot.reachability_folded calls it)
     """
 def _grasp_quality(points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 3]"], normals: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 3]"], options: QualityOptions) -> QualityResult:
     """

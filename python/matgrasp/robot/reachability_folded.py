@@ -26,6 +26,7 @@ from typing import Tuple
 
 import numpy as np
 
+from matgrasp import _core
 from matgrasp.robot.map_store import load_map, reduce_by_key, save_map
 from matgrasp.robot.model import ARM_CHAIN
 
@@ -167,27 +168,6 @@ class FoldedReachabilityMap:
         x, phi = self._coordinates(T)
         return self._ids(np.floor(x).astype(np.int64)), phi
 
-    def _neighbourhood(self, T):
-        """(N, 64) ids (-1 outside; repeats allowed) of the cells around each pose's point: its
-        own and, per axis, the next cell on the side its point is nearer to (2^5 cells; roll and
-        yaw wrap, pitch stays in range), and (N,) azimuths. The last roll and yaw cells end at
-        2 pi, short of a whole cell, so a point in one is within half a cell of both
-        neighbours: the 32 cells are taken again with that axis's other neighbour."""
-        x, phi = self._coordinates(T)
-        base = np.floor(x).astype(np.int64)
-        shape = self.shape.astype(np.int64)
-        span = np.r_[np.inf, np.inf, 2 * np.pi, np.pi, 2 * np.pi] / np.r_[1.0, 1.0, [self.orientation_resolution] * 3]
-        upper = np.minimum(base + 1, span)           # the cell's upper border (the last ones are short)
-        step = np.where(upper - x < x - base, 1, -1)
-        partial = (base == shape - 1) & (span < shape) & np.isin(np.arange(5), (2, 4))
-        other = np.where(partial, -step, step)
-        bits = (np.arange(32)[:, None] >> np.arange(5)) & 1                    # (32, 5)
-        cells = base[:, None, :] + np.concatenate([bits[None] * step[:, None], bits[None] * other[:, None]], axis=1)
-        cells[..., 2] %= shape[2]
-        cells[..., 4] %= shape[4]
-        cells[..., 3] = np.clip(cells[..., 3], 0, shape[3] - 1)
-        return self._ids(cells.reshape(-1, 5)).reshape(len(x), 64), phi
-
     def _row_table(self):
         # A dense cell -> row table (4 bytes per canonical cell, 31 MB at the default
         # resolution), made on the first query: one lookup instead of a binary search over
@@ -208,20 +188,33 @@ class FoldedReachabilityMap:
     def is_reachable(self, poses, neighbours: bool = False) -> np.ndarray:
         """(N,) bool: the canonical cell was reached by the arm alone at an azimuth that some
         yaw within the limits turns into the pose's azimuth. With ``neighbours``, a pose also
-        counts where a cell around its point was reached (``_neighbourhood``: every pose within
-        half a cell of a sample's canonical coordinates, at its azimuth, is accepted), at an
-        azimuth one sector wider on each side: a filter that misses fewer reachable poses (a
-        reachable pose near a cell's border whose own cell no sample hit) and lets more
-        unreachable ones through."""
-        if not neighbours:
-            rows, phi = self._rows(poses)
-            return (rows >= 0) & (self.sectors[np.maximum(rows, 0)] & self._window(phi) != 0)
-        T = check_pose(poses, "poses").reshape(-1, 4, 4)
-        ids, phi = self._neighbourhood(T)
-        rows = np.where(ids >= 0, self._row_table()[np.maximum(ids, 0)], -1)
-        masks = np.where(rows >= 0, self.sectors[np.maximum(rows, 0)], np.uint64(0))
-        reached = np.bitwise_or.reduce(masks, axis=1)
-        return reached & self._window(phi, widen=1) != 0
+        counts where a cell around its point was reached, at an azimuth one sector wider on
+        each side: its own cell and, per axis, the next cell on the side its point is nearer to
+        (2^5 cells; roll and yaw wrap, pitch stays in range; the last roll and yaw cells end at
+        2 pi, short of a whole cell, so a point in one is within half a cell of both neighbours
+        and the 32 are taken again with that axis's other neighbour). So every pose within
+        half a cell of a sample's canonical coordinates, at its azimuth, is accepted: a filter
+        that misses fewer reachable poses (one near a cell's border whose own cell no sample
+        hit) and lets more unreachable ones through. The lookup is C++
+        (``_core._folded_map_reachable``): in numpy it took 8-24 us per pose batched and 0.8 ms
+        for one pose, per-call overhead over the 64 cells (the same answers on 40,000 poses)."""
+        T = np.asarray(poses, dtype=float)
+        if T.shape[-2:] != (4, 4):
+            raise ValueError(f"poses: expected finite (4, 4) homogeneous transforms, got shape {T.shape}")
+        # (the C++ side checks each pose as check_pose does)
+        return _core._folded_map_reachable(T.reshape(-1, 4, 4), *self._lookup_args(), bool(neighbours))
+
+    def _lookup_args(self) -> Tuple[list, list, list, float, float, list, np.ndarray, np.ndarray]:
+        """The grid, cell table and sector masks as _core._folded_map_reachable takes them,
+        made once (a query of one pose costs microseconds; converting them each time, tens)."""
+        args = getattr(self, "_args", None)
+        if args is None or getattr(self, "_args_for", None) is not self.keys:
+            args = (self.axis_xy.tolist(), self.yaw_limits.tolist(), self.origin.tolist(),
+                    float(self.position_resolution), float(self.orientation_resolution),
+                    self.shape.astype(np.int64).tolist(), self._row_table(),
+                    np.ascontiguousarray(self.sectors, dtype=np.uint64))
+            self._args, self._args_for = args, self.keys
+        return args
 
     def _window(self, phi, widen: int = 0):
         """(N,) uint64 masks of the sectors of the arm-alone azimuths phi - yaw, yaw in limits

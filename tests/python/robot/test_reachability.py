@@ -206,3 +206,32 @@ def test_folded_neighbours_accept_every_pose_within_half_a_cell_of_a_sample(robo
     far[:, :3, :3] = _rotations(rng.uniform(-np.pi, np.pi, (4000, 3)))
     p, g = small.is_reachable(far), small.is_reachable(far, neighbours=True)
     assert np.all(g[p]) and g.sum() > p.sum()
+
+
+def test_folded_lookup_agrees_with_the_maps_own_cells_and_refuses_a_bad_table(robot, folded):
+    # the C++ lookup against the numpy cell ids and azimuth window the map is built with
+    # (_rows, _window), on sampled poses (reachable) and random ones near the table
+    small, _ = folded
+    chain = robot.chain("torso_right_arm")
+    rng = np.random.default_rng(9)
+    T = chain.batch_fk(rng.uniform(chain.lower_limits, chain.upper_limits, (3000, chain.num_dofs)), "gcp")
+    far = np.tile(np.eye(4), (3000, 1, 1))
+    far[:, :3, 3] = rng.uniform([-0.5, -0.5, 0.8], [0.9, 1.0, 1.6], (3000, 3))
+    far[:, :3, :3] = _rotations(rng.uniform(-np.pi, np.pi, (3000, 3)))
+    P = np.concatenate([T, far])
+    rows, phi = small._rows(P)
+    expected = (rows >= 0) & (small.sectors[np.maximum(rows, 0)] & small._window(phi) != 0)
+    got = small.is_reachable(P)
+    assert np.array_equal(got, expected) and 0 < got.sum() < len(P)
+    # a cell table naming a row past the sector masks is refused, not read out of bounds
+    from matgrasp import _core
+    table = small._row_table().copy()
+    table[table >= 0] = len(small.sectors)
+    with pytest.raises(ValueError, match="row past the sector masks"):
+        _core._folded_map_reachable(P, small.axis_xy.tolist(), small.yaw_limits.tolist(), small.origin.tolist(),
+                                    small.position_resolution, small.orientation_resolution,
+                                    small.shape.astype(np.int64).tolist(), table, small.sectors, True)
+    with pytest.raises(ValueError, match="cell table has"):
+        _core._folded_map_reachable(P, small.axis_xy.tolist(), small.yaw_limits.tolist(), small.origin.tolist(),
+                                    small.position_resolution, small.orientation_resolution,
+                                    small.shape.astype(np.int64).tolist(), table[:-1], small.sectors, False)
