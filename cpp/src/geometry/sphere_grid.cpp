@@ -48,12 +48,24 @@ SphereGrid::SphereGrid(const Points& points, double cell_size) : points_(points)
     }
   }
   cell_start_.push_back(static_cast<std::int32_t>(n));
+  sorted_.resize(n, 3);
+  for (Eigen::Index j = 0; j < n; ++j) sorted_.row(j) = points.row(order_[j]);
+  const double cells = double(dims_[0]) * double(dims_[1]) * double(dims_[2]);
+  if (cells <= kDenseCells) {
+    dense_first_.assign(static_cast<size_t>(cells) + 1, 0);
+    size_t c = 0;  // the next occupied cell
+    for (size_t k = 0; k + 1 < dense_first_.size(); ++k) {
+      while (c < cell_keys_.size() && cell_keys_[c] < static_cast<std::int64_t>(k)) ++c;
+      dense_first_[k] = cell_start_[c];
+    }
+    dense_first_.back() = static_cast<std::int32_t>(n);
+  }
 }
 
 void SphereGrid::within(const Vec3& q, double radius, std::vector<std::int32_t>& out) const {
   const double r2 = radius * radius;
-  visit_cells(q, radius, [&](std::int32_t i) {
-    if ((points_.row(i).transpose() - q).squaredNorm() <= r2) out.push_back(i);
+  visit_cells(q, radius, [&](std::int32_t i, const auto& p) {
+    if ((p.transpose() - q).squaredNorm() <= r2) out.push_back(i);
   });
 }
 
@@ -68,8 +80,8 @@ std::int32_t SphereGrid::nearest(const Vec3& q, double max_radius) const {
   std::int32_t best = -1;
   double best_d2 = std::numeric_limits<double>::infinity();
   const double limit2 = max_radius * max_radius;
-  visit_cells(q, max_radius, [&](std::int32_t i) {
-    const double d2 = (points_.row(i).transpose() - q).squaredNorm();
+  visit_cells(q, max_radius, [&](std::int32_t i, const auto& p) {
+    const double d2 = (p.transpose() - q).squaredNorm();
     // Ties go to the lower index so the answer does not depend on cell order.
     if (d2 <= limit2 && (d2 < best_d2 || (d2 == best_d2 && i < best))) {
       best_d2 = d2;

@@ -25,8 +25,7 @@ class SphereGrid {
   template <class Visit>
   void for_each_within(const Vec3& query, double radius, Visit&& visit) const {
     const double r2 = radius * radius;
-    visit_cells(query, radius, [&](std::int32_t i) {
-      const auto p = points_.row(i);
+    visit_cells(query, radius, [&](std::int32_t i, const auto& p) {
       if ((p.transpose() - query).squaredNorm() <= r2) visit(i, p);
     });
   }
@@ -37,6 +36,10 @@ class SphereGrid {
   std::int64_t occupied_cells() const { return static_cast<std::int64_t>(cell_keys_.size()); }
 
  private:
+  // visit(index, point) for the points of the cells the query box overlaps, cell by cell in
+  // key order. The points are read from sorted_, a copy in cell order: the medial axis asks
+  // ~400,000 of these per 100k samples, and reading them through order_ from the caller's
+  // order was a cache miss each (SphereGrid::nearest was a fifth of the medial axis's time).
   template <class Visit>
   void visit_cells(const Vec3& q, double radius, Visit&& visit) const {
     if (cell_keys_.empty() || !(radius >= 0)) return;
@@ -50,13 +53,20 @@ class SphereGrid {
     }
     for (std::int64_t iz = lo[2]; iz <= hi[2]; ++iz)
       for (std::int64_t iy = lo[1]; iy <= hi[1]; ++iy) {
-        // Cells along x are contiguous keys: one binary search per row.
+        // Cells along x are contiguous keys, so their points are one run of sorted_: found in
+        // the dense table where the grid is small enough, else by one binary search per row.
         const std::int64_t first = key(lo[0], iy, iz), last = key(hi[0], iy, iz);
-        auto it = std::lower_bound(cell_keys_.begin(), cell_keys_.end(), first);
-        for (; it != cell_keys_.end() && *it <= last; ++it) {
-          const size_t c = static_cast<size_t>(it - cell_keys_.begin());
-          for (std::int32_t j = cell_start_[c]; j < cell_start_[c + 1]; ++j) visit(order_[j]);
+        std::int32_t begin, end;
+        if (!dense_first_.empty()) {
+          begin = dense_first_[static_cast<size_t>(first)];
+          end = dense_first_[static_cast<size_t>(last) + 1];
+        } else {
+          auto a = std::lower_bound(cell_keys_.begin(), cell_keys_.end(), first);
+          auto b = std::upper_bound(a, cell_keys_.end(), last);
+          begin = cell_start_[static_cast<size_t>(a - cell_keys_.begin())];
+          end = cell_start_[static_cast<size_t>(b - cell_keys_.begin())];
         }
+        for (std::int32_t j = begin; j < end; ++j) visit(order_[j], sorted_.row(j));
       }
   }
   std::int64_t key(std::int64_t ix, std::int64_t iy, std::int64_t iz) const {
@@ -70,6 +80,11 @@ class SphereGrid {
   std::vector<std::int64_t> cell_keys_;    // sorted, unique occupied cells
   std::vector<std::int32_t> cell_start_;   // into order_, one more than cell_keys_
   std::vector<std::int32_t> order_;        // point indices sorted by cell
+  Points sorted_;                          // the points in that order
+  // Where the grid has at most kDenseCells cells: per cell key, the first position in order_
+  // of its points (one more entry than cells); empty otherwise.
+  std::vector<std::int32_t> dense_first_;
+  static constexpr double kDenseCells = 8e6;
 };
 
 }  // namespace matgrasp
