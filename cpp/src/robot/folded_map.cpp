@@ -50,12 +50,13 @@ std::uint64_t window(const FoldedMapGrid& g, double phi, int widen) {
 }
 
 // Cell id of integer cell coordinates, -1 outside the position grid (orientation indices
-// past the last cell are the last cell).
+// past the last cell are the last cell; they are never negative, the angles being shifted to
+// >= 0, but are clamped there too so that no id can fall outside the table).
 std::int64_t cell_id(const FoldedMapGrid& g, const std::int64_t c[5]) {
   for (int k = 0; k < 2; ++k)
     if (c[k] < 0 || c[k] >= g.shape[k]) return -1;
   std::int64_t id = 0;
-  for (int k = 0; k < 5; ++k) id = id * g.shape[k] + (k < 2 ? c[k] : std::min(c[k], g.shape[k] - 1));
+  for (int k = 0; k < 5; ++k) id = id * g.shape[k] + (k < 2 ? c[k] : std::clamp<std::int64_t>(c[k], 0, g.shape[k] - 1));
   return id;
 }
 
@@ -123,7 +124,7 @@ void folded_map_reachable(const FoldedMapGrid& g, const double* poses, std::size
       continue;
     }
     // Its own cell and per axis the next one on the side its point is nearer to; the last
-    // roll and yaw cells are short, so there both neighbours (_neighbourhood's rule).
+    // roll and yaw cells are short, so there both neighbours (is_reachable's docstring).
     std::int64_t step[5], other[5];
     for (int k = 0; k < 5; ++k) {
       const double upper = std::min(static_cast<double>(base[k] + 1), span[k]);
@@ -133,7 +134,7 @@ void folded_map_reachable(const FoldedMapGrid& g, const double* poses, std::size
     }
     // The second 32 repeat the first unless an axis is partial; the answer is whether any
     // cell's mask meets the window, so the first that does ends the search.
-    const bool twice = std::equal(step, step + 5, other) == false;
+    const bool twice = !std::equal(step, step + 5, other);
     const std::uint64_t win = window(g, phi, 1);
     bool hit = false;
     for (int half = 0; half < (twice ? 2 : 1) && !hit; ++half)

@@ -129,10 +129,12 @@ def choose_stand(grasp_set, object_pose, robot, scene, *, object_mesh=None, chai
         checker = moved.collision_checker(kc, object_mesh=object_mesh, object_pose=T) if object_mesh is not None \
             else moved.collision_checker(kc)
         count = 0
-        maybe = best if reachability is None else \
-            best[map_reachable(reachability, kc, T @ np.asarray(grasp_set.poses)[best])]
         if turn and object_mesh is not None and rest_touches_object(kc, checker, object_mesh, T, rest):
             maybe = best[:0]
+        elif reachability is None:
+            maybe = best
+        else:
+            maybe = best[map_reachable(reachability, kc, T @ np.asarray(grasp_set.poses)[best])]
         for g in maybe:
             checker.set_hand(hand_joints(grasp_set.dof_names, grasp_set.approach_joint_values[g], robot))
             r = solve_ik(kc, T @ grasp_set.poses[g], frame="hand_base", collision=checker, options=ik,
