@@ -21,6 +21,7 @@ void expose_symmetry(py::module_& m);
 void expose_hand(py::module_& m);
 void expose_folded_map(py::module_& m);
 void expose_contour_refine(py::module_& m);
+void expose_silhouette_coverage(py::module_& m);
 void expose_candidates(py::module_& m);
 void expose_quality(py::module_& m);
 void expose_trial(py::module_& m);

@@ -13,6 +13,7 @@ PYBIND11_MODULE(_core, m) {
   expose_hand(m);
   expose_folded_map(m);
   expose_contour_refine(m);
+  expose_silhouette_coverage(m);
   expose_candidates(m);
   expose_quality(m);
   expose_trial(m);

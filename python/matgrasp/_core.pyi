@@ -1624,6 +1624,10 @@ def _scale_problem(report: MeshReport, options: PlannerOptions) -> str:
     """
     '' when the object's largest extent suits the planner's bounds, else why not
     """
+def _silhouette_coverage(vertices: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 3]"], faces: typing.Annotated[numpy.typing.ArrayLike, numpy.int64, "[m, 3]"], pose_cam: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 4]"], K: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"], height: typing.SupportsInt | typing.SupportsIndex, width: typing.SupportsInt | typing.SupportsIndex, x0: typing.SupportsInt | typing.SupportsIndex, y0: typing.SupportsInt | typing.SupportsIndex, factor: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.uint8], "[m, n]"]:
+    """
+    (height, width) uint8, 1 where at least half of a pixel's factor x factor samples fall in a front-facing triangle of the mesh at pose_cam (object in the camera's optical frame) seen through K, for the window whose top-left pixel is (x0, y0)
+    """
 def _try_grasps(object: PreparedObject, hand: HandModel, candidates: Candidates, options: GraspTrialOptions) -> GraspTrials:
     ...
 def _validate_mesh(mesh: TriangleMesh) -> MeshReport:

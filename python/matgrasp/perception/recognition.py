@@ -64,7 +64,10 @@ def _query(region, camera, point, size):
     K = camera.K
     H = K @ r_cv.T @ np.linalg.inv(K)
     contours = []
-    for c in mask_contours(region.mask):
+    # the outlines of the region's box with a margin: those of the whole mask, found faster
+    x, y, w, h = region.bbox
+    x0, y0 = max(x - 2, 0), max(y - 2, 0)
+    for c in mask_contours(np.ascontiguousarray(region.mask[y0:y + h + 2, x0:x + w + 2]), offset=(x0, y0)):
         p = np.concatenate([c, np.ones((len(c), 1))], axis=1) @ H.T
         contours.append(p[:, :2] / p[:, 2:3])
     return normalise(contours, size), r_cv, H

@@ -16,6 +16,7 @@ import dataclasses
 
 import numpy as np
 
+from matgrasp import _core
 from matgrasp.perception._opencv import cv2
 from matgrasp.perception.silhouette import SilhouetteModel
 
@@ -36,8 +37,18 @@ class Observation:
 
 def observe(camera, mask: np.ndarray, occluders: np.ndarray, max_points: int = 200) -> Observation:
     """The Observation of a region: its outer and hole outlines, subsampled evenly."""
-    found, _ = cv2().findContours(mask, cv2().RETR_CCOMP, cv2().CHAIN_APPROX_NONE)
-    near = cv2().dilate(occluders.astype(np.uint8), np.ones((5, 5), np.uint8)) > 0
+    # the region's bounding box with a margin: the same outlines as the whole image gives (its
+    # outer pixel row counts as background either way) and the same 5 x 5 dilation at them,
+    # at a fraction of the pixels
+    bbox = cv2().boundingRect(mask)
+    h, w = mask.shape
+    x0, y0 = max(bbox[0] - 3, 0), max(bbox[1] - 3, 0)
+    x1, y1 = min(bbox[0] + bbox[2] + 3, w), min(bbox[1] + bbox[3] + 3, h)
+    found, _ = cv2().findContours(np.ascontiguousarray(mask[y0:y1, x0:x1]), cv2().RETR_CCOMP,
+                                  cv2().CHAIN_APPROX_NONE, offset=(x0, y0))
+    near = np.zeros((h, w), bool)
+    near[y0:y1, x0:x1] = cv2().dilate(occluders[y0:y1, x0:x1].astype(np.uint8), np.ones((5, 5), np.uint8),
+                                      borderType=cv2().BORDER_CONSTANT, borderValue=0) > 0
     pts, nrm = [], []
     for c in found:
         p = c.reshape(-1, 2).astype(float)
@@ -49,7 +60,6 @@ def observe(camera, mask: np.ndarray, occluders: np.ndarray, max_points: int = 2
         # point the normals outward, then move the points half a pixel out: a boundary
         # pixel's centre lies on average half a pixel inside the true outline, a bias of
         # ~1 % in apparent size (and so in depth) if left in
-        h, w = mask.shape
         probe = np.round(p + 1.5 * n).astype(int)
         probe[:, 0] = np.clip(probe[:, 0], 0, w - 1)
         probe[:, 1] = np.clip(probe[:, 1], 0, h - 1)
@@ -62,7 +72,7 @@ def observe(camera, mask: np.ndarray, occluders: np.ndarray, max_points: int = 2
     if len(points) > max_points:
         keep = np.linspace(0, len(points) - 1, max_points).astype(int)
         points, normals = points[keep], normals[keep]
-    return Observation(camera, mask, occluders, points, normals, cv2().boundingRect(mask))
+    return Observation(camera, mask, occluders, points, normals, bbox)
 
 
 @dataclasses.dataclass
@@ -85,7 +95,6 @@ def refine_pose(model: SilhouetteModel, pose: np.ndarray, observations, iteratio
     matrix's diagonal (Marquardt), for a small rotation about the model's centroid and a
     translation in the robot frame. Stops when a step is under 0.03 deg and 0.1 mm. The loop
     is C++ (``_core._refine_contour_pose``, cpp/src/perception/contour_refine.cpp)."""
-    from matgrasp import _core
     views = [(np.asarray(ob.camera.pose, dtype=float), float(ob.camera.fx), float(ob.camera.fy),
               float(ob.camera.cx), float(ob.camera.cy), np.asarray(ob.points, dtype=float).reshape(-1, 2),
               np.asarray(ob.normals, dtype=float).reshape(-1, 2)) for ob in observations]
@@ -121,17 +130,15 @@ def silhouette_iou(model: SilhouetteModel, pose: np.ndarray, observations) -> fl
 
 
 def _render_pixel_centres(model, t_co, K, shape, offset, factor: int = 4) -> np.ndarray:
-    """(H, W) bool: pixels more than half covered by the model, from a rendering `factor`
-    times finer. A renderer that samples pixel centres (MuJoCo's OpenGL) sets about these;
-    fillConvexPoly at full size also sets every pixel an edge grazes, half a pixel of outline
-    that costs a thin object several points of IoU."""
+    """(H, W) bool: pixels at least half covered by the model, counted on factor x factor
+    samples per pixel (matgrasp._core._silhouette_coverage). A camera integrates light over the
+    pixel and MuJoCo's OpenGL samples its centre; both set about these pixels. The coverage is
+    computed in C++: one cv2.fillConvexPoly call per triangle at 4x resolution took ~2.8 ms per
+    window, ~11 ms of recognition's ~24 ms per object, and also set every pixel an edge grazes."""
     h, w = shape
-    k = K.copy()
-    k[:2] *= factor
-    k[0, 2] = (K[0, 2] - offset[0] + 0.5) * factor - 0.5
-    k[1, 2] = (K[1, 2] - offset[1] + 0.5) * factor - 0.5
-    fine = model.render(t_co, k, (h * factor, w * factor))
-    return cv2().resize(fine, (w, h), interpolation=cv2().INTER_AREA) > 127
+    return _core._silhouette_coverage(model.vertices, model.faces, np.asarray(t_co, dtype=float),
+                                      np.asarray(K, dtype=float), int(h), int(w), int(offset[0]),
+                                      int(offset[1]), int(factor)) > 0
 
 
 def _outside_pixels(model, t_co, cam, window) -> int:

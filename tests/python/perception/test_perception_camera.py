@@ -78,3 +78,31 @@ def test_fillpoly_silhouette_matches_the_mujoco_rendering(scene):
         assert np.count_nonzero(mine & seen) / np.count_nonzero(mine | seen) > 0.95
         ys, xs = np.nonzero(mine)
         assert np.linalg.norm(region.centroid - (xs.mean(), ys.mean())) < 0.5
+
+
+def test_coverage_silhouette_matches_the_mujoco_rendering_closer(scene):
+    """The IoU score's silhouette (pixels at least half covered, from 4 x 4 samples per pixel)
+    against MuJoCo's (pixel centres): the two rules disagree only where the outline passes
+    near a pixel's centre, so on a few outline pixels, never inside or outside the ring."""
+    from matgrasp.perception.refine import _render_pixel_centres
+
+    r, meshes = scene
+    pose = pf.table_pose(0.03, 0.68, 0.7)
+    left, right = r.render([("mug", pose, pf.PALETTE["yellow"])])
+    model = SilhouetteModel(*meshes["mug"])
+    for image, cam in zip((left, right), (r.stereo.left, r.stereo.right)):
+        region = segment(image)[0]
+        t_co = np.linalg.inv(cam.pose) @ pose
+        mine = _render_pixel_centres(model, t_co, cam.K, (cam.height, cam.width), (0, 0))
+        seen = region.mask > 0
+        ring = cv2.dilate(region.mask, np.ones((3, 3), np.uint8)) > 0
+        core = cv2.erode(region.mask, np.ones((3, 3), np.uint8)) > 0
+        assert np.all(ring[mine]) and np.all(mine[core])
+        iou = np.count_nonzero(mine & seen) / np.count_nonzero(mine | seen)
+        assert iou > 0.99  # 0.995-0.997 here; fillConvexPoly's grazing rule gets 0.967-0.970
+        # a window around the object's upper left part is that crop of the full image
+        ys, xs = np.nonzero(mine)
+        x0, y0 = int(xs.min()) - 5, int(ys.min()) - 5
+        window = _render_pixel_centres(model, t_co, cam.K, (40, 60), (x0, y0))
+        np.testing.assert_array_equal(window, mine[y0:y0 + 40, x0:x0 + 60])
+        assert 0 < np.count_nonzero(window) < window.size

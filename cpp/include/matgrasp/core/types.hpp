@@ -11,6 +11,7 @@ namespace matgrasp {
 // Row-major so numpy sees C-contiguous (N, 3) arrays without a copy.
 using Points = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 using Faces = Eigen::Matrix<std::int32_t, Eigen::Dynamic, 3, Eigen::RowMajor>;
+using LongFaces = Eigen::Matrix<std::int64_t, Eigen::Dynamic, 3, Eigen::RowMajor>;  // numpy's default integers
 using Vector = Eigen::VectorXd;
 using IndexVector = Eigen::Matrix<std::int32_t, Eigen::Dynamic, 1>;
 using Vec3 = Eigen::Vector3d;

@@ -8,8 +8,6 @@
 
 namespace matgrasp {
 
-using LongFaces = Eigen::Matrix<std::int64_t, Eigen::Dynamic, 3, Eigen::RowMajor>;
-
 
 struct MeshReport {
   int num_vertices = 0;
