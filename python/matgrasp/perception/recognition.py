@@ -75,13 +75,21 @@ def _query(region, camera, point, size):
 
 def recognize(db, left, right, stereo, min_score: float = 0.9, max_candidates: int = 3,
               views_per_candidate: int = 2, segmentation: dict | None = None,
-              iterations: int = 8, coarse_iterations: int = 4, finalists: int = 2, upright=None) -> list:
+              iterations: int = 8, coarse_iterations: int = 4, finalists: int = 2, upright=None,
+              occlusion_threshold: float = 0.05, occluded_candidates: int = 5,
+              occluded_extra_views: int = 2) -> list:
     """Detections, one per region pair, in the order of the pairs (largest regions first).
     upright: {object name: (3,) object-frame axis known to point up, or (K, 3) axes of which one
     does} (how the objects can rest on the table: one axis for an object stood up, the normals
     of its stable resting poses for one put down as it fell); hypotheses of such an object none
     of whose axes points within 45 deg of the vertical are dropped when any other is left
-    (silhouettes cannot tell a mug from the same mug upside down and turned about)."""
+    (silhouettes cannot tell a mug from the same mug upside down and turned about).
+    A region more than `occlusion_threshold` of whose outline (in either image) runs along
+    another region or the image border is cut: its hypotheses come from the
+    `occluded_candidates` objects nearest in the universal eigenspace, however far, with
+    `occluded_extra_views` more views each (chosen on the development occlusion frames, seed 1:
+    at 70-90 % visible 14 of 24 identified without this, 21 with it; never a wrong object;
+    benchmarks/README_perception.md)."""
     for name, img in (("left", left), ("right", right)):
         a = np.asarray(img)
         if a.ndim != 3 or a.shape[2] != 3 or a.dtype != np.uint8:
@@ -91,6 +99,11 @@ def recognize(db, left, right, stereo, min_score: float = 0.9, max_candidates: i
                              f"({stereo.left.height}, {stereo.left.width})")
     if not 0 <= min_score <= 1:
         raise ValueError(f"min_score: expected 0..1, got {min_score}")
+    if not 0 <= occlusion_threshold <= 1:
+        raise ValueError(f"occlusion_threshold: expected 0..1, got {occlusion_threshold}")
+    if occluded_candidates < 1 or occluded_extra_views < 0:
+        raise ValueError(f"occluded_candidates must be >= 1 and occluded_extra_views >= 0, got "
+                         f"{occluded_candidates} and {occluded_extra_views}")
     seg = segmentation or {}
     regions_l, regions_r = segment(left, **seg), segment(right, **seg)
     pairs = pair_regions(regions_l, regions_r, stereo)
@@ -113,12 +126,16 @@ def recognize(db, left, right, stereo, min_score: float = 0.9, max_candidates: i
         for i, d in zip(db.labels[idx, 0], dist):
             best.setdefault(int(i), float(d))
         ranked = sorted(best.items(), key=lambda kv: kv[1])
-        cands = [i for i, d in ranked if d <= 1.5 * ranked[0][1] + 1e-6][:max_candidates]
+        cut = max(ob.occluded for ob in obs) > occlusion_threshold
+        if cut:  # a cut silhouette's nearest views are often another object's
+            cands = [i for i, _ in ranked][:occluded_candidates]
+        else:
+            cands = [i for i, d in ranked if d <= 1.5 * ranked[0][1] + 1e-6][:max_candidates]
         hyps: List[Tuple[int, int, np.ndarray]] = []  # (object, view, initial pose (4, 4))
         for i in cands:
             obj = db.objects[i]
             for cam, q, r_cv in ((stereo.left, q_l, rcv_l), (stereo.right, q_r, rcv_r)):
-                k = views_per_candidate if cam is stereo.left else 1
+                k = (views_per_candidate if cam is stereo.left else 1) + (occluded_extra_views if cut else 0)
                 views, _ = obj.eigenspace.nearest(obj.eigenspace.project(q)[0], k=k)
                 region = a if cam is stereo.left else b
                 hyps.extend((i, int(v), _initial_pose(obj, int(v), cam, r_cv, region, p0)) for v in views)

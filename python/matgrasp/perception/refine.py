@@ -25,7 +25,8 @@ from matgrasp.perception.silhouette import SilhouetteModel
 class Observation:
     """One image's view of one region: the camera, the region mask (H, W) uint8, the pixels
     that may hide the object (other regions and the image border, (H, W) bool) and the
-    region's outline pixels (M, 2) with unit normals (M, 2), occlusion edges removed."""
+    region's outline pixels (M, 2) with unit normals (M, 2), occlusion edges removed, and the
+    fraction of the outline those were."""
 
     camera: object
     mask: np.ndarray
@@ -33,6 +34,7 @@ class Observation:
     points: np.ndarray
     normals: np.ndarray
     bbox: tuple = (0, 0, 0, 0)
+    occluded: float = 0.0
 
 
 def observe(camera, mask: np.ndarray, occluders: np.ndarray, max_points: int = 200) -> Observation:
@@ -50,6 +52,7 @@ def observe(camera, mask: np.ndarray, occluders: np.ndarray, max_points: int = 2
     near[y0:y1, x0:x1] = cv2().dilate(occluders[y0:y1, x0:x1].astype(np.uint8), np.ones((5, 5), np.uint8),
                                       borderType=cv2().BORDER_CONSTANT, borderValue=0) > 0
     pts, nrm = [], []
+    total = 0
     for c in found:
         p = c.reshape(-1, 2).astype(float)
         if len(p) < 8:
@@ -65,6 +68,7 @@ def observe(camera, mask: np.ndarray, occluders: np.ndarray, max_points: int = 2
         probe[:, 1] = np.clip(probe[:, 1], 0, h - 1)
         n[mask[probe[:, 1], probe[:, 0]] > 0] *= -1
         ok = ~near[p[:, 1].astype(int), p[:, 0].astype(int)]
+        total += len(p)
         pts.append(p[ok] + 0.5 * n[ok])
         nrm.append(n[ok])
     points = np.concatenate(pts) if pts else np.zeros((0, 2))
@@ -72,7 +76,8 @@ def observe(camera, mask: np.ndarray, occluders: np.ndarray, max_points: int = 2
     if len(points) > max_points:
         keep = np.linspace(0, len(points) - 1, max_points).astype(int)
         points, normals = points[keep], normals[keep]
-    return Observation(camera, mask, occluders, points, normals, bbox)
+    occluded = 1.0 - sum(len(q) for q in pts) / total if total else 0.0
+    return Observation(camera, mask, occluders, points, normals, bbox, occluded)
 
 
 @dataclasses.dataclass

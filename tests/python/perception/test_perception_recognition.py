@@ -147,3 +147,33 @@ def test_upright_prior_keeps_standing_hypotheses(world):
     rot, trans = pose_errors(db, "mug", dets[0].pose, gt)
     assert rot < 3.0 and trans < 4.0, (rot, trans)
     assert len(db.recognize(*frame, r.stereo, upright={"mug": (1.0, 0.0, 0.0)})) == 1
+
+
+def test_a_box_partly_hidden_behind_a_bottle_is_still_found(world):
+    """The box ~72 % visible behind the bottle (as the left eye sees it): its cut silhouette's
+    nearest views in the universal eigenspace are other objects', so the region, cut along more
+    than 5 % of its outline, is tried against the 5 nearest objects with 2 more views each
+    (recognize's occluded_candidates, occluded_extra_views). Without that it scores an IoU of
+    0.84 and is reported unknown. The hidden quarter leaves the pose loose: the fit found is
+    turned ~60 deg about the vertical with its centroid ~5 mm off, the visible outline matched."""
+    db, r, _ = world
+    pl = [("bottle", pf.table_pose(-0.06322, 0.51906, 1.80803), pf.PALETTE["magenta"]),
+          ("box", pf.table_pose(-0.03451, 0.61471, 2.8573), pf.PALETTE["green"])]
+    left, right = r.render(pl)
+    dets = {d.colour: d for d in db.recognize(left, right, r.stereo)}
+    assert dets["magenta"].name == "bottle"
+    box = dets["green"]
+    assert box.name == "box" and box.score > 0.9
+    _, trans = pose_errors(db, "box", box.pose, pl[1][1])
+    assert trans < 8.0, trans
+    # the same frame without the cut-silhouette rule: unknown, never another object
+    plain = {d.colour: d for d in db.recognize(left, right, r.stereo, occlusion_threshold=1.0)}
+    assert plain["green"].name in ("box", "unknown")
+
+
+def test_recognize_refuses_bad_occlusion_settings(world):
+    db, r, _ = world
+    left, right = r.render([("box", pf.table_pose(0.0, 0.65, 0.3), pf.PALETTE["green"])])
+    for kw in (dict(occlusion_threshold=1.5), dict(occluded_candidates=0), dict(occluded_extra_views=-1)):
+        with pytest.raises(ValueError):
+            db.recognize(left, right, r.stereo, **kw)
