@@ -78,56 +78,12 @@ def shared_medial_axis(objs, drops: int, options) -> None:
     print(f"\nall: {total[0]:.1f} s -> {total[1]:.1f} s ({total[0] / max(total[1], 1e-9):.2f}x)")
 
 
-def on_demand(objs, drops: int, poses: int, options) -> None:
-    """Each table planned once (no rating), then rated in full and selected from (execution's
-    select_for_execution, 20 grasps, at ``poses`` object yaws on the standard scene, then the
-    platform stand check) against rated on demand by the same selections; prints seconds of
-    rating + selection each way, how many grasps were rated, and whether every selection is
-    the same."""
-    from matgrasp.execution.platform import choose_stand
-    from matgrasp.execution.sequence import ExecutionOptions, select_for_execution
-    from matgrasp.robot.model import load_robot
-    from matgrasp.robot.scene import standard_scene
-    robot, scene, execution = load_robot(), standard_scene(), ExecutionOptions()
-    print("| object | drop | force closure | rated in full: rating s + selection s | on demand: s | rated on demand | "
-          "the same selections |")
-    print("|---|---|---|---|---|---|---|")
-    total = np.zeros(2)
-    for obj in objs:
-        mesh = matgrasp.prepare(matgrasp.load_mesh(obj.path, units=obj.units, target_size=obj.target_size))
-        ma = table_medial_axis(mesh, samples=options.get("samples"))
-        for d, placement in enumerate(dropped_placements(mesh.mesh, drops, seed=0)):
-            plain = plan_for_placement(mesh, placement, medial_axis=ma, robustness=False, **options)
-            yaws = np.random.default_rng([d, 7]).uniform(-np.pi, np.pi, poses)
-            T = [placement.object_pose(scene.object_xy, yaw, scene.table_top_height) for yaw in yaws]
-            results, seconds = [], []
-            for lazy in (False, True):
-                t = time.perf_counter()
-                gs = with_robustness(plain, mesh, "armar3_right", on_demand=lazy)
-                rated = time.perf_counter() - t
-                t = time.perf_counter()
-                sel = [select_for_execution(gs, Ti, robot, execution, scene=scene, object_mesh=mesh.mesh) for Ti in T]
-                stand = [choose_stand(gs, Ti, robot, scene, object_mesh=mesh.mesh).turn for Ti in T]
-                seconds.append((rated, time.perf_counter() - t))
-                results.append(([s.index.tolist() for s in sel], [s.reasons.tolist() for s in sel], stand,
-                                int(np.count_nonzero(np.isfinite(gs.robustness) & gs.force_closure))))
-            same = results[0][:3] == results[1][:3]
-            (r0, s0), (r1, s1) = seconds
-            total += (r0 + s0, r1 + s1)
-            print(f"| {obj.name} | {d} | {int(plain.force_closure.sum())} | {r0:.1f} + {s0:.1f} | {r1 + s1:.1f} | "
-                  f"{results[1][3]} | {'yes' if same else 'NO'} |", flush=True)
-    print(f"\nall: rated in full {total[0]:.1f} s, on demand {total[1]:.1f} s ({total[0] / max(total[1], 1e-9):.2f}x)")
-
-
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--names", nargs="*", default=None, help="bundled objects (default: all eight)")
     ap.add_argument("--drops", type=int, default=1, help="resting poses drawn per object")
     ap.add_argument("--shared-medial-axis", action="store_true",
                     help="a medial axis per table against one per object (see above)")
-    ap.add_argument("--on-demand", action="store_true",
-                    help="robustness rated in full against rated on demand by selection (see on_demand)")
-    ap.add_argument("--poses", type=int, default=3, help="--on-demand: object yaws selected at per table")
     ap.add_argument("--quick", action="store_true", help="one object, 16 seeds (seconds): a smoke test")
     args = ap.parse_args(argv)
     objs = [o for o in unseen_objects.objects("dev", ["bundled"]) if args.names is None or o.name in args.names]
@@ -140,9 +96,6 @@ def main(argv=None) -> int:
           f"{args.drops} drop(s) each; ARMAR-IIIb hand", flush=True)
     if args.shared_medial_axis:
         shared_medial_axis(objs, args.drops, options)
-        return 0
-    if args.on_demand:
-        on_demand(objs, args.drops, args.poses, options)
         return 0
     settings = (("fingers 1 cm (before)", TABLE_CLEARANCE), ("fingers 5 mm", FINGER_TABLE_CLEARANCE))
     print("| object | drop | " + " | ".join(f"{n}: force closure, pass, plan s + robustness s" for n, _ in settings)

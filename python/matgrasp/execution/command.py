@@ -244,9 +244,7 @@ def _plans(mesh, name, args, top, saved, out, hand=ARMAR_HAND, **options):
         mesh = prepare(mesh)
         options = dict(options, medial_axis=table_medial_axis(mesh, seed=args.seed, samples=options.get("samples")))
     for g, (placement, count) in enumerate(by_resting_pose(drawn)):
-        # ARMAR's selection rates robustness as far as its ranking needs; a floating hand ranks all
-        gs = plan_for_placement(mesh, placement, hand=hand, seed=args.seed, top=top,
-                                robustness="on_demand" if hand == ARMAR_HAND else True, **options)
+        gs = plan_for_placement(mesh, placement, hand=hand, seed=args.seed, top=top, **options)
         out(f"{name}: placed {placement.note}; {len(gs)} grasps planned for that table, "
             f"{int(gs.force_closure.sum())} force closure; {count} placement(s), "
             + (f"condition {args.condition}" if hand == ARMAR_HAND else f"hand {getattr(hand, 'name', hand)} floating"))

@@ -18,7 +18,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
-from typing import Any, Dict, Optional, Union
+from typing import Any, Dict, Optional
 
 import numpy as np
 
@@ -129,7 +129,7 @@ def table_medial_axis(mesh, seed: int = 0, samples: Optional[int] = None):
 
 def plan_for_placement(mesh, placement: Placement, hand="armar3_right", seed: int = 0,
                        top: Optional[int] = None, clearance: float = TABLE_CLEARANCE,
-                       finger_clearance: float = FINGER_TABLE_CLEARANCE, robustness: Union[bool, str] = True,
+                       finger_clearance: float = FINGER_TABLE_CLEARANCE, robustness: bool = True,
                        neighbours: bool = False, **options):
     """``plan_grasps`` for the object standing as ``placement`` says: the table as support
     plane, the palm kept ``clearance`` (m) above it and the fingers ``finger_clearance``, top
@@ -145,16 +145,12 @@ def plan_for_placement(mesh, placement: Placement, hand="armar3_right", seed: in
     selected, and on the dev split it changed nothing, benchmarks/README_unseen.md); with
     ``top``, only its ``top`` force-closure grasps of largest epsilon (None: all tried grasps;
     selection with max_selected tries them best first and stops early); robustness: rate each
-    force-closure grasp's robustness to a 1 cm pose error (selection ranks by it first);
-    "on_demand": rate none now, and let selection rate the grasps it ranks (the same choice,
-    with_robustness(on_demand=True); what ``matgrasp execute`` does with ARMAR's hand).
+    force-closure grasp's robustness to a 1 cm pose error (selection ranks by it first).
     The mesh is prepared and its medial axis computed once for every pass (``medial_axis=``
     gives one from ``table_medial_axis``, for several placements of one object)."""
     from matgrasp.planning.neighbours import with_neighbours
     from matgrasp.planning.robustness import with_robustness
     import matgrasp
-    if robustness not in (True, False, "on_demand"):
-        raise ValueError(f"plan_for_placement: robustness must be True, False or 'on_demand', got {robustness!r}")
     if not (np.isfinite(finger_clearance) and finger_clearance >= 0):
         raise ValueError(f"plan_for_placement: finger_clearance must be >= 0 m, got {finger_clearance!r}")
     if not (np.isfinite(clearance) and clearance >= finger_clearance):
@@ -182,7 +178,7 @@ def plan_for_placement(mesh, placement: Placement, hand="armar3_right", seed: in
         gs = with_neighbours(gs, mesh, hand, below=TABLE_MIN_FORCE_CLOSURE)
     if top is not None:
         gs = gs.subset(gs.best(top))
-    return with_robustness(gs, mesh, hand, on_demand=robustness == "on_demand") if robustness else gs
+    return with_robustness(gs, mesh, hand) if robustness else gs
 
 
 def stable_up_axes(mesh) -> np.ndarray:

@@ -119,7 +119,7 @@ def choose_stand(grasp_set, object_pose, robot, scene, *, object_mesh=None, chai
     target_x = scene.object_xy[0] if target_x is None else float(target_x)
     rest = np.zeros(kc.num_dofs) if rest_q is None else kc.check_q(np.asarray(rest_q, dtype=float), "rest_q")
     fc = np.flatnonzero(np.asarray(grasp_set.force_closure, dtype=bool))
-    best = fc[rank_order(grasp_set, fc, limit=checked, object_mesh=object_mesh)]
+    best = fc[rank_order(grasp_set, fc)][:checked]
     reachable: Dict[float, int] = {}
     choice, chosen_W, most = 0.0, np.eye(4), -1
     for turn in turns:

@@ -20,8 +20,7 @@ from __future__ import annotations
 
 import dataclasses
 import time
-import itertools
-from typing import Dict, Iterator, Optional, Tuple, Union
+from typing import Dict, Optional, Tuple, Union
 
 import numpy as np
 
@@ -89,45 +88,11 @@ def grasp_poses_in(grasp_set, object_pose, pregrasp_distance: float, rows=None):
     return hand, pre, approach
 
 
-def rank_order(grasp_set, rows, limit: Optional[int] = None, object_mesh=None) -> np.ndarray:
+def rank_order(grasp_set, rows) -> np.ndarray:
     """Positions in ``rows`` (grasp indices) best first, as select_grasps tries them:
-    robustness to pose error (when the set has it), then epsilon; with ``limit``, the first
-    ``limit`` of them only. A set whose robustness is rated on demand (with_robustness) gets
-    the grasps rated that this order needs, with ``object_mesh`` (see ranked_positions)."""
-    it = ranked_positions(grasp_set, rows, object_mesh)
-    n = len(rows) if limit is None else min(int(limit), len(rows))
-    return np.fromiter(itertools.islice(it, n), dtype=int, count=n)
-
-
-#: Grasps rated at a time where robustness is rated on demand: one try_grasps call per batch.
-RATING_BATCH = 32
-
-
-def ranked_positions(grasp_set, rows, object_mesh=None) -> Iterator[int]:
-    """Positions in ``rows`` in rank_order's order, one at a time. Where the set's robustness is
-    rated on demand, the grasps are rated in batches, highest epsilon first, only as far as the
-    order needs: a grasp of the highest possible robustness (1) can go as soon as every grasp
-    of larger epsilon is rated, since none of the unrated can come before it; the rest go
-    once all are rated. The order is np.lexsort's over the fully rated set, ties included
-    (stable in ``rows``' order)."""
-    from matgrasp.planning.robustness import pending, rate_on_demand
+    robustness to pose error (when the set has it), then epsilon."""
     rows = np.asarray(rows, dtype=int)
-    eps = np.asarray(grasp_set.epsilon, dtype=float)[rows]
-    if not len(pending(grasp_set, rows)):
-        yield from np.lexsort((-eps, -_robustness(grasp_set)[rows])).tolist()
-        return
-    by_eps = np.argsort(-eps, kind="stable")
-    gone = np.zeros(len(rows), bool)
-    for b in range(0, len(rows), RATING_BATCH):
-        chunk = by_eps[b:b + RATING_BATCH]
-        rate_on_demand(grasp_set, rows[chunk], object_mesh)
-        for p, r in zip(chunk.tolist(), _robustness(grasp_set)[rows[chunk]]):
-            if r >= 1.0:
-                gone[p] = True
-                yield p
-    for p in np.lexsort((-eps, -_robustness(grasp_set)[rows])).tolist():
-        if not gone[p]:
-            yield p
+    return np.lexsort((-np.asarray(grasp_set.epsilon, dtype=float)[rows], -_robustness(grasp_set)[rows]))
 
 
 def hand_joints(dof_names, values, robot) -> Dict[str, float]:
@@ -225,8 +190,8 @@ def select_grasps(grasp_set, object_pose, robot, reachability=None, *, scene=Non
     if o.ik is not None and open_.any():
         checker = scene.collision_checker(kc, object_mesh=object_mesh, object_pose=T_obj) if o.collision else None
         confirmed = _confirm_by_ik(grasp_set, robot, kc, checker, hand, pre, approach, approach_check, o,
-                                   reasons, open_, object_mesh)
-    rows = _ranked(grasp_set, np.flatnonzero(open_), confirmed, object_mesh)
+                                   reasons, open_)
+    rows = _ranked(grasp_set, np.flatnonzero(open_), confirmed)
     return SelectedGrasps(
         index=rows, poses=hand[rows], pregrasp_poses=pre[rows], q=confirmed.q[rows],
         pregrasp_q=confirmed.q_pre[rows], joint_values=np.asarray(grasp_set.joint_values, dtype=float)[rows],
@@ -290,21 +255,22 @@ class _Confirmed:
 
 
 def _confirm_by_ik(grasp_set, robot, kc, checker, hand, pre, approach, approach_check, o: SelectionOptions,
-                   reasons, open_, object_mesh=None) -> _Confirmed:
+                   reasons, open_) -> _Confirmed:
     """IK of each open grasp (rank order when ``o.max_selected`` caps them), then of its
     pre-grasp from there; drops the grasps that fail with their reason and fills ``pre`` with
     the pre-grasp distance used."""
     t0 = time.perf_counter()
     out = _Confirmed.empty(len(open_), kc.num_dofs)
     todo = np.flatnonzero(open_)
-    # in rank order when capped (robustness rated on demand only as far as it gets)
-    order = (todo[p] for p in ranked_positions(grasp_set, todo, object_mesh)) if o.max_selected is not None \
-        else iter(todo.tolist())
+    if o.max_selected is not None:
+        todo = todo[rank_order(grasp_set, todo)]
     found = 0
     span = kc.upper_limits - kc.lower_limits
-    tried = np.zeros(len(open_), bool)
-    for g in order:
-        tried[g] = True
+    for n_done, g in enumerate(todo):
+        if o.max_selected is not None and found >= o.max_selected:
+            reasons[todo[n_done:]] = "not_needed"
+            open_[todo[n_done:]] = False
+            break
         if checker is not None:
             checker.set_hand(hand_joints(grasp_set.dof_names, grasp_set.approach_joint_values[g], robot))
         r = solve_ik(kc, hand[g], frame="hand_base", collision=checker, options=o.ik, seed=o.seed + int(g))
@@ -322,11 +288,6 @@ def _confirm_by_ik(grasp_set, robot, kc, checker, hand, pre, approach, approach_
         found += 1
         out.margin[g] = float(np.min(np.minimum(r.q - kc.lower_limits, kc.upper_limits - r.q) / span))
         out.manipulability[g] = kc.manipulability(r.q, "gcp")
-        if o.max_selected is not None and found >= o.max_selected:   # the rest are not needed
-            rest = todo[~tried[todo]]
-            reasons[rest] = "not_needed"
-            open_[rest] = False
-            break
     out.seconds = time.perf_counter() - t0
     return out
 
@@ -352,12 +313,10 @@ def _pregrasp_joints(kc, checker, hand_pose, pre_pose, approach, q_grasp, approa
     return None, refused
 
 
-def _ranked(grasp_set, rows: np.ndarray, confirmed: _Confirmed, object_mesh=None) -> np.ndarray:
-    """``rows`` best first: robustness to pose error (when the set has it, rated now where it is
-    rated on demand), epsilon, then joint-limit margin, then manipulability (np.lexsort: the
-    last key is the primary one; NaN margins (no IK) sort as equal)."""
-    from matgrasp.planning.robustness import rate_on_demand
-    rate_on_demand(grasp_set, rows, object_mesh)
+def _ranked(grasp_set, rows: np.ndarray, confirmed: _Confirmed) -> np.ndarray:
+    """``rows`` best first: robustness to pose error (when the set has it), epsilon, then
+    joint-limit margin, then manipulability (np.lexsort: the last key is the primary one; NaN
+    margins (no IK) sort as equal)."""
     eps = np.asarray(grasp_set.epsilon, dtype=float)
     order = np.lexsort((-np.nan_to_num(confirmed.manipulability[rows]), -np.nan_to_num(confirmed.margin[rows]),
                         -eps[rows], -_robustness(grasp_set)[rows]))

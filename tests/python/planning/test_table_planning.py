@@ -356,52 +356,6 @@ def test_selection_ranks_robust_grasps_first():
     assert list(ranked.index) == list(by_eps[::-1])
 
 
-def test_robustness_rated_on_demand_ranks_as_rated_in_full(monkeypatch):
-    # Rated on demand, selection rates the grasps its order needs, best epsilon first, and
-    # must choose exactly what full rating chooses: the ratings are the same trials, and a
-    # grasp goes early only at robustness 1, which no unrated grasp can beat.
-    pytest.importorskip("pinocchio")
-    from matgrasp.planning import robustness as R
-    from matgrasp.robot import load_robot, select_grasps, standard_scene
-    from matgrasp.robot import selection as S
-    mesh = box_mesh()
-    gs = matgrasp.plan_grasps(mesh, seed=0, max_seeds=16)
-    fc = np.flatnonzero(gs.force_closure)
-    full = R.with_robustness(gs, mesh)
-    monkeypatch.setattr(S, "RATING_BATCH", 4)     # several batches on this small set
-    lazy = R.with_robustness(gs, mesh, on_demand=True)
-    assert np.isnan(lazy.robustness[fc]).all() and (lazy.robustness[~gs.force_closure] == 0).all()
-    assert lazy.info["robustness"]["on_demand"] and list(R.pending(lazy)) == list(fc)
-    assert (full.robustness[fc] == 1).sum() >= 3        # the early exit has something to do
-    first = S.rank_order(lazy, fc, limit=3)
-    assert list(first) == list(S.rank_order(full, fc)[:3])
-    rated = np.isfinite(lazy.robustness)
-    assert 0 < rated[fc].sum() < len(fc)                 # only a prefix was rated ...
-    assert np.array_equal(lazy.robustness[rated], full.robustness[rated])   # ... with the same figures
-    assert list(S.rank_order(lazy, fc)) == list(S.rank_order(full, fc))
-    assert not len(R.pending(lazy))
-    # selection with IK, capped: the same grasps, in the same order, as with every grasp rated
-    # (the bundled bottle standing on the table: the small box at the scene's pose is out of reach)
-    scene, robot = standard_scene(), load_robot()
-    bottle = matgrasp.load_mesh(bundled_objects()["bottle"])
-    planned = matgrasp.plan_grasps(bottle, seed=0, max_seeds=32)
-    planned = planned.subset(planned.best(40))
-    fresh = R.with_robustness(planned, bottle, on_demand=True)
-    picked = select_grasps(fresh, scene.object_pose(), robot, scene=scene, object_mesh=bottle, max_selected=3)
-    assert len(picked) == 3
-    assert list(picked.index) == list(select_grasps(R.with_robustness(planned, bottle), scene.object_pose(), robot,
-                                                    scene=scene, object_mesh=bottle, max_selected=3).index)
-    assert len(R.pending(fresh)) > 0                    # the rest were not needed
-    # a set from elsewhere (loaded from a file, another process) needs the mesh to be rated
-    monkeypatch.setattr(R, "_INPUTS", type(R._INPUTS)())
-    with pytest.raises(ValueError, match="object_mesh"):
-        S.rank_order(fresh, R.pending(fresh))
-    S.rank_order(fresh, R.pending(fresh), object_mesh=bottle)
-    assert not len(R.pending(fresh))
-    with pytest.raises(ValueError, match="another object"):
-        R.rate_on_demand(R.with_robustness(gs, mesh, on_demand=True), fc, box_mesh(0.05, 0.03, 0.025))
-
-
 def test_symmetric_lookalike_pose_is_turned_to_stand_as_placed():
     # The box on its end looks the same turned over (a half turn about its centre): perception
     # may return either pose; only the one with the planned "up" pointing up fits the grasps.
