@@ -5,7 +5,9 @@ rad), 5 ms budget per pose, no collision checks. Prints success and mean / p95 t
 one run on the same poses:
 
   dls      plain damped least squares from mid-range, no restarts (the baseline)
-  lm       matgrasp's solve_ik: LM with the joint-limit active set, random restarts
+  lm-py    matgrasp's solve_ik with its Python loop on Pinocchio (native=False: the loop before
+           it went to C++)
+  lm       matgrasp's solve_ik: LM with the joint-limit active set, random restarts (C++ loop)
   lm-1     the same step from one start (no restarts)
   batch    solve_ik_batch over all poses at once (time per pose = batch time / poses)
 
@@ -49,11 +51,15 @@ def main():
     for clock_name in args.clock:
         clock = time.perf_counter if clock_name == "wall" else time.thread_time
         for name, f in (("dls", lambda T: solve_ik_dls(chain, T, args.frame, timeout=0.005, clock=clock)),
+                        ("lm-py", lambda T: solve_ik(chain, T, args.frame, timeout=0.005, clock=clock, native=False)),
                         ("lm", lambda T: solve_ik(chain, T, args.frame, timeout=0.005, clock=clock)),
                         ("lm-1", lambda T: solve_ik(chain, T, args.frame, timeout=0.005, max_restarts=0, clock=clock))):
-            res = [f(T) for T in targets]
-            row(f"{name} ({clock_name})", [r.success for r in res], [r.seconds for r in res],
-                [r.iterations for r in res])
+            res, seconds = [], []
+            for T in targets:     # timed from outside: the native loop's own figure leaves out Python's part
+                t = clock()
+                res.append(f(T))
+                seconds.append(clock() - t)
+            row(f"{name} ({clock_name})", [r.success for r in res], seconds, [r.iterations for r in res])
     t = time.perf_counter()
     b = solve_ik_batch(chain, targets, args.frame)
     dt = time.perf_counter() - t

@@ -1,6 +1,6 @@
 """Grasp selection in execution (``select_for_execution``, the physics check off) with the arm's
 reachability map as its first filter, and, side by side on the same tables, by IK alone (the
-baseline). It reports the time and whether the same grasps are chosen. With ``--recall`` it also
+baseline), and by IK alone with solve_ik's Python loop (the baseline before the loop went to C++). It reports the time and whether the same grasps are chosen. With ``--recall`` it also
 reports the map's recall and precision against selection's IK, over every force-closure grasp of
 every table.
 
@@ -19,6 +19,8 @@ the load: compare the ratio within one run, not times across runs.
 from __future__ import annotations
 
 import argparse
+import contextlib
+import functools
 import os
 import pathlib
 import shutil
@@ -49,6 +51,24 @@ def ik_truth(gs, object_pose, robot) -> np.ndarray:
     hand, _, _ = grasp_poses_in(gs, object_pose, o.distances[0])
     return np.array([solve_ik(kc, hand[g], frame="hand_base", options=o.ik, seed=o.seed + int(g)).success
                      for g in np.flatnonzero(gs.force_closure)])
+
+
+@contextlib.contextmanager
+def python_ik():
+    """Every ``solve_ik`` of matgrasp's modules runs its Python loop (native=False): grasp
+    selection as it was before the loop went to C++, the baseline of the "IK in Python" column."""
+    import matgrasp.robot.ik as ik
+    original = ik.solve_ik
+    patched = functools.partial(original, native=False)
+    users = [m for name, m in list(sys.modules.items())
+             if name.startswith("matgrasp") and getattr(m, "solve_ik", None) is original]
+    for m in users:
+        m.solve_ik = patched
+    try:
+        yield
+    finally:
+        for m in users:
+            m.solve_ik = original
 
 
 def map_verdict(gs, object_pose, robot, rmap) -> np.ndarray:
@@ -93,13 +113,14 @@ def run(args, objs, plan_options) -> int:
     rmap = execution_map(robot, joint_samples=args.samples)
     print(f"commit {commit}, load average {os.getloadavg()[0]:.1f}, split {args.split}, {len(objs)} objects x "
           f"yaws {args.yaws}; map {rmap} (ready in {time.perf_counter() - t:.1f} s); physics check off")
-    print("| object | yaw | force closure | map dropped | IK only: s, selected | with the map: s, selected | same grasps |"
+    print("| object | yaw | force closure | map dropped | IK in Python (before): s, selected | IK only: s, selected, "
+          "the same as in Python | with the map: s, selected | same grasps as IK only |"
           + (" IK-reachable | map recall | map precision |" if args.recall else ""))
-    print("|---|---|---|---|---|---|---|" + ("---|---|---|" if args.recall else ""))
+    print("|---|---|---|---|---|---|---|---|" + ("---|---|---|" if args.recall else ""))
     with_map = ExecutionOptions(physics_check=None, reachability_map_samples=args.samples)
     ik_only = ExecutionOptions(physics_check=None, reachability_map_samples=0)
-    total = {"ik": 0.0, "map": 0.0}
-    same = tables = reach = accepted = hit = 0
+    total = {"py": 0.0, "ik": 0.0, "map": 0.0}
+    same = same_py = tables = reach = accepted = hit = 0
     for obj in objs:
         mesh = matgrasp.load_mesh(obj.path, units=obj.units, target_size=obj.target_size)
         placement = dropped_placements(mesh, 1, seed=0)[0]
@@ -107,16 +128,20 @@ def run(args, objs, plan_options) -> int:
         for yaw in args.yaws:
             T = placement.object_pose(scene.object_xy, yaw, scene.table_top_height)
             runs = {}
-            for label, options in (("ik", ik_only), ("map", with_map)):
-                t = time.perf_counter()
-                sel = select_for_execution(gs, T, robot, options, scene=scene, object_mesh=mesh)
-                runs[label] = (sel, time.perf_counter() - t)
+            for label, options, loop in (("py", ik_only, python_ik), ("ik", ik_only, contextlib.nullcontext),
+                                         ("map", with_map, contextlib.nullcontext)):
+                with loop():
+                    t = time.perf_counter()
+                    sel = select_for_execution(gs, T, robot, options, scene=scene, object_mesh=mesh)
+                    runs[label] = (sel, time.perf_counter() - t)
                 total[label] += runs[label][1]
-            a, b = runs["ik"][0], runs["map"][0]
+            p, a, b = runs["py"][0], runs["ik"][0], runs["map"][0]
             ok = np.array_equal(a.index, b.index)
-            same, tables = same + ok, tables + 1
+            ok_py = np.array_equal(p.index, a.index)
+            same, same_py, tables = same + ok, same_py + ok_py, tables + 1
             row = (f"| {obj.name} | {yaw:g} | {int(gs.force_closure.sum())} | {b.dropped().get('unreachable_map', 0)} | "
-                   f"{runs['ik'][1]:.1f}, {len(a)} | {runs['map'][1]:.1f}, {len(b)} | {'yes' if ok else 'no'} |")
+                   f"{runs['py'][1]:.1f}, {len(p)} | {runs['ik'][1]:.1f}, {len(a)}, {'yes' if ok_py else 'NO'} | "
+                   f"{runs['map'][1]:.1f}, {len(b)} | {'yes' if ok else 'no'} |")
             if args.recall:
                 truth, verdict = ik_truth(gs, T, robot), map_verdict(gs, T, robot, rmap)
                 reach, accepted, hit = reach + int(truth.sum()), accepted + int(verdict.sum()), hit + int((truth & verdict).sum())
@@ -124,8 +149,10 @@ def run(args, objs, plan_options) -> int:
                         f"{(truth & verdict).sum()}/{int(verdict.sum())} |")
             print(row, flush=True)
     ratio = total["ik"] / max(total["map"], 1e-9)
-    print(f"selection: IK only {total['ik']:.1f} s, with the map {total['map']:.1f} s: {ratio:.2f}x; "
-          f"the same grasps on {same} of {tables} tables")
+    print(f"selection: IK in Python {total['py']:.1f} s, IK only {total['ik']:.1f} s "
+          f"({total['py'] / max(total['ik'], 1e-9):.2f}x; the same grasps on {same_py} of {tables} tables), "
+          f"with the map {total['map']:.1f} s: {ratio:.2f}x IK only, {total['py'] / max(total['map'], 1e-9):.2f}x "
+          f"IK in Python; the map's the same grasps as IK only on {same} of {tables} tables")
     if args.recall:
         print(f"the map against IK: recall {hit}/{reach} ({hit / max(reach, 1):.3f}), "
               f"precision {hit}/{accepted} ({hit / max(accepted, 1):.3f})")

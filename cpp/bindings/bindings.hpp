@@ -20,6 +20,7 @@ void expose_medial_axis(py::module_& m);
 void expose_symmetry(py::module_& m);
 void expose_hand(py::module_& m);
 void expose_folded_map(py::module_& m);
+void expose_serial_ik(py::module_& m);
 void expose_contour_refine(py::module_& m);
 void expose_silhouette_coverage(py::module_& m);
 void expose_candidates(py::module_& m);

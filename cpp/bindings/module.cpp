@@ -12,6 +12,7 @@ PYBIND11_MODULE(_core, m) {
   expose_symmetry(m);
   expose_hand(m);
   expose_folded_map(m);
+  expose_serial_ik(m);
   expose_contour_refine(m);
   expose_silhouette_coverage(m);
   expose_candidates(m);

@@ -1024,6 +1024,23 @@ class HandModel:
         """
         (num_dofs,) upper DoF limits
         """
+class _SerialChain:
+    """
+    A chain of revolute joints for the native IK (matgrasp.robot.ik.solve_ik builds one from KinematicChain.serial_path; serial_ik.hpp)
+    """
+    def __init__(self, placements: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], axes: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], q_index: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], tip: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 4]"], lower: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], upper: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    def fk(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]]:
+        """
+        (pose (4, 4), Jacobian (6, dofs): linear rows first, world axes at the frame)
+        """
+    def solve(self, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 4]"], q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], position_tolerance: typing.SupportsFloat | typing.SupportsIndex, orientation_tolerance: typing.SupportsFloat | typing.SupportsIndex, timeout: typing.SupportsFloat | typing.SupportsIndex, max_restarts: typing.SupportsInt | typing.SupportsIndex, iterations_per_start: typing.SupportsInt | typing.SupportsIndex, damping: typing.SupportsFloat | typing.SupportsIndex, error_damping: typing.SupportsFloat | typing.SupportsIndex, clock: str, next_starts: collections.abc.Callable[[], typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]], in_collision: collections.abc.Callable[[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]], bool] | None = None) -> tuple[bool, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], float, float, int, int, float, str]:
+        """
+        (success, q, position_error, orientation_error, iterations, restarts, seconds, reason): solve_ik's loop (serial_ik.hpp); next_starts() gives restarts' joints, (k, dofs) at a time; in_collision(q) may reject a solution
+        """
+    @property
+    def num_dofs(self) -> int:
+        ...
 class ContourModel:
     """
     A SilhouetteModel's arrays for the C++ pose refinement (built once per model)

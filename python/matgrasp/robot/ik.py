@@ -1,4 +1,4 @@
-"""Inverse kinematics of a kinematic chain: one pose (Pinocchio) or many at once (numpy).
+"""Inverse kinematics of a kinematic chain: one pose (the loop in C++, or on Pinocchio from Python) or many at once (numpy).
 
 The step is Levenberg-Marquardt with Sugihara's damping (T. Sugihara, "Solvability-unconcerned
 inverse kinematics by the Levenberg-Marquardt method", IEEE T-RO 2011): lambda = E + w, with
@@ -70,7 +70,10 @@ class IKOptions:
     against 90.9 % within 5 ms of wall time); time.perf_counter for a real-time (wall)
     deadline. max_restarts: random restarts after the first start (0: that start only).
     iterations_per_start: steps before a start is abandoned; damping, error_damping: the
-    step's lambda = error_damping E + damping (module docstring)."""
+    step's lambda = error_damping E + damping (module docstring). native: run the loop in C++
+    (``_core._SerialChain``: the same loop and restarts, the same results up to rounding, 8-12x
+    faster) where the chain's joints are revolute and the clock is thread_time, perf_counter
+    or monotonic; False: the Python loop on Pinocchio (the reference)."""
 
     position_tolerance: float = 1e-5
     orientation_tolerance: float = 1e-5
@@ -80,6 +83,7 @@ class IKOptions:
     damping: float = 1e-6
     error_damping: float = 0.1
     clock: Callable[[], float] = time.thread_time
+    native: bool = True
 
     def __post_init__(self):
         for name in ("position_tolerance", "orientation_tolerance", "timeout", "damping"):
@@ -106,11 +110,43 @@ def solve_ik(chain: KinematicChain, target, frame: str = "gcp", q0=None, *, opti
     is not a rigid (4, 4) transform, TypeError for an unknown option.
     """
     o = with_overrides(IKOptions, options, overrides)
-    pin = _pinocchio()
     T = check_pose(target)
     lo, hi = chain.lower_limits, chain.upper_limits
     q = (lo + hi) / 2 if q0 is None else np.clip(chain.check_q(q0, "q0"), lo, hi)
-    rng = np.random.default_rng(seed)
+    clock_name = _NATIVE_CLOCKS.get(o.clock)
+    native = chain.native_chain(frame) if o.native and clock_name is not None else None
+    if native is None:
+        return _solve_ik_python(chain, T, frame, q, o, collision, np.random.default_rng(seed))
+    rngs: list = []
+
+    def next_starts():
+        # the restarts the Python loop draws one by one (rng.uniform(lo, hi) per restart):
+        # numpy gives the same numbers in one (k, dofs) call; the generator is made only when
+        # a first start fails (10 us, a fifth of a solve that succeeds at once)
+        if not rngs:
+            rngs.append(np.random.default_rng(seed))
+        return rngs[0].uniform(lo, hi, size=(_STARTS_PER_CALL, len(lo)))
+
+    ok, q, ep, eo, iterations, restarts, seconds, reason = native.solve(
+        T, q, o.position_tolerance, o.orientation_tolerance, o.timeout, o.max_restarts, o.iterations_per_start,
+        o.damping, o.error_damping, clock_name, next_starts, None if collision is None else collision.in_collision)
+    return IKResult(ok, q, ep, eo, iterations, restarts, seconds, reason)
+
+
+#: Restarts drawn per call from the native loop (selection allows 20, a standalone solve 1000).
+_STARTS_PER_CALL = 24
+
+
+#: The clocks the native loop reads itself (Linux: time.thread_time is the thread's CPU clock,
+#: perf_counter and monotonic CLOCK_MONOTONIC); any other clock runs the Python loop.
+_NATIVE_CLOCKS = {time.thread_time: "thread_cpu", time.perf_counter: "monotonic", time.monotonic: "monotonic"}
+
+
+def _solve_ik_python(chain: KinematicChain, T, frame: str, q, o: IKOptions, collision, rng) -> IKResult:
+    """solve_ik's loop on Pinocchio from Python: for a chain or clock the native loop
+    (_core._SerialChain.solve, the same loop) does not take, and its reference in the tests."""
+    pin = _pinocchio()
+    lo, hi = chain.lower_limits, chain.upper_limits
     model, data, fid = chain.model, chain.data, chain.frame_id(frame)
     Rt, pt = T[:3, :3], T[:3, 3]
     clock = o.clock

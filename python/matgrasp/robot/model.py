@@ -19,7 +19,7 @@ from __future__ import annotations
 import dataclasses
 import os
 import pathlib
-from typing import Dict, List, Tuple, Union
+from typing import Any, Dict, List, Tuple, Union
 
 import numpy as np
 
@@ -206,6 +206,7 @@ class KinematicChain:
         self.reference_q = reference_q.copy()
         self._data = self.model.createData()
         self._paths: Dict[str, _SerialPath] = {}
+        self._native: Dict[str, Any] = {}
 
     def __repr__(self) -> str:
         return f"<KinematicChain {self.name}: {self.num_dofs} joints {self.joint_names}>"
@@ -299,6 +300,20 @@ class KinematicChain:
             tip=_se3(f.placement))
         self._paths[frame] = path
         return path
+
+    def native_chain(self, frame: str):
+        """The root-to-``frame`` path as a ``_core._SerialChain`` for the native IK (cached), or
+        None where a joint on it is not revolute (solve_ik then runs its Python loop)."""
+        if frame not in self._native:
+            from matgrasp import _core
+            try:
+                path = self.serial_path(frame)
+            except ValueError:      # not a revolute joint: _axis_of refuses it
+                self._native[frame] = None
+            else:
+                self._native[frame] = _core._SerialChain(path.placements, path.axes, path.q_index.tolist(), path.tip,
+                                                         self.lower_limits, self.upper_limits)
+        return self._native[frame]
 
     def batch_fk(self, q, frame: str = "gcp", with_joints: bool = False):
         """(N, 4, 4) poses of ``frame`` for (N, dofs) joint vectors, vectorised. With

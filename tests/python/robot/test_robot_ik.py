@@ -104,3 +104,49 @@ def test_bad_targets_raise(arm):
         arm.ik(np.eye(4), restarts=False)
     with pytest.raises(ValueError, match="targets"):
         solve_ik_batch(arm, np.eye(4))
+
+
+def test_native_loop_gives_the_python_loops_answers(arm):
+    # The C++ loop is the Python loop moved (the same starts, tests and step): on reachable and
+    # unreachable poses alike, the same outcome, iterations and restarts, and joint values equal
+    # to rounding (the two solve the same 6 x 6 systems with different LU codes).
+    from matgrasp.robot.ik import IKOptions
+    rng = np.random.default_rng(11)
+    targets = arm.batch_fk(arm.random_q(60, seed=12), "gcp")
+    targets[1::2, :3, 3] += rng.normal(0, 0.3, (30, 3))   # half moved off: many out of reach
+    o = IKOptions(max_restarts=10, timeout=10.0)          # restarts bound the work, not the clock
+    outcomes = set()
+    for i, T in enumerate(targets):
+        a = solve_ik(arm, T, options=o, seed=i)
+        b = solve_ik(arm, T, options=o, seed=i, native=False)
+        assert (a.success, a.iterations, a.restarts, a.reason) == (b.success, b.iterations, b.restarts, b.reason)
+        np.testing.assert_allclose(a.q, b.q, atol=1e-9)
+        assert a.position_error == pytest.approx(b.position_error, abs=1e-9)
+        outcomes.add(a.success)
+    assert outcomes == {True, False}
+
+
+def test_native_loop_with_collisions_and_other_clocks(arm):
+    scene = standard_scene()
+    checker = scene.collision_checker(arm)
+    T = arm.fk(arm.random_q(1, seed=5)[0], "gcp")
+    calls = []
+
+    def rejecting(q):
+        calls.append(q.copy())
+        return True
+    r = solve_ik(arm, T, collision=type("C", (), {"in_collision": staticmethod(rejecting)})(), max_restarts=4,
+                 timeout=10.0)
+    assert not r.success and r.reason == "collision" and r.restarts == 4
+    assert len(calls) >= 1 and all(arm.within_limits(q) for q in calls)
+    # a checker's error reaches the caller as itself
+    def broken(q):
+        raise RuntimeError("checker failed")
+    with pytest.raises(RuntimeError, match="checker failed"):
+        solve_ik(arm, T, collision=type("C", (), {"in_collision": staticmethod(broken)})())
+    # a clock of the caller's own runs the Python loop, with the same answer
+    import time
+    a = solve_ik(arm, T, collision=checker, seed=3, timeout=10.0, max_restarts=20)
+    b = solve_ik(arm, T, collision=checker, seed=3, timeout=10.0, max_restarts=20, clock=lambda: time.thread_time())
+    assert (a.success, a.restarts, a.iterations) == (b.success, b.restarts, b.iterations)
+    np.testing.assert_allclose(a.q, b.q, atol=1e-9)
