@@ -17,11 +17,14 @@ Pairs checked:
 The hand's joints are locked at the chain's reference configuration (open by default);
 ``set_hand`` puts them at another posture (the one a grasp approaches with: fingers that
 would cross the table curled off it) without rebuilding the checker (building one takes
-~0.6 s, moving the hand's shapes 0.16 ms).
+~7 ms, the first one for an object ~37 ms with its BVH, which later checkers share; moving
+the hand's shapes 0.16 ms).
 """
 
 from __future__ import annotations
 
+import collections
+import hashlib
 from typing import List, Optional, Tuple
 
 import numpy as np
@@ -59,6 +62,32 @@ def _joint_distance(model, a: int, b: int) -> int:
     pa, pb = ancestry(a), ancestry(b)
     common = next(j for j in pa if j in pb)
     return pa.index(common) + pb.index(common)
+
+
+#: content hash of (vertices, faces) -> the object's coal BVH. Why: execution builds a checker
+#: per selection, pre-grasp fallback and platform turn (11 for one select_for_execution of the
+#: bundled bottle), and the BVH of its 11,520 faces took 30 ms of each checker's 37 ms; the hash
+#: costs under 1 ms. A BVH is only read by the collision queries, so checkers can share one.
+_BVHS: "collections.OrderedDict[bytes, object]" = collections.OrderedDict()
+_BVH_KEEP = 8
+
+
+def _object_bvh(V: np.ndarray, F: np.ndarray):
+    key = hashlib.blake2b(np.ascontiguousarray(V).tobytes() + np.ascontiguousarray(F).tobytes(),
+                          digest_size=16).digest() + repr((V.shape, F.shape)).encode()
+    if key in _BVHS:
+        _BVHS.move_to_end(key)
+        return _BVHS[key]
+    coal = _coal()
+    bvh = coal.BVHModelOBBRSS()
+    bvh.beginModel(len(F), len(V))
+    bvh.addVertices(V)
+    bvh.addTriangles(F)
+    bvh.endModel()
+    _BVHS[key] = bvh
+    while len(_BVHS) > _BVH_KEEP:
+        _BVHS.popitem(last=False)
+    return bvh
 
 
 class CollisionChecker:
@@ -102,11 +131,7 @@ class CollisionChecker:
                 raise ValueError(f"object_mesh: expected vertices (V, 3) and faces (F, 3), got {V.shape}, {F.shape}")
             if object_pose is None:
                 raise ValueError("object_pose: required with object_mesh (the object's (4, 4) pose in the robot frame)")
-            bvh = coal.BVHModelOBBRSS()
-            bvh.beginModel(len(F), len(V))
-            bvh.addVertices(V)
-            bvh.addTriangles(F)
-            bvh.endModel()
+            bvh = _object_bvh(V, F)
             o = geom.addGeometryObject(pin.GeometryObject("object", 0, 0, pin.SE3(np.asarray(object_pose, float)), bvh))
             names.append("object")
             pairs += [(i, o) for i in robot_ids if i not in hand]

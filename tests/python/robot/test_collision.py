@@ -31,3 +31,28 @@ def test_set_hand_moves_the_hand_shapes_as_a_chain_built_with_that_posture():
     assert diff < 1e-12
     with pytest.raises(ValueError, match="not a joint"):
         moved.set_hand({"wrist_9": 0.1})
+
+
+def test_checkers_of_one_object_share_its_bvh_and_still_see_it():
+    # The object's BVH is built once per mesh content (execution builds a checker per
+    # selection and platform turn): a copy of the mesh gets the same BVH, a moved mesh another,
+    # and a checker on the shared BVH finds the same arm-object contacts as one built afresh.
+    from matgrasp.robot import collision as C
+    from matgrasp.robot import standard_scene
+    robot, scene = load_robot(), standard_scene()
+    V = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], float)   # a 1 m tetrahedron
+    F = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    assert C._object_bvh(V, F) is C._object_bvh(V.copy(), F.copy())
+    assert C._object_bvh(V + 0.01, F) is not C._object_bvh(V, F)
+    kc = robot.chain("torso_right_arm")
+    T_obj = np.eye(4)
+    T_obj[:3, 3] = kc.fk(np.zeros(kc.num_dofs), "gcp")[:3, 3] - [0.3, 0.3, 0.3]   # its faces cross the arm's reach
+    shared = scene.collision_checker(kc, object_mesh=(V, F), object_pose=T_obj)
+    C._BVHS.clear()
+    fresh = scene.collision_checker(kc, object_mesh=(V, F), object_pose=T_obj)
+    hits = 0
+    for q in kc.random_q(200, seed=4):
+        a, b = shared.colliding_pairs(q), fresh.colliding_pairs(q)
+        assert a == b
+        hits += any("object" in pair for pair in a)
+    assert hits > 0
