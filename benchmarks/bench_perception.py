@@ -134,6 +134,11 @@ def main(argv=None):
                     help="single-object frames per object also given to the PPF baseline")
     ap.add_argument("--output", default=str(ROOT / "benchmarks" / "figures"))
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--upright", action="store_true",
+                    help="occlusion frames: tell recognize that the objects stand as modelled (z up), as execution "
+                         "does with the resting poses' up axes")
+    ap.add_argument("--upright-yaws", type=int, default=None,
+                    help="recognize's occluded_upright_yaws (default: its own; 0: no upright hypotheses)")
     ap.add_argument("--json", default="", help="also write every frame's numbers to this JSON file")
     ap.add_argument("--quick", action="store_true", help="tiny inputs (seconds): a smoke test that the benchmark still runs, no figure")
     args = ap.parse_args(argv)
@@ -192,6 +197,11 @@ def main(argv=None):
               flush=True)
 
     multi_rows, multi_ms = [], []
+    wrong_names = 0
+    # --upright: the objects stand as modelled (z up), the prior execution gives from the resting poses
+    recognize_options = {"upright": {n: (0.0, 0.0, 1.0) for n in meshes}} if args.upright else {}
+    if args.upright_yaws is not None:
+        recognize_options["occluded_upright_yaws"] = args.upright_yaws
     rng = np.random.default_rng([args.seed, 99])
     names = list(meshes)
     for k in range(args.multi):
@@ -202,8 +212,12 @@ def main(argv=None):
         pl = pf.occluding_scene(rng, meshes, chosen, stereo.left.pose[:3, 3])
         left, right = renderer.render(pl)
         t = time.perf_counter()
-        dets = db.recognize(left, right, stereo)
+        dets = db.recognize(left, right, stereo, **recognize_options)
         multi_ms.append(1000 * (time.perf_counter() - t))
+        # a named detection with no object of that name within 5 cm of it: a wrong object
+        wrong_names += sum(1 for d in dets if d.name != "unknown" and not any(
+            n == d.name and match_detection([d], n, g, db.object(n).silhouette.centroid) is not None
+            for n, g, _ in pl))
         for j, (name, gt, _) in enumerate(pl):
             vis = visible_fraction(renderer, db, pl, j)
             d = match_detection(dets, name, gt, db.object(name).silhouette.centroid)
@@ -225,6 +239,7 @@ def main(argv=None):
                 "visible < 70 %": [r for r in multi_rows if r["visible"] < 0.7],
                 "all": multi_rows}
         table("Two or three objects per frame, by visible fraction of the silhouette", {k: summarise(v) for k, v in bins.items()})
+        print(f"\nwrong objects (a name with no such object within 5 cm) in the occlusion frames: {wrong_names}")
     med = lambda v: float(np.median(v)) if v else float("nan")  # noqa: E731
     print(f"\nms per stereo pair (segmentation + all objects), single-object frames: wall median "
           f"{med(pair_ms):.0f}, CPU median {med(pair_cpu_ms):.0f}; multi-object frames: wall median "

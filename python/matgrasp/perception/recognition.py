@@ -77,7 +77,7 @@ def recognize(db, left, right, stereo, min_score: float = 0.9, max_candidates: i
               views_per_candidate: int = 2, segmentation: dict | None = None,
               iterations: int = 8, coarse_iterations: int = 4, finalists: int = 2, upright=None,
               occlusion_threshold: float = 0.05, occluded_candidates: int = 5,
-              occluded_extra_views: int = 2) -> list:
+              occluded_extra_views: int = 2, occluded_upright_yaws: int = 12) -> list:
     """Detections, one per region pair, in the order of the pairs (largest regions first).
     upright: {object name: (3,) object-frame axis known to point up, or (K, 3) axes of which one
     does} (how the objects can rest on the table: one axis for an object stood up, the normals
@@ -89,7 +89,11 @@ def recognize(db, left, right, stereo, min_score: float = 0.9, max_candidates: i
     `occluded_candidates` objects nearest in the universal eigenspace, however far, with
     `occluded_extra_views` more views each (chosen on the development occlusion frames, seed 1:
     at 70-90 % visible 14 of 24 identified without this, 21 with it; never a wrong object;
-    benchmarks/README_perception.md)."""
+    benchmarks/README_perception.md). With `upright`, a cut region also gets, for each of those
+    objects and each of its up axes, `occluded_upright_yaws` hypotheses standing on that axis at
+    evenly spaced yaws, centred at the triangulated point (on the same frames told that the
+    objects stand as modelled: 19 of 24 without them, 21 with 12 yaws; 6 and 24 yaws gave 19
+    and 20)."""
     for name, img in (("left", left), ("right", right)):
         a = np.asarray(img)
         if a.ndim != 3 or a.shape[2] != 3 or a.dtype != np.uint8:
@@ -101,6 +105,8 @@ def recognize(db, left, right, stereo, min_score: float = 0.9, max_candidates: i
         raise ValueError(f"min_score: expected 0..1, got {min_score}")
     if not 0 <= occlusion_threshold <= 1:
         raise ValueError(f"occlusion_threshold: expected 0..1, got {occlusion_threshold}")
+    if occluded_upright_yaws < 0:
+        raise ValueError(f"occluded_upright_yaws must be >= 0, got {occluded_upright_yaws}")
     if occluded_candidates < 1 or occluded_extra_views < 0:
         raise ValueError(f"occluded_candidates must be >= 1 and occluded_extra_views >= 0, got "
                          f"{occluded_candidates} and {occluded_extra_views}")
@@ -139,6 +145,23 @@ def recognize(db, left, right, stereo, min_score: float = 0.9, max_candidates: i
                 views, _ = obj.eigenspace.nearest(obj.eigenspace.project(q)[0], k=k)
                 region = a if cam is stereo.left else b
                 hyps.extend((i, int(v), _initial_pose(obj, int(v), cam, r_cv, region, p0)) for v in views)
+        if cut and upright and occluded_upright_yaws:
+            # a cut silhouette's views are often wrong however many: for an object that can only
+            # rest on a few faces, also each of those up at evenly spaced yaws, its volume
+            # centroid at the triangulated point (the refinement moves it from there)
+            for i in cands:
+                obj = db.objects[i]
+                axes = upright.get(obj.name)
+                if axes is None:
+                    continue
+                for axis in np.atleast_2d(np.asarray(axes, dtype=float)):
+                    R0 = _rotation_taking(axis / np.linalg.norm(axis), np.array([0.0, 0.0, 1.0]))
+                    for yaw in np.arange(occluded_upright_yaws) * (2 * np.pi / occluded_upright_yaws):
+                        c, s_ = np.cos(yaw), np.sin(yaw)
+                        pose = np.eye(4)
+                        pose[:3, :3] = np.array([[c, -s_, 0.0], [s_, c, 0.0], [0.0, 0.0, 1.0]]) @ R0
+                        pose[:3, 3] = p0 - pose[:3, :3] @ obj.silhouette.centroid
+                        hyps.append((i, -1, pose))
         # every hypothesis a few steps on the simplified mesh; the best `finalists` by contour
         # residual converge on the full mesh and compete on silhouette overlap (two by default:
         # with one, 1600 benchmark frames ran ~25 % faster but the p95 rotation error rose from
@@ -166,6 +189,17 @@ def recognize(db, left, right, stereo, min_score: float = 0.9, max_candidates: i
                              obj.symmetry if known else None, a.colour, obj.name, v, a, b,
                              time.perf_counter() - t0, time.process_time() - c0))
     return out
+
+
+def _rotation_taking(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The rotation of least angle taking unit vector a to unit vector b."""
+    v, c = np.cross(a, b), float(np.dot(a, b))
+    if c < -1 + 1e-12:   # opposite: half a turn about any axis normal to a
+        n = np.cross(a, [1.0, 0.0, 0.0] if abs(a[0]) < 0.9 else [0.0, 1.0, 0.0])
+        n /= np.linalg.norm(n)
+        return 2 * np.outer(n, n) - np.eye(3)
+    V = np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
+    return np.eye(3) + V + V @ V / (1 + c)
 
 
 def _initial_pose(obj, view, cam, r_cv, region, p0) -> np.ndarray:

@@ -174,6 +174,51 @@ def test_a_box_partly_hidden_behind_a_bottle_is_still_found(world):
 def test_recognize_refuses_bad_occlusion_settings(world):
     db, r, _ = world
     left, right = r.render([("box", pf.table_pose(0.0, 0.65, 0.3), pf.PALETTE["green"])])
-    for kw in (dict(occlusion_threshold=1.5), dict(occluded_candidates=0), dict(occluded_extra_views=-1)):
+    for kw in (dict(occlusion_threshold=1.5), dict(occluded_candidates=0), dict(occluded_extra_views=-1),
+               dict(occluded_upright_yaws=-1)):
         with pytest.raises(ValueError):
             db.recognize(left, right, r.stereo, **kw)
+
+
+def test_rotation_taking_an_up_axis_to_the_vertical():
+    # the upright hypotheses stand an object on each of its up axes: the least rotation taking
+    # the axis to +z, also for the axis pointing straight down (half a turn)
+    from matgrasp.perception.recognition import _rotation_taking
+    z = np.array([0.0, 0.0, 1.0])
+    rng = np.random.default_rng(3)
+    axes = list(rng.normal(size=(20, 3))) + [z, -z, np.array([1.0, 0.0, 0.0]), np.array([0.0, -1e-9, -1.0])]
+    for a in axes:
+        a = a / np.linalg.norm(a)
+        R = _rotation_taking(a, z)
+        np.testing.assert_allclose(R @ a, z, atol=1e-9)
+        np.testing.assert_allclose(R @ R.T, np.eye(3), atol=1e-9)
+        assert np.linalg.det(R) == pytest.approx(1.0, abs=1e-9)
+        # the least rotation: its angle is the angle between the two
+        angle = np.arccos(np.clip((np.trace(R) - 1) / 2, -1, 1))
+        assert angle == pytest.approx(np.arccos(np.clip(a @ z, -1, 1)), abs=1e-6)
+
+
+def test_upright_hypotheses_alone_find_a_cut_silhouette(world, monkeypatch):
+    """With the objects' up axes given (as execution gives its resting poses' normals), a cut
+    region is also tried standing on each up axis at occluded_upright_yaws yaws. With every view
+    hypothesis spoiled (put 30 cm off), those alone find the box ~72 % visible behind the bottle;
+    without them it is unknown, never another object."""
+    from matgrasp.perception import recognition as R
+    db, r, _ = world
+    pl = [("bottle", pf.table_pose(-0.06322, 0.51906, 1.80803), pf.PALETTE["magenta"]),
+          ("box", pf.table_pose(-0.03451, 0.61471, 2.8573), pf.PALETTE["green"])]
+    left, right = r.render(pl)
+    original = R._initial_pose
+
+    def spoiled(*args):
+        pose = original(*args)
+        pose[:3, 3] += [0.3, 0.0, 0.0]
+        return pose
+    monkeypatch.setattr(R, "_initial_pose", spoiled)
+    up = {n: (0.0, 0.0, 1.0) for n in TRAINED}
+    box = {d.colour: d for d in db.recognize(left, right, r.stereo, upright=up)}["green"]
+    assert box.name == "box" and box.score > 0.9 and box.view_index == -1
+    _, trans = pose_errors(db, "box", box.pose, pl[1][1])
+    assert trans < 8.0, trans
+    none = {d.colour: d for d in db.recognize(left, right, r.stereo, upright=up, occluded_upright_yaws=0)}["green"]
+    assert none.name == "unknown"
