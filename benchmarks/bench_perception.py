@@ -137,6 +137,8 @@ def main(argv=None):
     ap.add_argument("--upright", action="store_true",
                     help="occlusion frames: tell recognize that the objects stand as modelled (z up), as execution "
                          "does with the resting poses' up axes")
+    ap.add_argument("--recognize", nargs="*", default=[], metavar="KEY=VALUE",
+                    help="occlusion frames: more recognize options (numbers), e.g. occluded_candidates=8")
     ap.add_argument("--upright-yaws", type=int, default=None,
                     help="recognize's occluded_upright_yaws (default: its own; 0: no upright hypotheses)")
     ap.add_argument("--json", default="", help="also write every frame's numbers to this JSON file")
@@ -202,6 +204,9 @@ def main(argv=None):
     recognize_options = {"upright": {n: (0.0, 0.0, 1.0) for n in meshes}} if args.upright else {}
     if args.upright_yaws is not None:
         recognize_options["occluded_upright_yaws"] = args.upright_yaws
+    for kv in args.recognize:
+        k, v = kv.split("=", 1)
+        recognize_options[k] = float(v) if "." in v else int(v)
     rng = np.random.default_rng([args.seed, 99])
     names = list(meshes)
     for k in range(args.multi):

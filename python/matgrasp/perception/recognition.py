@@ -76,7 +76,7 @@ def _query(region, camera, point, size):
 def recognize(db, left, right, stereo, min_score: float = 0.9, max_candidates: int = 3,
               views_per_candidate: int = 2, segmentation: dict | None = None,
               iterations: int = 8, coarse_iterations: int = 4, finalists: int = 2, upright=None,
-              occlusion_threshold: float = 0.05, occluded_candidates: int = 5,
+              occlusion_threshold: float = 0.05, occluded_candidates: int = 8,
               occluded_extra_views: int = 2, occluded_upright_yaws: int = 12) -> list:
     """Detections, one per region pair, in the order of the pairs (largest regions first).
     upright: {object name: (3,) object-frame axis known to point up, or (K, 3) axes of which one
@@ -88,12 +88,12 @@ def recognize(db, left, right, stereo, min_score: float = 0.9, max_candidates: i
     another region or the image border is cut: its hypotheses come from the
     `occluded_candidates` objects nearest in the universal eigenspace, however far, with
     `occluded_extra_views` more views each (chosen on the development occlusion frames, seed 1:
-    at 70-90 % visible 14 of 24 identified without this, 21 with it; never a wrong object;
-    benchmarks/README_perception.md). With `upright`, a cut region also gets, for each of those
-    objects and each of its up axes, `occluded_upright_yaws` hypotheses standing on that axis at
-    evenly spaced yaws, centred at the triangulated point (on the same frames told that the
-    objects stand as modelled: 19 of 24 without them, 21 with 12 yaws; 6 and 24 yaws gave 19
-    and 20)."""
+    at 70-90 % visible 14 of 24 identified without this, 21 with it, with 5 or 8 candidates;
+    never a wrong object; benchmarks/README_perception.md). With `upright`, a cut region also
+    gets, for each of those objects and each of its up axes, `occluded_upright_yaws` hypotheses
+    standing on that axis at evenly spaced yaws, centred at the triangulated point (on the same
+    frames told that the objects stand as modelled, 5 candidates: 19 of 24 without them, 21
+    with 12 yaws, 19 and 20 with 6 and 24; 8 candidates and 12 yaws: 22, the default)."""
     for name, img in (("left", left), ("right", right)):
         a = np.asarray(img)
         if a.ndim != 3 or a.shape[2] != 3 or a.dtype != np.uint8:

@@ -152,7 +152,7 @@ def test_upright_prior_keeps_standing_hypotheses(world):
 def test_a_box_partly_hidden_behind_a_bottle_is_still_found(world):
     """The box ~72 % visible behind the bottle (as the left eye sees it): its cut silhouette's
     nearest views in the universal eigenspace are other objects', so the region, cut along more
-    than 5 % of its outline, is tried against the 5 nearest objects with 2 more views each
+    than 5 % of its outline, is tried against the 8 nearest objects with 2 more views each
     (recognize's occluded_candidates, occluded_extra_views). Without that it scores an IoU of
     0.84 and is reported unknown. The hidden quarter leaves the pose loose: the fit found is
     turned ~60 deg about the vertical with its centroid ~5 mm off, the visible outline matched."""
