@@ -13,7 +13,8 @@ namespace matgrasp {
 
 namespace {
 
-constexpr double kSubBits = 256.0;     // vertex positions in 1/256 of a sample
+constexpr std::int64_t kSub = 256;     // vertex positions in 1/256 of a sample
+constexpr double kSubBits = kSub;
 constexpr double kMaxSample = 2097152;  // 2^21 samples: edge functions stay below 2^61
 
 struct Fixed {
@@ -77,12 +78,12 @@ ByteImage silhouette_coverage(const Points& vertices, const LongFaces& faces, co
     if (area < 0) std::swap(v[1], v[2]);
     // edge k from v[k] to v[k+1]: E(X, Y) = (x1 - x0)(Y - y0) - (y1 - y0)(X - x0) >= 0 inside
     std::int64_t step_x[3], step_y[3], row_e[3];
-    const std::int64_t X0 = static_cast<std::int64_t>(sx0) * 256, Y0 = static_cast<std::int64_t>(sy0) * 256;
+    const std::int64_t X0 = static_cast<std::int64_t>(sx0) * kSub, Y0 = static_cast<std::int64_t>(sy0) * kSub;
     for (int k = 0; k < 3; ++k) {
       const Fixed& p = v[k];
       const Fixed& q = v[(k + 1) % 3];
-      step_x[k] = -(q.y - p.y) * 256;
-      step_y[k] = (q.x - p.x) * 256;
+      step_x[k] = -(q.y - p.y) * kSub;
+      step_y[k] = (q.x - p.x) * kSub;
       row_e[k] = (q.x - p.x) * (Y0 - p.y) - (q.y - p.y) * (X0 - p.x);
     }
     for (int sy = sy0; sy <= sy1; ++sy) {

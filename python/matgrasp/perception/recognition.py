@@ -19,8 +19,9 @@ from typing import Dict, List, Tuple
 import numpy as np
 
 from matgrasp.perception.refine import observe, refine_pose, silhouette_iou
+from matgrasp.planning.resting import rotation_to_z
 from matgrasp.perception.segmentation import pair_regions, segment
-from matgrasp.perception.symmetry import ObjectSymmetry
+from matgrasp.perception.symmetry import ObjectSymmetry, axis_angle
 from matgrasp.perception.views import mask_contours, normalise
 
 
@@ -149,17 +150,18 @@ def recognize(db, left, right, stereo, min_score: float = 0.9, max_candidates: i
             # a cut silhouette's views are often wrong however many: for an object that can only
             # rest on a few faces, also each of those up at evenly spaced yaws, its volume
             # centroid at the triangulated point (the refinement moves it from there)
+            turns = [axis_angle((0.0, 0.0, 1.0), 2 * np.pi * k / occluded_upright_yaws)
+                     for k in range(occluded_upright_yaws)]
             for i in cands:
                 obj = db.objects[i]
                 axes = upright.get(obj.name)
                 if axes is None:
                     continue
                 for axis in np.atleast_2d(np.asarray(axes, dtype=float)):
-                    R0 = _rotation_taking(axis / np.linalg.norm(axis), np.array([0.0, 0.0, 1.0]))
-                    for yaw in np.arange(occluded_upright_yaws) * (2 * np.pi / occluded_upright_yaws):
-                        c, s_ = np.cos(yaw), np.sin(yaw)
+                    standing = rotation_to_z(axis / np.linalg.norm(axis))
+                    for turn in turns:
                         pose = np.eye(4)
-                        pose[:3, :3] = np.array([[c, -s_, 0.0], [s_, c, 0.0], [0.0, 0.0, 1.0]]) @ R0
+                        pose[:3, :3] = turn @ standing
                         pose[:3, 3] = p0 - pose[:3, :3] @ obj.silhouette.centroid
                         hyps.append((i, -1, pose))
         # every hypothesis a few steps on the simplified mesh; the best `finalists` by contour
@@ -189,17 +191,6 @@ def recognize(db, left, right, stereo, min_score: float = 0.9, max_candidates: i
                              obj.symmetry if known else None, a.colour, obj.name, v, a, b,
                              time.perf_counter() - t0, time.process_time() - c0))
     return out
-
-
-def _rotation_taking(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """The rotation of least angle taking unit vector a to unit vector b."""
-    v, c = np.cross(a, b), float(np.dot(a, b))
-    if c < -1 + 1e-12:   # opposite: half a turn about any axis normal to a
-        n = np.cross(a, [1.0, 0.0, 0.0] if abs(a[0]) < 0.9 else [0.0, 1.0, 0.0])
-        n /= np.linalg.norm(n)
-        return 2 * np.outer(n, n) - np.eye(3)
-    V = np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
-    return np.eye(3) + V + V @ V / (1 + c)
 
 
 def _initial_pose(obj, view, cam, r_cv, region, p0) -> np.ndarray:

@@ -48,9 +48,8 @@ def observe(camera, mask: np.ndarray, occluders: np.ndarray, max_points: int = 2
     x1, y1 = min(bbox[0] + bbox[2] + 3, w), min(bbox[1] + bbox[3] + 3, h)
     found, _ = cv2().findContours(np.ascontiguousarray(mask[y0:y1, x0:x1]), cv2().RETR_CCOMP,
                                   cv2().CHAIN_APPROX_NONE, offset=(x0, y0))
-    near = np.zeros((h, w), bool)
-    near[y0:y1, x0:x1] = cv2().dilate(occluders[y0:y1, x0:x1].astype(np.uint8), np.ones((5, 5), np.uint8),
-                                      borderType=cv2().BORDER_CONSTANT, borderValue=0) > 0
+    near = cv2().dilate(occluders[y0:y1, x0:x1].astype(np.uint8), np.ones((5, 5), np.uint8),
+                        borderType=cv2().BORDER_CONSTANT, borderValue=0) > 0   # the window's pixels
     pts, nrm = [], []
     total = 0
     for c in found:
@@ -67,7 +66,7 @@ def observe(camera, mask: np.ndarray, occluders: np.ndarray, max_points: int = 2
         probe[:, 0] = np.clip(probe[:, 0], 0, w - 1)
         probe[:, 1] = np.clip(probe[:, 1], 0, h - 1)
         n[mask[probe[:, 1], probe[:, 0]] > 0] *= -1
-        ok = ~near[p[:, 1].astype(int), p[:, 0].astype(int)]
+        ok = ~near[p[:, 1].astype(int) - y0, p[:, 0].astype(int) - x0]
         total += len(p)
         pts.append(p[ok] + 0.5 * n[ok])
         nrm.append(n[ok])

@@ -47,7 +47,7 @@ class RestingPose:
 
     @property
     def rotation(self) -> np.ndarray:
-        return _rotation_to_z(self.normal)
+        return rotation_to_z(self.normal)
 
     def placed(self, xy=(0.0, 0.0), yaw: float = 0.0, table_height: float = 0.0) -> np.ndarray:
         """(4, 4) object pose in the world: resting in this pose on a table at
@@ -66,12 +66,13 @@ class RestingPose:
                 f"centre of mass {100 * self.com_height:.1f} cm up>")
 
 
-def _rotation_to_z(n: np.ndarray) -> np.ndarray:
-    """A rotation R with R @ n = +z (the smallest one; a half turn about x when n = -z)."""
+def rotation_to_z(n: np.ndarray) -> np.ndarray:
+    """A rotation R with R @ n = +z for a unit vector n (the smallest one; a half turn about x
+    when n is -z, or so close to it that 1 + n.z rounds to nothing)."""
     z = np.array([0.0, 0.0, 1.0])
     v = np.cross(n, z)
     c = float(n @ z)
-    if np.linalg.norm(v) < 1e-12:
+    if np.linalg.norm(v) < 1e-12 or c < -1 + 1e-12:
         return np.eye(3) if c > 0 else np.diag([1.0, -1.0, -1.0])
     vx = np.array([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
     return np.eye(3) + vx + vx @ vx / (1 + c)
@@ -333,4 +334,4 @@ def pose_with_up(mesh: MeshLike, up=(0.0, 0.0, 1.0), contact_band: float = 1e-3)
                        support_points=touching[ring], centre_of_mass=com)
 
 
-__all__ = ["RestingPose", "resting_poses", "pose_with_up"]
+__all__ = ["RestingPose", "resting_poses", "pose_with_up", "rotation_to_z"]

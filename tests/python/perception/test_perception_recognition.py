@@ -183,13 +183,13 @@ def test_recognize_refuses_bad_occlusion_settings(world):
 def test_rotation_taking_an_up_axis_to_the_vertical():
     # the upright hypotheses stand an object on each of its up axes: the least rotation taking
     # the axis to +z, also for the axis pointing straight down (half a turn)
-    from matgrasp.perception.recognition import _rotation_taking
+    from matgrasp.planning.resting import rotation_to_z
     z = np.array([0.0, 0.0, 1.0])
     rng = np.random.default_rng(3)
     axes = list(rng.normal(size=(20, 3))) + [z, -z, np.array([1.0, 0.0, 0.0]), np.array([0.0, -1e-9, -1.0])]
     for a in axes:
         a = a / np.linalg.norm(a)
-        R = _rotation_taking(a, z)
+        R = rotation_to_z(a)
         np.testing.assert_allclose(R @ a, z, atol=1e-9)
         np.testing.assert_allclose(R @ R.T, np.eye(3), atol=1e-9)
         assert np.linalg.det(R) == pytest.approx(1.0, abs=1e-9)
