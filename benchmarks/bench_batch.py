@@ -6,11 +6,14 @@ written as OBJ files so the batch reads them like any database. Prints objects p
 the 2-worker speed-up and the overhead of plan_many on 1 worker against the loop
 ``for path in files: plan_grasps(load_mesh(path), threads=1).save(...)``.
 
-    PYTHONPATH=python .venv/bin/python benchmarks/bench_batch.py [--objects 100] [--samples 10000]
+    PYTHONPATH=python .venv/bin/python benchmarks/bench_batch.py [--objects 100] [--samples 10000] [--repeat 3]
 
 Each run is a fresh interpreter; its wall-clock time includes everything the user waits for
-(start-up, the Dask LocalCluster, the per-object child processes, hashing, the manifest), and
-its CPU time is that of all its processes, which other jobs on the machine disturb less.
+(start-up, the pool's threads and their child interpreters, hashing, the manifest), and its
+CPU time is that of all its processes. The machine's speed drifts by up to a third within
+minutes (the same serial loop measured 38 and 49 s CPU ten minutes apart), so --repeat runs
+the rounds serial, 1 worker, 2 workers again and again and reports each round's ratios and
+their median: a ratio within one round compares runs a minute apart.
 """
 
 from __future__ import annotations
@@ -127,8 +130,8 @@ def batch(folder, out, workers, params) -> None:
 
 
 def measured(args, run, work):
-    """Wall and CPU seconds (user + system, of the process and everything it started: Dask
-    workers and their per-object children) of one run in a fresh interpreter, so each pays
+    """Wall and CPU seconds (user + system, of the process and everything it started: the
+    pool's child interpreters) of one run in a fresh interpreter, so each pays
     its own start-up, as a user would."""
     cmd = [sys.executable, __file__, "--inner", run, "--work-dir", str(work),
            "--samples", str(args.samples), "--max-seeds", str(args.max_seeds)]
@@ -148,6 +151,7 @@ def main(argv=None) -> int:
     ap.add_argument("--max-seeds", type=int, default=32, help="(default: %(default)s)")
     ap.add_argument("--runs", default="serial,1,2", help="which to run: serial and/or worker counts, or none")
     ap.add_argument("--work-dir", default=None, help="keep objects and outputs here (default: a temporary folder)")
+    ap.add_argument("--repeat", type=int, default=1, help="rounds of the runs, for the medians of their ratios")
     ap.add_argument("--overhead-probe", action="store_true",
                     help="also measure the fixed and per-object cost of plan_many with tiny objects")
     ap.add_argument("--inner", default=None, help=argparse.SUPPRESS)  # one run, in the child interpreter
@@ -172,22 +176,37 @@ def main(argv=None) -> int:
     print(f"{len(paths)} objects in {objects}; samples {args.samples}, max_seeds {args.max_seeds}; "
           f"{os.cpu_count()} cores, load average before: {' '.join(f'{x:.1f}' for x in os.getloadavg())}")
     print("NOTE: the cores are shared with other jobs while this runs; wall times are noisy, CPU times less so.")
-    rows, wall, cpu = [], {}, {}
-    for run in [r for r in args.runs.split(",") if r and r != "none"]:
-        wall[run], cpu[run] = measured(args, run, work)
-        name = "plain serial loop" if run == "serial" else f"plan_many, {run} worker{'s' if run != '1' else ''}"
-        rows.append((name, wall[run], cpu[run]))
-        print(f"  {name}: {wall[run]:.1f} s wall, {cpu[run]:.1f} s CPU", flush=True)
-    print()
-    print(f"{'run':<26}{'wall s':>8}{'objects/min':>13}{'CPU s':>8}")
-    for name, w, c in rows:
-        print(f"{name:<26}{w:>8.1f}{60 * len(paths) / w:>13.1f}{c:>8.1f}")
-    if "1" in wall and "2" in wall:
-        print(f"2-worker speed-up over 1 worker (wall): {wall['1'] / wall['2']:.2f}x (goal >= 1.8x)")
-    if "1" in wall and "serial" in wall:
-        print(f"overhead of plan_many on 1 worker against the serial loop: wall "
-              f"{100 * (wall['1'] - wall['serial']) / wall['serial']:+.1f} %, CPU "
-              f"{100 * (cpu['1'] - cpu['serial']) / cpu['serial']:+.1f} % (goal < 5 %)")
+    runs = [r for r in args.runs.split(",") if r and r != "none"]
+    speedups, overheads = [], []
+    for round_ in range(args.repeat):
+        if args.repeat > 1:
+            print(f"round {round_ + 1} of {args.repeat}")
+        rows, wall, cpu = [], {}, {}
+        for run in runs:
+            wall[run], cpu[run] = measured(args, run, work)
+            name = "plain serial loop" if run == "serial" else f"plan_many, {run} worker{'s' if run != '1' else ''}"
+            rows.append((name, wall[run], cpu[run]))
+            print(f"  {name}: {wall[run]:.1f} s wall, {cpu[run]:.1f} s CPU", flush=True)
+        print()
+        print(f"{'run':<26}{'wall s':>8}{'objects/min':>13}{'CPU s':>8}")
+        for name, w, c in rows:
+            print(f"{name:<26}{w:>8.1f}{60 * len(paths) / w:>13.1f}{c:>8.1f}")
+        if "2" in wall and "serial" in wall:
+            speedups.append(wall["serial"] / wall["2"])
+            print(f"2 workers over the plain serial loop (wall): {speedups[-1]:.2f}x (goal >= 1.8x)")
+        if "1" in wall and "2" in wall:
+            print(f"2-worker speed-up over 1 worker (wall): {wall['1'] / wall['2']:.2f}x")
+        if "1" in wall and "serial" in wall:
+            overheads.append(100 * (cpu["1"] - cpu["serial"]) / cpu["serial"])
+            print(f"overhead of plan_many on 1 worker against the serial loop: wall "
+                  f"{100 * (wall['1'] - wall['serial']) / wall['serial']:+.1f} %, CPU {overheads[-1]:+.1f} % (goal < 5 %)")
+        print(flush=True)
+    if args.repeat > 1 and speedups:
+        print(f"median over {args.repeat} rounds: 2 workers over the serial loop {np.median(speedups):.2f}x "
+              f"(each: {', '.join(f'{x:.2f}' for x in speedups)})")
+    if args.repeat > 1 and overheads:
+        print(f"median over {args.repeat} rounds: 1-worker CPU overhead {np.median(overheads):+.1f} % "
+              f"(each: {', '.join(f'{x:+.1f}' for x in overheads)})")
     if args.overhead_probe:
         print()
         overhead_probe(args, work)

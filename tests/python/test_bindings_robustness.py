@@ -128,7 +128,6 @@ def test_keyboard_interrupt_during_a_long_medial_axis_returns_control():
 
 
 def test_keyboard_interrupt_during_a_batch_returns_cleanly(tmp_path):
-    pytest.importorskip("distributed", reason="the batch extra (dask[distributed]) is not installed")
     from matgrasp.batch import BatchInterrupted, plan_many
     d = tmp_path / "objects"
     d.mkdir()

@@ -2,7 +2,8 @@
 
 ``plan_many(inputs, out_dir, ...)`` writes ``<object>.<params-hash>.npz`` per object and
 setting plus ``manifest.csv`` / ``manifest.json``; reruns skip what is done. Needs the
-``batch`` extra (dask[distributed], tqdm); see docs/batch.md.
+``batch`` extra for a Dask cluster (dask[distributed]) and the progress bar (tqdm); see
+docs/batch.md.
 """
 
 from matgrasp.batch.inputs import ObjectInput, expand_inputs

@@ -1,14 +1,17 @@
-"""The Dask client a batch runs on: a LocalCluster of worker processes by default, or an
-existing Dask distributed cluster by scheduler address. One code path for both; Dask does the
-scheduling (https://distributed.dask.org)."""
+"""A batch on an existing Dask distributed cluster (https://distributed.dask.org): by
+scheduler address, or a Client the caller made. Dask does the scheduling; each task plans in
+a child interpreter on its worker (task.py). Local runs use local_pool.py instead."""
 
 from __future__ import annotations
 
 import contextlib
-import logging
-import os
-import warnings
-from typing import Iterator, Optional
+import time
+import uuid
+from typing import Iterable, Iterator, Optional
+
+from matgrasp.batch.task import Task, run_task
+
+_STOP_GRACE = 2.5  # seconds a remote task needs to see the stop event (it polls every STOP_POLL = 1 s)
 
 
 def check_scheduler_address(scheduler: str) -> str:
@@ -26,62 +29,52 @@ def _distributed():
     try:
         import distributed
     except ImportError:
-        raise ImportError("matgrasp batch runs on Dask: pip install 'matgrasp[batch]' "
-                          "(or pip install 'dask[distributed]' tqdm)") from None
+        raise ImportError("matgrasp batch on a Dask cluster needs Dask: pip install 'matgrasp[batch]' "
+                          "(or pip install 'dask[distributed]')") from None
     return distributed
 
 
-#: Dask's housekeeping of a LocalCluster, slowed down: the event-loop watchdog ticks every 20 ms
-#: and the system monitor samples every 0.5 s by default, which cost the driver about 3 % of
-#: a core (0.6 s CPU per 20 s idle, measured; 0.13 s with these); a batch uses no dashboard
-#: and its workers hold no data (the planning happens in their child interpreters).
-_QUIET = {"distributed.admin.tick.interval": "1s", "distributed.admin.system-monitor.interval": "2s",
-          "distributed.admin.system-monitor.gil.enabled": False,
-          "distributed.worker.memory.monitor-interval": "1s"}
+class DaskPool:
+    """A batch's tasks on a Dask client, with the interface of local_pool.LocalPool."""
 
+    def __init__(self, client):
+        self.client = client
+        self.workers = len(client.scheduler_info().get("workers", {}))
+        self._stop_event = f"matgrasp-batch-stop-{uuid.uuid4().hex}"
 
-def default_workers() -> int:
-    """The cores this process may use."""
-    try:
-        return len(os.sched_getaffinity(0))
-    except AttributeError:
-        return os.cpu_count() or 1
+    def submit(self, task: Task, priority: int = 0):
+        return self.client.submit(run_task, task, self._stop_event, key=f"matgrasp-plan-{uuid.uuid4().hex}",
+                                  pure=False, priority=priority)
+
+    @staticmethod
+    def as_completed(futures: Iterable) -> Iterator:
+        return _distributed().as_completed(list(futures))
+
+    def stop(self, futures: Iterable) -> None:
+        """Tell running tasks (they kill their children), cancel the rest, and give the
+        running ones a moment to see the event before the staging folder goes (the cluster's
+        workers outlive the batch)."""
+        try:
+            _distributed().Event(self._stop_event, client=self.client).set()
+            self.client.cancel(list(futures))
+            time.sleep(_STOP_GRACE)
+        except Exception:  # noqa: BLE001 - best effort; the cluster may already be gone
+            pass
 
 
 @contextlib.contextmanager
-def dask_client(scheduler: Optional[str] = None, workers: Optional[int] = None, client=None,
-                connect_timeout: float = 30.0) -> Iterator:
-    """Yield a distributed.Client. ``client``: use it as is (not closed here); ``scheduler``:
-    connect to that address (``tcp://HOST:PORT``); neither: start a LocalCluster of
-    ``workers`` single-threaded worker processes on the loopback interface, closed on exit."""
+def dask_pool(scheduler: Optional[str] = None, client=None, connect_timeout: float = 30.0) -> Iterator[DaskPool]:
+    """A DaskPool on ``client`` (used as is, not closed here) or on a new Client connected to
+    ``scheduler`` (``tcp://HOST:PORT``; closed on exit)."""
     if client is not None:
-        yield client
+        yield DaskPool(client)
         return
     distributed = _distributed()
-    if scheduler:
-        try:
-            c = distributed.Client(scheduler, timeout=connect_timeout)
-        except (OSError, TimeoutError) as e:
-            raise ValueError(f"scheduler: cannot connect to {scheduler!r} within {connect_timeout:g} s ({e})") from None
-        try:
-            yield c
-        finally:
-            c.close(timeout=10)
-        return
-    # Planning is single-threaded per object (parallel over objects), so one thread per
-    # worker process; loopback only and no dashboard: nothing is served to the network.
-    import dask
-    with dask.config.set(_QUIET), warnings.catch_warnings():
-        # Port 8787 taken (another cluster): Dask picks a free one and says so; not our concern.
-        warnings.filterwarnings("ignore", message="Port .* is already in use")
-        cluster = distributed.LocalCluster(n_workers=workers or default_workers(), threads_per_worker=1,
-                                           processes=True, host="127.0.0.1", dashboard_address=None,
-                                           silence_logs=logging.ERROR, preload=["matgrasp.batch.worker_setup"])
     try:
-        c = distributed.Client(cluster)
-        try:
-            yield c
-        finally:
-            c.close(timeout=10)
+        c = distributed.Client(scheduler, timeout=connect_timeout)
+    except (OSError, TimeoutError) as e:
+        raise ValueError(f"scheduler: cannot connect to {scheduler!r} within {connect_timeout:g} s ({e})") from None
+    try:
+        yield DaskPool(c)
     finally:
-        cluster.close(timeout=20)
+        c.close(timeout=10)

@@ -25,7 +25,7 @@ import subprocess
 import sys
 import threading
 import time
-from typing import IO, Any, Callable, Optional
+from typing import IO, Any, Callable, Collection, Optional
 
 _HEADER = struct.Struct("<Q")
 _START_LIMIT = 120.0  # seconds for a child to import matgrasp, even on a loaded machine
@@ -64,6 +64,7 @@ class _Child:
     def __init__(self, memory_limit: Optional[int]):
         self.memory_limit = memory_limit
         self.calls = 0
+        self.thread = threading.get_ident()  # it dies with this thread (PR_SET_PDEATHSIG)
         self.proc = subprocess.Popen(
             [sys.executable, "-m", "matgrasp.batch.isolation_child", str(os.getpid()), str(memory_limit or 0)],
             stdin=subprocess.PIPE, stdout=subprocess.PIPE, env=dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path)))
@@ -153,14 +154,18 @@ _children_lock = threading.Lock()
 _children: set = set()
 
 
-@atexit.register
-def _close_all() -> None:
-    """At exit, end every child in order (EOF on its requests, then SIGKILL after 2 s) and
-    reap it, so its resource use is accounted to this process and nothing is left behind."""
+def close_children(threads: Optional[Collection[int]] = None) -> None:
+    """End the children of these threads (idents; None: every child) in order (EOF on its
+    requests, then SIGKILL after 2 s) and reap each, so that its resource use is accounted to
+    this process and nothing is left behind. A thread whose child was closed starts a new one
+    on its next call."""
     with _children_lock:
-        children = list(_children)
+        children = [c for c in _children if threads is None or c.thread in threads]
     for child in children:
         child.close()
+
+
+atexit.register(close_children)
 
 
 #: A child is replaced after this many calls, so that allocator fragmentation cannot build up

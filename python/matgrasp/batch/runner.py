@@ -1,6 +1,7 @@
-"""plan_many: plan grasps of many objects (x a sweep grid) on a Dask cluster, resumably.
+"""plan_many: plan grasps of many objects (x a sweep grid) on a local pool or a Dask cluster,
+resumably.
 
-Each object x setting is one Dask task (task.py). The driver only submits, collects records,
+Each object x setting is one task (task.py). The driver only submits, collects records,
 draws progress and keeps the manifest current (rewritten at most every 2 s and at the end),
 so a run killed at any moment leaves complete outputs, a manifest of what was recorded, and
 a folder that a rerun continues from.
@@ -12,11 +13,11 @@ import dataclasses
 import os
 import sys
 import time
-import uuid
 from typing import Dict, List, Optional, Sequence
 
 from matgrasp.batch import manifest as mf
-from matgrasp.batch.cluster import _distributed, check_scheduler_address, dask_client, default_workers
+from matgrasp.batch.cluster import _distributed, check_scheduler_address, dask_pool
+from matgrasp.batch.local_pool import LocalPool, default_workers
 from matgrasp.batch.inputs import expand_inputs
 from matgrasp.batch.outdir import locked_output_dir
 from matgrasp.batch.parameters import base_parameters, expand_grid, parameters_hash
@@ -26,7 +27,6 @@ from matgrasp.overrides import with_overrides
 from matgrasp.planning.planner import _P  # the defaults, from the C++ options structs
 
 _MANIFEST_INTERVAL = 2.0  # seconds between manifest rewrites during a run, at least
-_STOP_GRACE = 2.5  # seconds a remote task needs to see the stop event (it polls every STOP_POLL = 1 s)
 
 
 @dataclasses.dataclass
@@ -87,8 +87,8 @@ def make_tasks(inputs, out_dir: str, *, grid=None, units=None, target_size=None,
 
 
 def _failure(task: Task, exc: BaseException) -> dict:
-    """Record of a task whose Dask future failed: its worker died (KilledWorker) or the task
-    could not run there."""
+    """Record of a task whose future failed: its Dask worker died (KilledWorker) or the task
+    could not run there (its child interpreter did not start)."""
     record = base_record(task)
     crashed = type(exc).__name__ == "KilledWorker"
     record.update(status="crashed" if crashed else "failed",
@@ -144,10 +144,10 @@ def plan_many(inputs: Sequence, out_dir, *, grid: Optional[dict] = None, units=N
     override its fields: ``plan_many(files, out, r_n=0.02, timeout=60)``). grid: {"r_n": [...],
     "k": [...], "mu": [...]} sweeps those parameters (the others from ``options``). units,
     target_size: as in load_mesh, for objects whose list line names no units. workers:
-    processes of the default LocalCluster (default: the cores); scheduler: address of an
-    existing Dask scheduler instead (its workers must import matgrasp and see the same
-    paths); client: an existing distributed.Client. progress: a bar on stderr (None: only on
-    a terminal).
+    objects planned at once on this machine (the local pool: a thread and a child interpreter
+    each; default: the cores); scheduler: address of an existing Dask scheduler instead (its
+    workers must import matgrasp and see the same paths); client: an existing
+    distributed.Client. progress: a bar on stderr (None: only on a terminal).
 
     Returns a BatchResult. Failed objects are records (status failed / timeout / crashed with
     the error), never exceptions. On KeyboardInterrupt the workers are stopped, the manifest
@@ -169,7 +169,7 @@ def plan_many(inputs: Sequence, out_dir, *, grid: Optional[dict] = None, units=N
     tasks = make_tasks(inputs, out_dir, grid=grid, units=units, target_size=target_size, recursive=recursive,
                        force=o.force, timeout=timeout, threads_per_object=threads_per_object,
                        memory_limit=memory_limit, **o.parameters())
-    if client is None:
+    if scheduler is not None:
         _distributed()  # a missing extra is said before the output folder is touched
     import matgrasp
     extra = {"matgrasp_version": matgrasp.__version__}
@@ -182,27 +182,22 @@ def plan_many(inputs: Sequence, out_dir, *, grid: Optional[dict] = None, units=N
         n_workers = 0
         bar = None
         try:
-            with dask_client(scheduler=scheduler, workers=workers, client=client) as c:
-                import distributed
-                n_workers = len(c.scheduler_info().get("workers", {})) or (workers or default_workers())
-                stop_event = f"matgrasp-batch-stop-{uuid.uuid4().hex}"
+            with _pool(scheduler, workers, client) as pool:
+                n_workers = pool.workers or workers or default_workers()
                 # Largest files first: long objects at the end would leave workers idle.
                 sizes = [os.path.getsize(t.source) if os.path.isfile(t.source) else 0 for t in tasks]
                 order = sorted(range(len(tasks)), key=lambda i: -sizes[i])
-                futures = {}
-                for rank, i in enumerate(order):
-                    f = c.submit(run_task, tasks[i], stop_event, key=f"matgrasp-plan-{uuid.uuid4().hex}",
-                                 pure=False, priority=len(order) - rank)
-                    futures[f] = tasks[i]
+                futures = {pool.submit(tasks[i], priority=len(order) - rank): tasks[i]
+                           for rank, i in enumerate(order)}
                 bar = _progress_bar(len(tasks), progress)
                 last_write, interval = time.monotonic(), _MANIFEST_INTERVAL
                 bad = 0
                 try:
-                    for f in distributed.as_completed(list(futures)):
+                    for f in pool.as_completed(futures):
                         task = futures[f]
                         try:
                             record = f.result()
-                        except Exception as e:  # noqa: BLE001 - the worker died or could not run it
+                        except Exception as e:  # noqa: BLE001 - the worker died or the task could not run
                             record = _failure(task, e)
                         done.append(record)
                         bad += record["status"] not in ("ok", "skipped")
@@ -218,9 +213,9 @@ def plan_many(inputs: Sequence, out_dir, *, grid: Optional[dict] = None, units=N
                             interval = max(_MANIFEST_INTERVAL, 20 * (last_write - started))
                 except KeyboardInterrupt:
                     interrupted = True
-                    _stop(c, distributed, stop_event, list(futures), remote=client is not None or bool(scheduler))
+                    pool.stop(futures)
         except KeyboardInterrupt:
-            interrupted = True  # during start-up or shut-down of the cluster
+            interrupted = True  # during start-up or shut-down of the pool
         finally:
             if bar is not None:
                 bar.close()
@@ -233,14 +228,8 @@ def plan_many(inputs: Sequence, out_dir, *, grid: Optional[dict] = None, units=N
     return result
 
 
-def _stop(c, distributed, stop_event: str, futures: list, remote: bool) -> None:
-    """Stop the batch's work: tell running tasks (they kill their children), cancel the rest.
-    A LocalCluster is then closed, which ends its workers; a remote cluster's workers stay,
-    so give their running tasks a moment to see the event before the staging folder goes."""
-    try:
-        distributed.Event(stop_event, client=c).set()
-        c.cancel(futures)
-        if remote:
-            time.sleep(_STOP_GRACE)
-    except Exception:  # noqa: BLE001 - best effort; the cluster may already be gone
-        pass
+def _pool(scheduler: Optional[str], workers: Optional[int], client):
+    """The local pool, or a Dask pool where a scheduler or client is given."""
+    if scheduler is None and client is None:
+        return LocalPool(workers or default_workers())
+    return dask_pool(scheduler=scheduler, client=client)

@@ -1,6 +1,6 @@
 """One object x one parameter setting: the unit of work a batch hands to a worker.
 
-``run_task`` runs on a worker (a Dask worker or this process). The object is loaded, hashed,
+``run_task`` runs on a worker (a thread of the local pool or a Dask worker). The object is loaded, hashed,
 compared with an existing output and planned in a child interpreter (see isolation.py), so a
 bad mesh, a hang or a crash becomes a record with its error and the worker goes on. The
 output appears in one rename: the child saves into its own folder under ``.partial/`` and
@@ -129,15 +129,20 @@ def _stop_signal(stop_event: Optional[str]) -> Optional[Callable[[], bool]]:
     return event.is_set
 
 
-def run_task(task: Task, stop_event: Optional[str] = None) -> dict:
+def run_task(task: Task, stop_event: Optional[str] = None, *, should_stop: Optional[Callable[[], bool]] = None,
+             poll: float = STOP_POLL) -> dict:
     """Plan one task in an isolated child; always returns a record (status ok, skipped,
-    failed, timeout or crashed). When the batch's stop event is set, the child is killed and
-    the record says failed, "stopped: the batch was interrupted" (the batch no longer reads
-    it); a KeyboardInterrupt of this process still propagates."""
+    failed, timeout or crashed). The batch stops it through ``should_stop`` (polled every
+    ``poll`` seconds; the local pool's flag) or, on a Dask worker, the Dask Event named
+    ``stop_event``: the child is killed and the record says failed, "stopped: the batch was
+    interrupted" (the batch no longer reads it); a KeyboardInterrupt of this process still
+    propagates."""
+    if should_stop is None:
+        should_stop = _stop_signal(stop_event)
     t0 = time.perf_counter()
     try:
         outcome = run_isolated(plan_object, (task,), timeout=task.timeout, memory_limit=task.memory_limit,
-                               should_stop=_stop_signal(stop_event), poll=STOP_POLL)
+                               should_stop=should_stop, poll=poll)
     except BatchStopped:
         # Returned, not raised: a KeyboardInterrupt out of a Dask executor thread is printed as
         # an unhandled error with its traceback when the worker shuts down (Ctrl-C test, load 3).

@@ -25,8 +25,6 @@ from processes import children, group_members
 # The array fields of a GraspSet (everything but dof_names and info, which holds timings).
 _ARRAYS = [f.name for f in dataclasses.fields(matgrasp.GraspSet) if f.name not in ("dof_names", "info", "status")]
 
-distributed = pytest.importorskip("distributed", reason="the batch extra (dask[distributed]) is not installed")
-
 # Small plans keep the file fast; the batch logic does not depend on their size.
 FAST = dict(samples=2000, max_seeds=2)
 PYTHON_DIR = str(pathlib.Path(matgrasp.__file__).resolve().parents[1])
@@ -56,15 +54,6 @@ def leftovers(out_dir):
     expected = {"manifest.json", "manifest.csv", ".matgrasp-batch.lock"}
     return sorted(p.name for p in pathlib.Path(out_dir).iterdir()
                   if p.name not in expected and not (p.suffix == ".npz" and not p.name.startswith(".")))
-
-
-@pytest.fixture(scope="module")
-def client():
-    """One LocalCluster for the module (each start costs 1-2 s); plan_many's own default
-    cluster is exercised by the command-line tests below."""
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                                  dashboard_address=None) as cluster, distributed.Client(cluster) as c:
-        yield c
 
 
 @pytest.fixture
@@ -190,9 +179,9 @@ def test_isolated_call_turns_crash_hang_error_and_memory_into_outcomes():
 
 # --- batches on the local pool -------------------------------------------------------------
 
-def test_batch_records_failures_and_plans_the_rest(objects, tmp_path, client):
+def test_batch_records_failures_and_plans_the_rest(objects, tmp_path):
     out = tmp_path / "out"
-    result = plan_many([objects], out, client=client, **FAST)
+    result = plan_many([objects], out, workers=2, **FAST)
     by = {r["object"]: r for r in result.records}
     assert sorted(by) == ["bottle", "box", "broken", "mug_in_mm", "open", "star"]
     for name in ("broken", "open"):
@@ -220,20 +209,21 @@ def test_batch_records_failures_and_plans_the_rest(objects, tmp_path, client):
     assert result.counts()["failed"] >= 2 and len(result.failures) == result.counts()["failed"]
     table = result.summary()
     assert "6 of 6 tasks" in table and "broken" in table and "MeshError" in table
+    assert result.workers == 2 and children(os.getpid()) == []  # the pool ended and reaped its children
 
 
-def test_rerun_skips_done_objects_replans_changed_ones_and_force_redoes(tmp_path, client):
+def test_rerun_skips_done_objects_replans_changed_ones_and_force_redoes(tmp_path):
     d = tmp_path / "objects"
     d.mkdir()
     for name in ("box", "star"):
         shutil.copy(bundled_objects()[name], d / f"{name}.obj")
     (d / "broken.obj").write_text("garbage")
     out = tmp_path / "out"
-    first = {r["object"]: r for r in plan_many([d], out, client=client, **FAST).records}
+    first = {r["object"]: r for r in plan_many([d], out, workers=2, **FAST).records}
     stamps = {p.name: p.stat().st_mtime_ns for p in out.glob("*.npz")}
     assert len(stamps) == 2
 
-    second = {r["object"]: r for r in plan_many([d], out, client=client, **FAST).records}
+    second = {r["object"]: r for r in plan_many([d], out, workers=2, **FAST).records}
     assert {n: r["status"] for n, r in second.items()} == {"box": "skipped", "star": "skipped", "broken": "failed"}
     for n in ("box", "star"):  # reused numbers are the recorded ones
         assert second[n]["best_epsilon"] == first[n]["best_epsilon"] and second[n]["output"] == first[n]["output"]
@@ -241,19 +231,19 @@ def test_rerun_skips_done_objects_replans_changed_ones_and_force_redoes(tmp_path
 
     V, F = mesh_arrays("box")  # same name, new content: replanned into the same file name
     write_obj(d / "box.obj", V * 1.1, F)
-    third = {r["object"]: r for r in plan_many([d], out, client=client, **FAST).records}
+    third = {r["object"]: r for r in plan_many([d], out, workers=2, **FAST).records}
     assert third["box"]["status"] == "ok" and third["star"]["status"] == "skipped"
     assert third["box"]["content_hash"] != first["box"]["content_hash"]
     assert len(list(out.glob("*.npz"))) == 2
 
-    forced = plan_many([d], out, client=client, force=True, **FAST).records
+    forced = plan_many([d], out, workers=2, force=True, **FAST).records
     assert [r["status"] for r in forced] == ["ok", "failed", "ok"]  # box, broken, star
     assert leftovers(out) == []
 
 
-def test_grid_sweep_writes_one_output_per_setting(tmp_path, client):
+def test_grid_sweep_writes_one_output_per_setting(tmp_path):
     out = tmp_path / "out"
-    result = plan_many([bundled_objects()["box"]], out, client=client, grid={"r_n": [0.01, 0.02], "mu": [0.3, 0.6]},
+    result = plan_many([bundled_objects()["box"]], out, workers=2, grid={"r_n": [0.01, 0.02], "mu": [0.3, 0.6]},
                        **FAST)
     assert [(r["r_n"], r["mu"]) for r in result.records] == [(0.01, 0.3), (0.01, 0.6), (0.02, 0.3), (0.02, 0.6)]
     assert len({r["params_hash"] for r in result.records}) == 4
@@ -262,17 +252,17 @@ def test_grid_sweep_writes_one_output_per_setting(tmp_path, client):
         assert r["output"] == f"box.{r['params_hash']}.npz"
         assert (gs.info["parameters"]["r_n"], gs.info["parameters"]["mu"]) == (r["r_n"], r["mu"])
     # A rerun with a wider grid plans only the new settings and keeps the old records.
-    again = plan_many([bundled_objects()["box"]], out, client=client, grid={"r_n": [0.01, 0.02], "mu": [0.3, 0.6, 0.9]},
+    again = plan_many([bundled_objects()["box"]], out, workers=2, grid={"r_n": [0.01, 0.02], "mu": [0.3, 0.6, 0.9]},
                       **FAST)
     assert sorted(r["status"] for r in again.records) == ["ok", "ok", "skipped", "skipped", "skipped", "skipped"]
     assert len(json.loads((out / "manifest.json").read_text())["records"]) == 6
 
 
-def test_timeout_is_recorded_and_leaves_no_partial_file(tmp_path, client):
+def test_timeout_is_recorded_and_leaves_no_partial_file(tmp_path):
     out = tmp_path / "out"
     # 200,000 samples of the mug: a medial axis of about 2 s on the fastest machine we know
     # (20 s here), 40x the timeout, so the plan cannot finish first on any machine.
-    result = plan_many([bundled_objects()["mug"]], out, client=client, timeout=0.05, samples=200000)
+    result = plan_many([bundled_objects()["mug"]], out, workers=2, timeout=0.05, samples=200000)
     (r,) = result.records
     assert r["status"] == "timeout" and "0.05 s" in r["error"] and r["seconds"] < 10
     assert leftovers(out) == [] and not list(out.glob("*.npz"))
@@ -291,6 +281,37 @@ def test_a_task_stopped_by_the_batch_returns_a_record_and_leaves_nothing(tmp_pat
     record = task_module.run_task(task, "matgrasp-batch-stop-test")
     assert record["status"] == "failed" and record["error"] == "stopped: the batch was interrupted"
     assert not os.path.exists(task.partial_dir) and not list(out.glob("*.npz"))
+
+
+def test_ctrl_c_in_a_script_stops_the_local_pool_within_a_second(tmp_path):
+    # The mug's plan takes several times the box's and starts first (largest file first);
+    # interrupted once the box is written, the mug's child is killed: no output of it ever
+    # appears, and no child is left.
+    from matgrasp.batch import BatchInterrupted
+    d = tmp_path / "objects"
+    d.mkdir()
+    for name in ("mug", "box"):
+        shutil.copy(bundled_objects()[name], d / f"{name}.obj")
+    out = tmp_path / "out"
+    sent = []
+
+    def interrupt_after_first_output():
+        while not list(out.glob("*.npz")):
+            time.sleep(0.02)
+        sent.append(time.perf_counter())
+        os.kill(os.getpid(), signal.SIGINT)
+
+    import threading
+    threading.Thread(target=interrupt_after_first_output, daemon=True).start()
+    t = time.perf_counter()
+    with pytest.raises(BatchInterrupted) as stopped:
+        plan_many([d], out, workers=2, samples=50000, max_seeds=2)
+    # LOCAL_POLL is 0.1 s; a second covers killing and reaping the child on a loaded machine.
+    assert time.perf_counter() - sent[0] < 1.0
+    assert stopped.value.result.interrupted and {r["object"] for r in stopped.value.result.records} <= {"box"}
+    assert children(os.getpid()) == [] and not (out / ".partial").exists()
+    time.sleep(1.5 * (time.perf_counter() - t))  # left running, the mug would be written by now
+    assert [p.name.split(".")[0] for p in out.glob("*.npz")] == ["box"]
 
 
 # --- the command line: a killed run and Ctrl-C ------------------------------------------------

@@ -104,8 +104,10 @@ def test_existing_scheduler_gives_the_same_results_as_the_local_pool(scheduler_a
             assert _equal(matgrasp.GraspSet.load(tmp_path / "remote" / r["output"]),
                           matgrasp.GraspSet.load(tmp_path / "local" / l["output"]))
     assert [r["status"] for r in remote.records].count("failed") == 2  # broken.obj at both settings
-    # A rerun on the cluster reuses everything it made.
-    again = plan_many([d], tmp_path / "remote", scheduler=scheduler_address, grid=grid, **FAST)
+    # A rerun on the cluster, through a Client of the caller's, reuses everything it made.
+    with distributed.Client(scheduler_address) as c:
+        again = plan_many([d], tmp_path / "remote", client=c, grid=grid, **FAST)
+        assert again.workers == 2 and c.status == "running"  # the caller's client is left open
     assert sorted({r["status"] for r in again.records}) == ["failed", "skipped"]
 
 
