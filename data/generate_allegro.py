@@ -64,11 +64,16 @@ THUMB_LIMITS = ((0.263, 1.396), (-0.105, 1.163), (-0.189, 1.644), (-0.162, 1.719
 # The hand file [E]: the grasp frame on the palm's front face (+x, where the fingers flex to),
 # between the finger bases and the thumb's; the abduction joints held straight; the thumb held
 # turned in front of the palm (j12, j13), its two flexion joints closing against the fingers.
-# The thumb's (joint_12, joint_13) was chosen on the bundled objects (samples 5000, max_seeds 16;
-# force closure of bottle, box, mug, dog): (0.9, 0.6) 78, 13, 16, 10; (1.1, 0.6) 92, 9, 20, 13;
-# (1.25, 0.3) 89, 4, 16, 8; (1.396, 0.6), the thumb fully turned in, 23, 8, 17, 12.
+# The thumb's (joint_12, joint_13) was chosen on the bundled objects (the development split) by
+# how many planned force-closure grasps hold DexGraspBench's six forces in physics (friction 0.6,
+# torsional 0.02 m; up to 20 drawn per object, seed 0; 2026-12-25): (1.1, 0.6) 111/160 (69 %);
+# (1.396, 0.3) 116/140; (1.396, 0.15) 114/127 (90 %); (1.396, 0) 115/137; (1.3, 0.3) 110/144;
+# (1.3, 0.15) 107/136. Turned fully in (joint_12 at its limit), the thumb opposes the fingers
+# across the palm rather than pushing the object out along it. It plans fewer force-closure
+# grasps (407 against 505 over the 8 objects at the defaults). Before, (1.1, 0.6) was chosen by
+# force-closure counts alone.
 GRASP_FRAME = (0.0111 + 0.01, 0.0, -0.03)
-THUMB_OPPOSITION = (1.1, 0.6)
+THUMB_OPPOSITION = (1.396, 0.15)
 
 
 def finger_chain(name: str, joint_base: int, parent: str = "palm_link") -> list:

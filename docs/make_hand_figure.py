@@ -89,7 +89,9 @@ def gripper_figure():
 def allegro_figure():
     hand = matgrasp.load_hand(ALLEGRO)
     n = hand.num_dofs
-    panels = [("open: every flexion joint 0\n(thumb held turned in: joints 12, 13 = 1.1, 0.6 rad)", np.zeros(n), (15, -40)),
+    held = matgrasp.hand_description(hand).urdf_joint_values(np.zeros(n))  # the hand file's thumb
+    panels = [("open: every flexion joint 0\n(thumb held turned in: joints 12, 13 = "
+               f"{held['joint_12']:g}, {held['joint_13']:g} rad)", np.zeros(n), (15, -40)),
               ("flexion joints 0.6 rad", np.full(n, 0.6), (15, -40)),
               ("flexion joints 1.2 rad", np.full(n, 1.2), (15, -40))]
     mesh = matgrasp.load_mesh(bundled_objects()["bottle"])

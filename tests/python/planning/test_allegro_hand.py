@@ -66,7 +66,7 @@ def test_loads_by_name_with_its_hand_file(hand):
     assert d is not None
     urdf = d.urdf_joint_values(np.zeros(hand.num_dofs))
     assert urdf["joint_0"] == urdf["joint_4"] == urdf["joint_8"] == 0.0
-    assert urdf["joint_12"] == pytest.approx(1.1) and urdf["joint_13"] == pytest.approx(0.6)
+    assert urdf["joint_12"] == pytest.approx(1.396) and urdf["joint_13"] == pytest.approx(0.15)
     # the name a grasp set records loads the same hand, with its hand file
     assert matgrasp.load_hand(hand.name).dof_names == hand.dof_names
 
@@ -81,18 +81,18 @@ def test_fingertips_match_the_published_lengths(hand):
     q[hand.dof_names.index("joint_5")] = a
     tip = np.array([0, 0, 0.0007 + L0]) + rot([0, 1, 0], a) @ [0, 0, L1 + L2 + L3]
     np.testing.assert_allclose(hand.frame_pose("link_7_tip", q)[:3, 3], tip, atol=1e-9)
-    # the thumb as held (joint 12 at 1.1 about its base's -x, joint 13 at 0.6 about z), flexed by b
+    # the thumb as held (joint 12 at 1.396 about its base's -x, joint 13 at 0.15 about z), flexed by b
     b = 0.5
     q[hand.dof_names.index("joint_14")] = b
-    R12 = rpy(*THUMB_RPY) @ rot([-1, 0, 0], 1.1)
-    R13 = R12 @ rot([0, 0, 1], 0.6)
+    R12 = rpy(*THUMB_RPY) @ rot([-1, 0, 0], 1.396)
+    R13 = R12 @ rot([0, 0, 1], 0.15)
     p14 = THUMB_BASE + R12 @ J13 + R13 @ [0, 0, T1]
     expected = p14 + R13 @ rot([0, 1, 0], b) @ [0, 0, T2 + T3]
     np.testing.assert_allclose(hand.frame_pose("link_15_tip", q)[:3, 3], expected, atol=1e-9)
 
 
 def test_force_closure_grasps_of_the_bottle(hand):
-    # measured 92 of 116 at these settings (docs/hands.md); the floor leaves room for one seed's
+    # measured 88 of 116 at these settings (docs/hands.md; 92 with the thumb at (1.1, 0.6)); the floor leaves room for one seed's
     # candidates (8) to change
     mesh = matgrasp.load_mesh(bundled_objects()["bottle"])
     gs = matgrasp.plan_grasps(mesh, hand="allegro_right", samples=5000, max_seeds=16, seed=0)
