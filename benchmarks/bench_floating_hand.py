@@ -85,6 +85,8 @@ def main(argv=None):
                     help="a bundled hand in matgrasp's conventions (armar3_right, barrett_bh8_282, robotiq_2f85, "
                          "parallel_jaw) or such a URDF path")
     ap.add_argument("--patch-grid", type=int, default=0, help="plan with patch contacts (flat pads: 3)")
+    ap.add_argument("--plan-mu", type=float, default=PLANNER_MU,
+                    help="the friction coefficient the planner's force-closure test assumes (default: its own, %(default)s)")
     ap.add_argument("--force-test", action="store_true",
                     help="also run DexGraspBench's six-force test on each drawn grasp (FloatingHandRig.force_test: "
                          "10 N/kg along +-x, +-y, +-z, 2 s each, held if it moved < 5 cm and turned < 15 degrees)")
@@ -107,7 +109,7 @@ def main(argv=None):
     contact = {} if args.torsional is None else dict(condim=4, torsional=args.torsional)
     settings = {f: PhysicsSettings(friction=f, **contact) for f in frictions}
     s0 = settings[frictions[0]]
-    print(f"hand {args.hand}, patch_grid {args.patch_grid}; close {args.close}, frictions {frictions} (planner's mu {PLANNER_MU:g}), " +
+    print(f"hand {args.hand}, patch_grid {args.patch_grid}; close {args.close}, frictions {frictions} (planned at mu {args.plan_mu:g}), " +
           (f"pre-grasp {args.open_by:g} rad short, " if args.open_by is not None else "from open, ") +
           f"contacts condim {s0.condim}" + (f" torsional {s0.torsional:g} m" if s0.condim == 4 else "") + f", squeeze {args.squeeze} rad, "
           f"hand kp {s0.hand_kp} N m/rad, max torque {s0.hand_max_torque} N m; per object {args.per_object} "
@@ -122,7 +124,7 @@ def main(argv=None):
         extent = float(np.max(mesh.vertices.max(0) - mesh.vertices.min(0)))
         if extent > 0.3:
             mesh = matgrasp.load_mesh((np.asarray(mesh.vertices) * (0.12 / extent), np.asarray(mesh.faces)))
-        gs = matgrasp.plan_grasps(mesh, hand=args.hand, seed=args.seed, patch_grid=args.patch_grid)
+        gs = matgrasp.plan_grasps(mesh, hand=args.hand, mu=args.plan_mu, seed=args.seed, patch_grid=args.patch_grid)
         fc, others = chosen_grasps(gs, args.per_object, args.non_fc, rng)
         larger, smaller = epsilon_halves(gs, fc)
         for friction in frictions:
@@ -162,7 +164,7 @@ def main(argv=None):
               f"{rate(t['six_fc'], t['fc']) if args.force_test else '-'} | "
               f"{rate(t['six_other'], t['nother']) if args.force_test else '-'} | {rate(t['other'], t['nother'])} | | | |")
     t = totals[frictions[0]]
-    label = " (the planner's mu)" if frictions[0] == PLANNER_MU else ""
+    label = " (the friction planned with)" if frictions[0] == args.plan_mu else ""
     print(f"headline at friction {float(frictions[0])!r}{label}: {rate(t['fc_held'], t['fc'])} of the drawn "
           f"force-closure grasps held")
 
