@@ -38,7 +38,7 @@ def add_batch_command(subparsers, parents=(), formatter_class=argparse.RawDescri
     sp.add_argument("-o", "--output", dest="out_dir", required=True, metavar="OUT_DIR", help="folder for the results")
     run = sp.add_argument_group("where it runs")
     run.add_argument("--workers", type=int, default=None,
-                     help="worker processes of the local pool (default: the number of cores)")
+                     help="objects planned at once on this machine, each in its own child process (default: the number of cores)")
     run.add_argument("--scheduler", default=None, metavar="ADDR",
                      help="run on an existing Dask cluster, e.g. tcp://HOST:8786 (its workers need matgrasp "
                           "and the same paths)")
