@@ -11,9 +11,11 @@ the 2-worker speed-up and the overhead of plan_many on 1 worker against the loop
 Each run is a fresh interpreter; its wall-clock time includes everything the user waits for
 (start-up, the pool's threads and their child interpreters, hashing, the manifest), and its
 CPU time is that of all its processes. The machine's speed drifts by up to a third within
-minutes (the same serial loop measured 38 and 49 s CPU ten minutes apart), so --repeat runs
-the rounds serial, 1 worker, 2 workers again and again and reports each round's ratios and
-their median: a ratio within one round compares runs a minute apart.
+minutes (the same serial loop measured 38 and 49 s CPU ten minutes apart; the same 2-worker
+batch 41 and 66 s CPU half an hour apart), so --repeat runs the rounds again and again, every
+other one in reverse order, and reports each round's ratios and their median: a ratio within
+one round compares runs a minute apart. `--runs serial,2` keeps the two runs of the ratio
+next to each other.
 """
 
 from __future__ import annotations
@@ -182,7 +184,9 @@ def main(argv=None) -> int:
         if args.repeat > 1:
             print(f"round {round_ + 1} of {args.repeat}")
         rows, wall, cpu = [], {}, {}
-        for run in runs:
+        # Odd rounds run in reverse order (serial, 1, 2 then 2, 1, serial): a drift of the
+        # machine's speed over a pair of rounds cancels out of their ratios.
+        for run in (runs if round_ % 2 == 0 else runs[::-1]):
             wall[run], cpu[run] = measured(args, run, work)
             name = "plain serial loop" if run == "serial" else f"plan_many, {run} worker{'s' if run != '1' else ''}"
             rows.append((name, wall[run], cpu[run]))
