@@ -14,7 +14,6 @@ namespace matgrasp {
 namespace {
 
 constexpr std::int64_t kSub = 256;     // vertex positions in 1/256 of a sample
-constexpr double kSubBits = kSub;
 constexpr double kMaxSample = 2097152;  // 2^21 samples: edge functions stay below 2^61
 
 struct Fixed {
@@ -59,13 +58,13 @@ ByteImage silhouette_coverage(const Points& vertices, const LongFaces& faces, co
     if ((pb - pa).cross(pcc - pa).dot(pa) >= 0) continue;
     Fixed v[3];
     const Eigen::Index ids[3] = {a, b, c};
-    for (int k = 0; k < 3; ++k) v[k] = {std::llround(su[ids[k]] * kSubBits), std::llround(sv[ids[k]] * kSubBits)};
+    for (int k = 0; k < 3; ++k) v[k] = {std::llround(su[ids[k]] * kSub), std::llround(sv[ids[k]] * kSub)};
     // the samples of the fixed-point triangle's bounding box (exact: the values are < 2^53)
     const auto lo = [&](std::int64_t Fixed::*m) {
-      return std::ceil(static_cast<double>(std::min({v[0].*m, v[1].*m, v[2].*m})) / kSubBits);
+      return std::ceil(static_cast<double>(std::min({v[0].*m, v[1].*m, v[2].*m})) / kSub);
     };
     const auto hi = [&](std::int64_t Fixed::*m) {
-      return std::floor(static_cast<double>(std::max({v[0].*m, v[1].*m, v[2].*m})) / kSubBits);
+      return std::floor(static_cast<double>(std::max({v[0].*m, v[1].*m, v[2].*m})) / kSub);
     };
     const int sx0 = static_cast<int>(std::max(0.0, lo(&Fixed::x)));
     const int sx1 = static_cast<int>(std::min(fw - 1.0, hi(&Fixed::x)));

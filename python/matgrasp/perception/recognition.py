@@ -19,10 +19,10 @@ from typing import Dict, List, Tuple
 import numpy as np
 
 from matgrasp.perception.refine import observe, refine_pose, silhouette_iou
-from matgrasp.planning.resting import rotation_to_z
 from matgrasp.perception.segmentation import pair_regions, segment
 from matgrasp.perception.symmetry import ObjectSymmetry, axis_angle
 from matgrasp.perception.views import mask_contours, normalise
+from matgrasp.planning.resting import rotation_to_z
 
 
 @dataclasses.dataclass
