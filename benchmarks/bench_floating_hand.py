@@ -65,6 +65,36 @@ def epsilon_halves(gs, drawn):
     return by_eps[:upper], by_eps[upper:]
 
 
+def cluster(points, normals, radius: float):
+    """Contacts merged as the planner merges its own (greedy, within ``radius`` of a cluster's
+    running mean; normals summed): the simulator's contacts made comparable with the plan's."""
+    means, sums, counts = [], [], []
+    for p, n in zip(points, normals):
+        for i in range(len(means)):
+            if np.linalg.norm(means[i] - p) < radius:
+                counts[i] += 1
+                means[i] += (p - means[i]) / counts[i]
+                sums[i] = sums[i] + n
+                break
+        else:
+            means.append(p.astype(float).copy()), sums.append(n.astype(float).copy()), counts.append(1)
+    normals_out = [v / np.linalg.norm(v) if np.linalg.norm(v) > 1e-9 else v for v in sums]
+    return np.reshape(means, (-1, 3)), np.reshape(normals_out, (-1, 3))
+
+
+def physics_force_closure(rig, prepared, pose, q, squeeze, mu, open_by=None) -> bool:
+    """Whether the simulator's contacts, once the grasp is closed with its squeeze, are force
+    closure by the planner's own measure (point contacts, ``mu``, torques about the volume
+    centroid scaled by 1 / its largest vertex distance, contacts merged within the planner's
+    cluster_radius)."""
+    points, normals = rig.closed_contacts(pose, q, squeeze=squeeze, open_by=open_by)
+    points, normals = cluster(points, normals, matgrasp._core.GraspTrialOptions().cluster_radius)
+    if len(points) < 2 or np.any(np.linalg.norm(normals, axis=1) < 1e-9):
+        return False
+    return bool(matgrasp.grasp_quality(points, normals, mu=mu, center=prepared.centroid,
+                                       torque_scale=1.0 / prepared.max_radius, method="expanding").force_closure)
+
+
 def rate(held: int, n: int) -> str:
     return f"{held}/{n} ({100 * held / n:.0f} %)" if n else "0/0"
 
@@ -87,6 +117,13 @@ def main(argv=None):
     ap.add_argument("--patch-grid", type=int, default=0, help="plan with patch contacts (flat pads: 3)")
     ap.add_argument("--plan-mu", type=float, default=PLANNER_MU,
                     help="the friction coefficient the planner's force-closure test assumes (default: its own, %(default)s)")
+    ap.add_argument("--contact-distance", type=float, default=None, metavar="M",
+                    help="plan with this contact band: a hand shape within M m of the object after closing touches "
+                         "it (default: the planner's, 1 mm)")
+    ap.add_argument("--physics-contacts", action="store_true",
+                    help="with --force-test: also close each drawn grasp that is not force closure and rate the "
+                         "simulator's contacts after the squeeze with the planner's measure; prints how many of those "
+                         "grasps are force closure in physics and how many of those held")
     ap.add_argument("--force-test", action="store_true",
                     help="also run DexGraspBench's six-force test on each drawn grasp (FloatingHandRig.force_test: "
                          "10 N/kg along +-x, +-y, +-z, 2 s each, held if it moved < 5 cm and turned < 15 degrees)")
@@ -124,14 +161,17 @@ def main(argv=None):
         extent = float(np.max(mesh.vertices.max(0) - mesh.vertices.min(0)))
         if extent > 0.3:
             mesh = matgrasp.load_mesh((np.asarray(mesh.vertices) * (0.12 / extent), np.asarray(mesh.faces)))
-        gs = matgrasp.plan_grasps(mesh, hand=args.hand, mu=args.plan_mu, seed=args.seed, patch_grid=args.patch_grid)
+        band = {} if args.contact_distance is None else dict(contact_distance=args.contact_distance)
+        gs = matgrasp.plan_grasps(mesh, hand=args.hand, mu=args.plan_mu, seed=args.seed, patch_grid=args.patch_grid,
+                                  **band)
         fc, others = chosen_grasps(gs, args.per_object, args.non_fc, rng)
+        prepared = matgrasp.prepare(mesh)
         larger, smaller = epsilon_halves(gs, fc)
         for friction in frictions:
             obj = sim_object(mesh, name, friction=friction, decomposition=args.decomposition)
             rig = FloatingHandRig(obj, hand=args.hand, settings=settings[friction])
             order = [list(gs.dof_names).index(d) for d in rig.dofs]   # the planner's DoFs in the rig's order
-            results, forced = {}, {}
+            results, forced, physics_fc = {}, {}, {}
             sim_seconds = 0.0
             t0 = time.perf_counter()
             for g in np.concatenate([fc, others]).astype(int):
@@ -143,6 +183,9 @@ def main(argv=None):
                 if args.force_test:
                     forced[g] = rig.force_test(gs.poses[g], q, squeeze=args.squeeze, open_by=args.open_by).held()
                     sim_seconds += 6 * float(rig.data.time)  # six runs of the same length
+                if args.physics_contacts and args.force_test and not gs.force_closure[g]:
+                    physics_fc[g] = physics_force_closure(rig, prepared, gs.poses[g], q, args.squeeze, args.plan_mu,
+                                                          args.open_by)
             wall = (time.perf_counter() - t0) / max(1, len(results))
             sim_t = sim_seconds / max(1, len(results))  # measured: simulated seconds per trial
             held = lambda ids: sum(results[int(g)].held for g in ids)
@@ -156,13 +199,22 @@ def main(argv=None):
                                     smaller=held(smaller), nsmaller=len(smaller), shake=shake, other=held(others),
                                     six_fc=sum(forced.get(int(g), False) for g in fc),
                                     six_other=sum(forced.get(int(g), False) for g in others),
-                                    nother=len(others))
+                                    nother=len(others),
+                                    phys_fc=sum(physics_fc.values()),
+                                    phys_fc_held=sum(forced[g] for g, v in physics_fc.items() if v),
+                                    phys_other_held=sum(forced[g] for g, v in physics_fc.items() if not v),
+                                    phys_other=sum(not v for v in physics_fc.values()))
     for friction in frictions:
         t = totals[friction]
         print(f"| all | {float(friction)!r} | | | {rate(t['fc_held'], t['fc'])} | {t['larger']}/{t['nlarger']} | "
               f"{t['smaller']}/{t['nsmaller']} | {t['shake']}/{t['fc']} | "
               f"{rate(t['six_fc'], t['fc']) if args.force_test else '-'} | "
               f"{rate(t['six_other'], t['nother']) if args.force_test else '-'} | {rate(t['other'], t['nother'])} | | | |")
+    for friction in frictions if args.physics_contacts and args.force_test else ():
+        t = totals[friction]
+        print(f"friction {float(friction)!r}: of {t['nother']} drawn grasps that are not force closure, {t['phys_fc']} are "
+              f"force closure by the simulator's contacts after the squeeze, {t['phys_fc_held']} of them held the six "
+              f"forces; of the other {t['phys_other']}, {t['phys_other_held']} held")
     t = totals[frictions[0]]
     label = " (the friction planned with)" if frictions[0] == args.plan_mu else ""
     print(f"headline at friction {float(frictions[0])!r}{label}: {rate(t['fc_held'], t['fc'])} of the drawn "

@@ -168,6 +168,29 @@ class FloatingHandRig:
         """Hand parts (thumb, index, ..., palm) touching the object now."""
         return parts_touching(self.model, self.data, self._obj_body, self._body_finger)
 
+    def closed_contacts(self, grasp_pose, joint_values, squeeze: float = SQUEEZE, close_time: float = 0.5,
+                        settle_time: float = 0.5, open_by: Optional[float] = None):
+        """Close one grasp as ``force_test`` does (gravity off, with the squeeze) and return the
+        simulator's contacts between the hand and the object then: (points (C, 3), unit normals
+        (C, 3) pointing into the object), in the object's frame, one row per MuJoCo contact
+        (not clustered). What the planner's contacts can be compared with: after the squeeze
+        physics often touches where first touch did not (docs/hands.md)."""
+        self._close(grasp_pose, joint_values, squeeze, close_time, settle_time, open_by=open_by)
+        m, d = self.model, self.data
+        to_object = np.linalg.inv(self.object_pose())
+        points, normals = [], []
+        for con in d.contact[:d.ncon]:
+            first, second = int(m.geom_bodyid[con.geom1]), int(m.geom_bodyid[con.geom2])
+            other = second if first == self._obj_body else first if second == self._obj_body else None
+            if other not in self._body_finger:
+                continue  # not between the object and the hand (the table is the world's)
+            n = np.array(con.frame[:3])  # MuJoCo: from geom1 toward geom2
+            if first == self._obj_body:
+                n = -n
+            points.append(to_object[:3, :3] @ con.pos + to_object[:3, 3])
+            normals.append(to_object[:3, :3] @ n)
+        return np.reshape(points, (-1, 3)), np.reshape(normals, (-1, 3))
+
     def _object_in_hand(self) -> np.ndarray:
         return np.linalg.solve(self.hand_pose(), self.object_pose())[:3, 3]
 

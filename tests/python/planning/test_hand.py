@@ -199,3 +199,19 @@ def test_patch_contacts_let_a_parallel_jaw_hold_a_box():
     assert point.force_closure.sum() == 0 and patch.force_closure.sum() >= 10
     assert patch.info["parameters"]["patch_grid"] == 3
     assert build_parser().parse_args(["plan", "box.obj", "--patch-grid", "3"]).patch_grid == 3
+
+
+def test_a_wider_contact_band_changes_the_contacts_not_the_closing():
+    # contact_distance only decides which shapes of the closed hand count as touching: the
+    # retract and the closing (bisected to gap_tolerance, 0.1 mm) are the same to the bit, and a
+    # 3 mm band finds contacts on at least as many grasps as the 1 mm default.
+    box = bundled_objects()["box"]
+    narrow = matgrasp.plan_grasps(box, max_seeds=16, samples=5000)
+    wide = matgrasp.plan_grasps(box, max_seeds=16, samples=5000, contact_distance=0.003)
+    assert np.array_equal(narrow.poses, wide.poses) and np.array_equal(narrow.joint_values, wide.joint_values)
+    assert narrow.info["parameters"]["contact_distance"] == 0.001
+    assert wide.info["parameters"]["contact_distance"] == 0.003
+    touching = lambda gs: np.diff(gs.contact_offsets) >= 2
+    assert np.all(touching(wide) | ~touching(narrow)) and wide.contact_points.shape[0] > narrow.contact_points.shape[0]
+    with pytest.raises(ValueError, match="contact_distance"):
+        matgrasp.plan_grasps(box, max_seeds=1, samples=2000, contact_distance=1e-5)  # under gap_tolerance

@@ -186,3 +186,23 @@ def test_the_hand_files_max_effort_bounds_every_finger_actuator():
     assert rig.dofs == default.dofs
     np.testing.assert_array_equal(rig.model.actuator_forcerange, np.tile([-0.7, 0.7], (len(rig.dofs), 1)))
 
+
+
+def test_closed_contacts_lie_on_the_box_and_push_into_it(box_rig):
+    # The box is [-5, 5] x [-3, 3] x [0, 4] cm: every contact MuJoCo reports after the squeeze
+    # is on its surface (soft contacts: within the few millimetres the squeeze presses in, and
+    # MuJoCo puts the point midway through the overlap) and pushes into it: on a convex body
+    # an inward normal at a surface point (a face's, or one between two faces on an edge)
+    # points toward the centre, n . (c - p) > 0.
+    rig, gs = box_rig
+    g = gs.best(1)[0]
+    points, normals = rig.closed_contacts(gs.poses[g], gs.joint_values[g])
+    assert len(points) >= 3 and points.shape == normals.shape
+    lo, hi = np.array([-0.05, -0.03, 0.0]), np.array([0.05, 0.03, 0.04])
+    depth = np.minimum(points - lo, hi - points).min(axis=1)   # inward distance to the nearest face
+    assert np.all(np.abs(depth) < 0.003)
+    assert np.allclose(np.linalg.norm(normals, axis=1), 1.0, atol=1e-9)
+    assert np.all(np.einsum("ij,ij->i", normals, (lo + hi) / 2 - points) > 0.01)   # the box is >= 2 cm thick
+    far = gs.poses[g].copy()
+    far[:3, 3] += [0.3, 0.0, 0.0]
+    assert rig.closed_contacts(far, gs.joint_values[g])[0].shape == (0, 3)   # thin air: none
