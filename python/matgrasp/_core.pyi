@@ -1323,6 +1323,14 @@ class GraspTrialOptions:
     def __init__(self) -> None:
         ...
     @property
+    def centre_on_object(self) -> bool:
+        """
+        a DoF closing two opposing jaws keeps closing after the first touches, the hand moving so that jaw stays put, until the other touches (a gripper centring on a free object)
+        """
+    @centre_on_object.setter
+    def centre_on_object(self, arg0: bool) -> None:
+        ...
+    @property
     def cluster_radius(self) -> float:
         """
         metres

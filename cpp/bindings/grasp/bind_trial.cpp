@@ -34,6 +34,9 @@ void expose_trial(py::module_& m) {
       .def_readwrite("cluster_radius", &GraspTrialOptions::cluster_radius, "metres")
       .def_readwrite("patch_grid", &GraspTrialOptions::patch_grid, "0 = point contacts; n = n x n grid per touching box face")
       .def_readwrite("self_collision", &GraspTrialOptions::self_collision, "closing DoFs also stop at hand-hand contact")
+      .def_readwrite("centre_on_object", &GraspTrialOptions::centre_on_object,
+                     "a DoF closing two opposing jaws keeps closing after the first touches, the hand moving so "
+                     "that jaw stays put, until the other touches (a gripper centring on a free object)")
       .def_readwrite("lift_off_support", &GraspTrialOptions::lift_off_support,
                      "a grasp the support stopped is tried again with the hand lifted off it")
       .def_readwrite("support_normal", &GraspTrialOptions::support_normal,

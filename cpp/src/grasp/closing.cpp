@@ -13,10 +13,8 @@ namespace {
 
 // Whether closing DoF k is blocked at these link poses: one of its shapes touches the object
 // (or crosses the support, with_support) or (self_collision) another shape of the hand.
-bool blocked(const TrialScene& scene, int k, const LinkPoses& links, const Eigen::Isometry3d& pose,
-             TrialWorkspace& w, bool with_support) {
-  const auto& ids = scene.setup.dof_shapes[k];
-  if (with_support ? scene.collides(ids, links, pose, w) : scene.collides_object(ids, links, pose, w)) return true;
+// Whether a shape DoF k moves touches another shape of the hand (with self_collision).
+bool self_blocked(const TrialScene& scene, int k, const LinkPoses& links, TrialWorkspace& w) {
   if (!scene.options.self_collision) return false;
   // Relative poses only: the hand frame will do.
   std::vector<char> placed(scene.setup.shapes.size(), 0);
@@ -35,6 +33,13 @@ bool blocked(const TrialScene& scene, int k, const LinkPoses& links, const Eigen
     if (fcl::collide(w.hand[a].get(), w.hand[b].get(), req, out) > 0) return true;
   }
   return false;
+}
+
+bool blocked(const TrialScene& scene, int k, const LinkPoses& links, const Eigen::Isometry3d& pose,
+             TrialWorkspace& w, bool with_support) {
+  const auto& ids = scene.setup.dof_shapes[k];
+  if (with_support ? scene.collides(ids, links, pose, w) : scene.collides_object(ids, links, pose, w)) return true;
+  return self_blocked(scene, k, links, w);
 }
 
 // Whether shape s crosses the support plane.
@@ -135,6 +140,64 @@ void close_fingers(const TrialScene& scene, Vector& q, const Eigen::Isometry3d& 
       track();
       any = any || active[k];
     }
+  }
+}
+
+void centre_on_object(const TrialScene& scene, Vector& q, Eigen::Isometry3d& pose, TrialWorkspace& w) {
+  const HandCollision& setup = scene.setup;
+  const double tol = scene.options.gap_tolerance;
+  for (int k = 0; k < static_cast<int>(q.size()); ++k) {
+    if (!scene.closes_jaws[k] || q[k] == setup.closed[k]) continue;
+    const double target = setup.closed[k];
+    const double step = scene.options.retract_step / setup.lever[k];
+    const double dir = target > q[k] ? 1.0 : -1.0;
+    auto toward = [&](double from) { return dir > 0 ? std::min(target, from + step) : std::max(target, from - step); };
+    auto posture = [&](double v) {
+      Vector t = q;
+      t[k] = v;
+      return t;
+    };
+    // The jaw that stopped the DoF: a shape of it that one more step drives into the object.
+    const LinkPoses ahead = scene.hand.link_poses(posture(toward(q[k])));
+    int anchor = -1;
+    for (int s : setup.dof_shapes[k])
+      if (scene.collides_object({s}, ahead, pose, w)) {
+        anchor = s;
+        break;
+      }
+    if (anchor < 0) continue;  // stopped by its limit, the support or the hand itself
+    const HandFclShape& jaw = setup.shapes[anchor];
+    const Vec3 start = scene.hand.link_poses(q)[jaw.link] * jaw.local * jaw.inner;
+    // The hand at DoF value v, moved (in its own frame) so the anchor jaw stays put.
+    auto centred = [&](double v, LinkPoses& links) {
+      links = scene.hand.link_poses(posture(v));
+      Eigen::Isometry3d t = pose;
+      t.translate(start - links[jaw.link] * jaw.local * jaw.inner);
+      return t;
+    };
+    auto blocked_at = [&](double v) {
+      LinkPoses links;
+      const Eigen::Isometry3d t = centred(v, links);
+      return scene.collides(setup.all_shapes, links, t, w) || self_blocked(scene, k, links, w);
+    };
+    double lo = q[k], hi = q[k];
+    bool hit = false;
+    while (lo != target) {
+      hi = toward(lo);
+      if (blocked_at(hi)) {
+        hit = true;
+        break;
+      }
+      lo = hi;
+    }
+    if (!hit) continue;  // the other jaw closed on nothing: the object is not between the jaws
+    while (std::abs(hi - lo) * setup.lever[k] > tol) {
+      const double mid = 0.5 * (lo + hi);
+      (blocked_at(mid) ? hi : lo) = mid;
+    }
+    LinkPoses links;
+    pose = centred(lo, links);
+    q[k] = lo;
   }
 }
 

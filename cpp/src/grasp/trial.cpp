@@ -39,6 +39,55 @@ bool TrialScene::place_near(int s, const LinkPoses& links, const Eigen::Isometry
   return obj.getAABB().overlap(box);
 }
 
+namespace {
+
+// Per DoF whether it closes opposing jaws: it alone moves its shapes (no other DoF moves any
+// of them: a gripper's one actuator, not a hand's spread or palm joint), and two of them lie
+// on different fingers (neither link above the other in the tree) whose motions, one coarse
+// step from open, point against each other. Two fingers a DoF closes side by side (ARMAR's
+// ring and little finger) move alike and are not jaws.
+std::vector<char> jaw_dofs(const HandModel& hand, const HandCollision& setup, double step) {
+  const int nd = static_cast<int>(setup.open.size());
+  std::vector<int> parent(hand.links().size(), -1);
+  for (const HandJoint& j : hand.joints()) parent[j.child_link] = j.parent_link;
+  auto above = [&](int a, int b) {  // a is b or one of its ancestors
+    for (int l = b; l >= 0; l = parent[l])
+      if (l == a) return true;
+    return false;
+  };
+  std::vector<int> movers(setup.shapes.size(), 0);
+  for (const auto& ids : setup.dof_shapes)
+    for (int s : ids) ++movers[s];
+  std::vector<char> out(nd, 0);
+  const LinkPoses open = hand.link_poses(setup.open);
+  for (int k = 0; k < nd; ++k) {
+    const auto& ids = setup.dof_shapes[k];
+    if (ids.size() < 2 || !(setup.lever[k] > 0) || setup.closed[k] == setup.open[k]) continue;
+    if (std::any_of(ids.begin(), ids.end(), [&](int s) { return movers[s] > 1; })) continue;
+    Vector q = setup.open;
+    const double dq = std::min(step / setup.lever[k], std::abs(setup.closed[k] - setup.open[k]));
+    q[k] += setup.closed[k] > setup.open[k] ? dq : -dq;
+    const LinkPoses moved = hand.link_poses(q);
+    std::vector<Vec3> velocity;
+    for (int s : ids) {
+      const HandFclShape& sh = setup.shapes[s];
+      velocity.push_back(moved[sh.link] * sh.local * sh.inner - open[sh.link] * sh.local * sh.inner);
+    }
+    for (size_t a = 0; a < ids.size() && !out[k]; ++a)
+      for (size_t b = a + 1; b < ids.size(); ++b) {
+        const int la = setup.shapes[ids[a]].link, lb = setup.shapes[ids[b]].link;
+        if (above(la, lb) || above(lb, la)) continue;
+        if (velocity[a].dot(velocity[b]) < 0) {
+          out[k] = 1;
+          break;
+        }
+      }
+  }
+  return out;
+}
+
+}  // namespace
+
 TrialScene make_trial_scene(const PreparedObject& object, const HandModel& hand, const GraspTrialOptions& options) {
   TrialScene scene{object, hand, hand.collision(), options};
   if (!options.support_normal.isZero(0)) {
@@ -72,6 +121,7 @@ TrialScene make_trial_scene(const PreparedObject& object, const HandModel& hand,
     if (g) g->computeLocalAABB();
     scene.grown.push_back(std::move(g));
   }
+  scene.closes_jaws = jaw_dofs(hand, scene.setup, options.retract_step);
   return scene;
 }
 
@@ -153,9 +203,11 @@ struct Trial {
 void close_and_rate(const detail::TrialScene& scene, Vector q, const Eigen::Isometry3d& pose,
                     detail::TrialWorkspace& w, Trial& res, bool* support_stopped = nullptr) {
   detail::close_fingers(scene, q, pose, w, true, nullptr, support_stopped);
-  res.pose = pose.matrix();
+  Eigen::Isometry3d centred = pose;
+  if (scene.options.centre_on_object) detail::centre_on_object(scene, q, centred, w);
+  res.pose = centred.matrix();
   res.dofs = q;
-  detail::collect_contacts(scene, scene.hand.link_poses(q), pose, w, res.contacts, res.normals);
+  detail::collect_contacts(scene, scene.hand.link_poses(q), centred, w, res.contacts, res.normals);
   if (res.contacts.rows() < 2) {
     res.status = GraspStatus::no_contact;
     return;

@@ -61,6 +61,9 @@ struct TrialScene {
   // before: a distance query costs several collision queries, and most shapes of a closed
   // hand touch nothing).
   std::vector<std::shared_ptr<fcl::CollisionGeometryd>> grown = {};
+  // Per DoF whether it closes two opposing jaws: two of its shapes that move toward each
+  // other along nearly opposite directions as it closes from open (centre_on_object).
+  std::vector<char> closes_jaws = {};
 };
 
 // The scene of one try_grasps call: the support normal normalised.
@@ -78,6 +81,12 @@ bool curl_off_support(const TrialScene& scene, Vector& q, const Eigen::Isometry3
 // when the support stopped a DoF.
 void close_fingers(const TrialScene& scene, Vector& q, const Eigen::Isometry3d& pose, TrialWorkspace& w,
                    bool with_support = true, double* lowest = nullptr, bool* support_stopped = nullptr);
+
+// With centre_on_object: for each DoF that closes opposing jaws and was stopped by one jaw
+// touching the object, keeps closing it while the hand moves so that jaw stays where it is,
+// until another shape touches (bisected to gap_tolerance) (closing.cpp). A DoF that reaches
+// its limit that way is left as it was. Updates q and pose.
+void centre_on_object(const TrialScene& scene, Vector& q, Eigen::Isometry3d& pose, TrialWorkspace& w);
 
 // The clustered object-side contacts of the hand at these link poses (contacts.cpp).
 void collect_contacts(const TrialScene& scene, const LinkPoses& links, const Eigen::Isometry3d& pose,

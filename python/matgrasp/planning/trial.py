@@ -25,6 +25,7 @@ def trial_options(mu: float = _T.quality.mu, cone_edges: int = _T.quality.cone_e
                   gap_tolerance: float = _T.gap_tolerance, contact_distance: float = _T.contact_distance,
                   cluster_radius: float = _T.cluster_radius, patch_grid: int = _T.patch_grid,
                   self_collision: bool = _T.self_collision, lift_off_support: bool = _T.lift_off_support,
+                  centre_on_object: bool = _T.centre_on_object,
                   method: str = "expanding", threads: int = _T.threads, support=None,
                   palm_clearance: float = _T.palm_clearance, stage: str = "try_grasps") -> _core.GraspTrialOptions:
     """A checked GraspTrialOptions from keyword arguments (see ``try_grasps``)."""
@@ -35,6 +36,7 @@ def trial_options(mu: float = _T.quality.mu, cone_edges: int = _T.quality.cone_e
                        retract_step=retract_step, max_retract=max_retract, gap_tolerance=gap_tolerance,
                        contact_distance=contact_distance, cluster_radius=cluster_radius, patch_grid=patch_grid,
                        self_collision=self_collision, lift_off_support=lift_off_support,
+                       centre_on_object=centre_on_object,
                        palm_clearance=palm_clearance, threads=threads)
     o.quality.method = METHODS[method]
     o.support_normal, o.support_offset = normal, offset
@@ -84,7 +86,11 @@ def try_grasps(mesh: MeshLike, hand: _core.HandModel, candidates, mu: float = _T
     much farther above the table than the fingers (a hand lowered by the arm's error stalls on
     its palm, a finger only stops). ``patch_grid`` n > 0: a touching box shape also adds the
     object points nearest an n x n grid over its face toward the object. ``self_collision``: a
-    closing DoF also stops when its links touch other links of the hand. ``lift_off_support``
+    closing DoF also stops when its links touch other links of the hand. ``centre_on_object``
+    (default on): a DoF that alone closes two opposing jaws (a gripper's one actuator) keeps
+    closing after the first jaw touches, the hand moving sideways so that jaw stays put, until
+    something else touches (the grasp's pose is then the centred one), as a gripper centres on
+    a free object; where the other jaw closes on nothing, nothing is moved. ``lift_off_support``
     (default on, with a support): a grasp that is not force closure because the table stopped a
     closing finger is tried again with the hand lifted until the posture it closes to against
     the object alone clears the table. method: "expanding" (fast, volume NaN) or "hull" (epsilon

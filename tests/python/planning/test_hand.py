@@ -215,3 +215,33 @@ def test_a_wider_contact_band_changes_the_contacts_not_the_closing():
     assert np.all(touching(wide) | ~touching(narrow)) and wide.contact_points.shape[0] > narrow.contact_points.shape[0]
     with pytest.raises(ValueError, match="contact_distance"):
         matgrasp.plan_grasps(box, max_seeds=1, samples=2000, contact_distance=1e-5)  # under gap_tolerance
+
+
+@pytest.mark.parametrize("hand_name", ["parallel_jaw", "robotiq_2f85"])
+def test_a_gripper_placed_off_centre_centres_on_the_box(hand_name):
+    # The box is 60 mm across y. A top grasp whose jaws close along y, its centre 10 mm off the
+    # box's middle: one jaw touches first. Without centring that is where closing ends (one
+    # face touched); with it the hand moves 10 mm back while the jaws close, both faces touch
+    # (the same jaw opening as the grasp placed on the middle, to the trial's 0.1 mm) and the
+    # grasp is force closure.
+    box = bundled_objects()["box"]
+    hand = load_hand(hand_name)
+    def grasp(y, **options):
+        t = matgrasp.try_grasps(box, hand, (np.array([[0.0, y, 0.03]]), np.array([[0.0, 0.0, -1.0]]),
+                                            np.array([[1.0, 0.0, 0.0]])), patch_grid=3, **options)
+        return t.poses[0], t.joint_values[0], str(t.status[0]), t.contacts(0)[0]
+    middle, q_middle, status_middle, _ = grasp(0.0)
+    pose, q, status, points = grasp(0.01)
+    stopped, q_stopped, _, stopped_points = grasp(0.01, centre_on_object=False)
+    assert status_middle == status == "force_closure"
+    assert np.ptp(stopped_points[:, 1]) < 1e-6                   # one face (y = -30 mm) only
+    assert abs(stopped[1, 3] - 0.01 - middle[1, 3]) < 1e-9       # the hand where it was placed
+    assert abs(pose[1, 3] - middle[1, 3]) < 2e-4                 # moved back onto the middle
+    assert abs(q[0] - q_middle[0]) * hand_lever(hand_name) < 2e-4
+    assert points[:, 1].min() < -0.0299 and points[:, 1].max() > 0.0299   # both faces
+
+
+def hand_lever(name):
+    """Metres of jaw travel per unit of the DoF, near closed: 1 for the sliding jaw, the four-bar's
+    ~57 mm arm for the 2F-85-sized gripper (an upper bound: the test's tolerance stays loose)."""
+    return 1.0 if name == "parallel_jaw" else 0.06

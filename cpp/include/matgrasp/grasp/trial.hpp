@@ -41,6 +41,15 @@ struct GraspTrialOptions {
   // links, and pairs already touching when open, excepted). Off: fingers may pass through
   // each other, as in a contact-only simulation.
   bool self_collision = true;
+  // A DoF that closes two opposing jaws at once (a gripper's one actuator, through a mimic
+  // joint or a four-bar linkage) stops when the first jaw touches. On a free object, or one
+  // that slides on a table, that jaw pushes the object until the other touches too: the
+  // gripper centres on it. On: the trial does the same in the object's frame, moving the hand
+  // sideways while the DoF closes so the touching jaw stays in place, until something else
+  // touches (the other jaw, the palm) or the DoF reaches its limit (then nothing is moved).
+  // The grasp's pose is the centred one. Off: the first touch ends the closing, as for a
+  // fixed object.
+  bool centre_on_object = true;
   // A support the object rests on (a table), as the plane {x : support_normal . x =
   // support_offset} in the object frame, the normal pointing away from the table into the
   // object's side. No hand shape may cross it: the retract must clear it, a closing finger
