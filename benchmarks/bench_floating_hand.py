@@ -120,6 +120,9 @@ def main(argv=None):
     ap.add_argument("--contact-distance", type=float, default=None, metavar="M",
                     help="plan with this contact band: a hand shape within M m of the object after closing touches "
                          "it (default: the planner's, 1 mm)")
+    ap.add_argument("--plan-torsional", type=float, default=None, metavar="M",
+                    help="plan with soft-finger contacts of torsional friction M m (plan_grasps(torsional_friction=M); "
+                         "default: the planner's point contacts)")
     ap.add_argument("--physics-contacts", action="store_true",
                     help="with --force-test: also close each drawn grasp that is not force closure and rate the "
                          "simulator's contacts after the squeeze with the planner's measure; prints how many of those "
@@ -146,7 +149,9 @@ def main(argv=None):
     contact = {} if args.torsional is None else dict(condim=4, torsional=args.torsional)
     settings = {f: PhysicsSettings(friction=f, **contact) for f in frictions}
     s0 = settings[frictions[0]]
-    print(f"hand {args.hand}, patch_grid {args.patch_grid}; close {args.close}, frictions {frictions} (planned at mu {args.plan_mu:g}), " +
+    print(f"hand {args.hand}, patch_grid {args.patch_grid}" +
+          (f", planned with torsional friction {args.plan_torsional:g} m" if args.plan_torsional is not None else "") +
+          (f", contact band {args.contact_distance:g} m" if args.contact_distance is not None else "") + f"; close {args.close}, frictions {frictions} (planned at mu {args.plan_mu:g}), " +
           (f"pre-grasp {args.open_by:g} rad short, " if args.open_by is not None else "from open, ") +
           f"contacts condim {s0.condim}" + (f" torsional {s0.torsional:g} m" if s0.condim == 4 else "") + f", squeeze {args.squeeze} rad, "
           f"hand kp {s0.hand_kp} N m/rad, max torque {s0.hand_max_torque} N m; per object {args.per_object} "
@@ -162,6 +167,8 @@ def main(argv=None):
         if extent > 0.3:
             mesh = matgrasp.load_mesh((np.asarray(mesh.vertices) * (0.12 / extent), np.asarray(mesh.faces)))
         band = {} if args.contact_distance is None else dict(contact_distance=args.contact_distance)
+        if args.plan_torsional is not None:
+            band["torsional_friction"] = args.plan_torsional
         gs = matgrasp.plan_grasps(mesh, hand=args.hand, mu=args.plan_mu, seed=args.seed, patch_grid=args.patch_grid,
                                   **band)
         fc, others = chosen_grasps(gs, args.per_object, args.non_fc, rng)

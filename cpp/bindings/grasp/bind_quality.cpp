@@ -12,6 +12,8 @@ void expose_quality(py::module_& m) {
       .def(py::init<>())
       .def_readwrite("mu", &QualityOptions::mu, "Coulomb friction coefficient, >= 0")
       .def_readwrite("cone_edges", &QualityOptions::cone_edges, "edges of the linearised cone, >= 3")
+      .def_readwrite("torsional_friction", &QualityOptions::torsional_friction,
+                     "soft-finger contacts: moment about the normal up to this times the normal force, metres; 0 = point contacts")
       .def_readwrite("center", &QualityOptions::center,
                      "(3,) torque reference point, metres; None = centroid of the contacts")
       .def_readwrite("torque_scale", &QualityOptions::torque_scale,

@@ -111,6 +111,8 @@ void check(const QualityOptions& o) {
   using detail::require;
   require(detail::finite(o.mu) && o.mu >= 0, "quality", "mu", "be a finite number >= 0", o.mu);
   require(o.cone_edges >= 3 && o.cone_edges <= 1024, "quality", "cone_edges", "be in 3..1024", o.cone_edges);
+  require(detail::finite(o.torsional_friction) && o.torsional_friction >= 0, "quality", "torsional_friction",
+          "be a finite length >= 0 in metres", o.torsional_friction);
   if (o.center) require(o.center->allFinite(), "quality", "center", "be finite", o.center->transpose());
   if (o.torque_scale)
     require(detail::finite(*o.torque_scale) && *o.torque_scale > 0, "quality", "torque_scale", "be a finite number > 0",
@@ -126,9 +128,10 @@ Wrenches contact_wrenches(const Points& points, const Points& normals,
         " normals");
   check(options);
   // Bound the wrench array (and the hull work on it) instead of exhausting memory.
-  if (static_cast<double>(points.rows()) * options.cone_edges > 1e6)
-    bad(std::string(where) + ": contacts x cone_edges must be at most 1,000,000, got " +
-        std::to_string(points.rows()) + " x " + std::to_string(options.cone_edges));
+  const int per_contact = options.cone_edges + (options.torsional_friction > 0 ? 2 : 0);
+  if (static_cast<double>(points.rows()) * per_contact > 1e6)
+    bad(std::string(where) + ": contacts x wrenches per contact must be at most 1,000,000, got " +
+        std::to_string(points.rows()) + " x " + std::to_string(per_contact));
   require_finite(points, "points", where);
   require_finite(normals, "normals", where);
   const Eigen::Index N = points.rows();
@@ -153,7 +156,8 @@ Wrenches contact_wrenches(const Points& points, const Points& normals,
   }
 
   const int m = options.cone_edges;
-  Wrenches w(N * m, 6);
+  const double t = options.torsional_friction;
+  Wrenches w(N * per_contact, 6);
   for (Eigen::Index i = 0; i < N; ++i) {
     Vec3 n = normals.row(i).transpose();
     double len = n.norm();
@@ -171,6 +175,12 @@ Wrenches contact_wrenches(const Points& points, const Points& normals,
       w.row(i * m + j).head<3>() = f.transpose();
       w.row(i * m + j).tail<3>() = arm.cross(f).transpose();
     }
+    if (t > 0)
+      for (int side = 0; side < 2; ++side) {
+        const Eigen::Index r = N * m + 2 * i + side;
+        w.row(r).head<3>() = n.transpose();
+        w.row(r).tail<3>() = (arm.cross(n) + (side ? -1.0 : 1.0) * lambda * t * n).transpose();
+      }
   }
   return w;
 }

@@ -36,6 +36,7 @@ def planner_options(r_n: float = _P.candidates.symmetry.r_n, k: float = _P.candi
                     patch_grid: int = _P.trial.patch_grid,
                     contact_distance: float = _P.trial.contact_distance,
                     centre_on_object: bool = _P.trial.centre_on_object,
+                    torsional_friction: float = _P.trial.quality.torsional_friction,
                     lift_off_support: bool = _P.trial.lift_off_support,
                     palm_clearance: float = _P.trial.palm_clearance) -> _core.PlannerOptions:
     """A checked PlannerOptions from the keyword arguments of ``plan_grasps``."""
@@ -49,6 +50,7 @@ def planner_options(r_n: float = _P.candidates.symmetry.r_n, k: float = _P.candi
         o.candidates.max_seeds = 0  # every candidate
     o.trial = trial_options(mu, cone_edges, method=method, support=support, patch_grid=patch_grid,
                             contact_distance=contact_distance, centre_on_object=centre_on_object,
+                            torsional_friction=torsional_friction,
                             lift_off_support=lift_off_support, palm_clearance=palm_clearance, stage="plan_grasps")
     arguments.fill(o, "plan_grasps", threads=threads, min_extent=min_extent, max_extent=max_extent)
     return arguments.checked(o)
@@ -107,6 +109,8 @@ def plan_grasps(mesh: MeshLike, hand="armar3_right", r_n: float = _P.candidates.
     contact_distance (m, default 1 mm): a hand shape this close to the object after closing
     touches it (see try_grasps). centre_on_object (default on): a gripper whose one DoF closes
     two opposing jaws centres on the object when one jaw touches first (see try_grasps).
+    torsional_friction (m, default 0: point contacts, the paper's): soft-finger contacts in the
+    force-closure test (see grasp_quality).
     lift_off_support (default on, with a support): a grasp the table stopped is tried again
     with the hand lifted off it (see try_grasps). palm_clearance (m, default 0, with a
     support): the palm is kept that much farther above the table than the fingers.
@@ -159,6 +163,7 @@ def grasp_set(plan: _core.Plan, mesh: _core.TriangleMesh, hand: _core.HandModel,
                            "patch_grid": int(o.trial.patch_grid),
                            "contact_distance": float(o.trial.contact_distance),
                            "centre_on_object": bool(o.trial.centre_on_object),
+                           "torsional_friction": float(o.trial.quality.torsional_friction),
                            "lift_off_support": bool(o.trial.lift_off_support),
                            "palm_clearance": float(o.trial.palm_clearance)},
             "counts": {"spheres": len(plan.medial_axis), "candidates_all": int(plan.candidates.unthinned),

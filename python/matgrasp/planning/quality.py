@@ -35,15 +35,18 @@ def contact_wrenches(
     cone_edges: int = _Q.cone_edges,
     center=None,
     torque_scale: Optional[float] = None,
+    torsional_friction: float = _Q.torsional_friction,
 ) -> np.ndarray:
     """(N * cone_edges, 6) float64 edge wrenches of N contacts; rows i*m .. i*m+m-1 are contact i.
 
     See :func:`grasp_quality` for the arguments.
     """
-    return _core._contact_wrenches(*_inputs(points, normals, mu, cone_edges, center, torque_scale))
+    return _core._contact_wrenches(*_inputs(points, normals, mu, cone_edges, center, torque_scale,
+                                            torsional_friction=torsional_friction))
 
 
-def _inputs(points, normals, mu, cone_edges, center, torque_scale, method="hull"):
+def _inputs(points, normals, mu, cone_edges, center, torque_scale, method="hull",
+            torsional_friction: float = _Q.torsional_friction):
     p = arguments.points(points, "points")
     n = arguments.points(normals, "normals")
     if p.shape != n.shape:
@@ -52,7 +55,8 @@ def _inputs(points, normals, mu, cone_edges, center, torque_scale, method="hull"
     if (lengths <= 1e-12).any():
         i = int(np.flatnonzero(lengths <= 1e-12)[0])
         raise ValueError(f"normals must be nonzero inward directions; row {i} is {n[i].tolist()}")
-    o = arguments.fill_required(_core.QualityOptions(), "grasp_quality", mu=mu, cone_edges=cone_edges)
+    o = arguments.fill_required(_core.QualityOptions(), "grasp_quality", mu=mu, cone_edges=cone_edges,
+                                torsional_friction=torsional_friction)
     o.method = _method(method)
     if center is not None:
         c = np.asarray(center, dtype=np.float64).reshape(-1)
@@ -73,6 +77,7 @@ def grasp_quality(
     center=None,
     torque_scale: Optional[float] = None,
     method: str = "hull",
+    torsional_friction: float = _Q.torsional_friction,
 ) -> _core.QualityResult:
     """Epsilon, volume and force closure of a grasp from its contacts.
 
@@ -88,11 +93,14 @@ def grasp_quality(
         the centre of mass to an object vertex), which makes epsilon scale-invariant per object.
     method: "hull" (qhull; epsilon and volume) or "expanding" (same epsilon, much faster;
         volume NaN). Use "expanding" when ranking many candidates by epsilon.
+    torsional_friction: soft-finger contacts, metres (>= 0): each contact also resists a moment
+        about its normal up to this times its normal force (a soft pad; MuJoCo's condim 4
+        torsional coefficient). 0 (default): point contacts with friction.
 
     Returns a QualityResult with ``.epsilon`` (dimensionless, 0 when not force closure, never
     negative), ``.volume`` (6-D GWS volume), ``.force_closure`` and ``.num_wrenches`` (N * m).
     """
-    p, n, o = _inputs(points, normals, mu, cone_edges, center, torque_scale, method)
+    p, n, o = _inputs(points, normals, mu, cone_edges, center, torque_scale, method, torsional_friction)
     return _core._grasp_quality(p, n, o)
 
 

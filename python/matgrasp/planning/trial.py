@@ -21,6 +21,7 @@ STATUS_NAMES = tuple(name for name, _ in sorted(_core.GraspStatus.__members__.it
 
 
 def trial_options(mu: float = _T.quality.mu, cone_edges: int = _T.quality.cone_edges, *,
+                  torsional_friction: float = _T.quality.torsional_friction,
                   retract_step: float = _T.retract_step, max_retract: float = _T.max_retract,
                   gap_tolerance: float = _T.gap_tolerance, contact_distance: float = _T.contact_distance,
                   cluster_radius: float = _T.cluster_radius, patch_grid: int = _T.patch_grid,
@@ -32,7 +33,8 @@ def trial_options(mu: float = _T.quality.mu, cone_edges: int = _T.quality.cone_e
     if method not in METHODS:
         raise ValueError(f"{stage}: method must be one of {sorted(METHODS)}, got {method!r}")
     normal, offset = support_plane(support, stage)
-    o = arguments.fill(_core.GraspTrialOptions(), stage, **{"quality.mu": mu, "quality.cone_edges": cone_edges},
+    o = arguments.fill(_core.GraspTrialOptions(), stage, **{"quality.mu": mu, "quality.cone_edges": cone_edges,
+                                                         "quality.torsional_friction": torsional_friction},
                        retract_step=retract_step, max_retract=max_retract, gap_tolerance=gap_tolerance,
                        contact_distance=contact_distance, cluster_radius=cluster_radius, patch_grid=patch_grid,
                        self_collision=self_collision, lift_off_support=lift_off_support,
@@ -86,7 +88,9 @@ def try_grasps(mesh: MeshLike, hand: _core.HandModel, candidates, mu: float = _T
     much farther above the table than the fingers (a hand lowered by the arm's error stalls on
     its palm, a finger only stops). ``patch_grid`` n > 0: a touching box shape also adds the
     object points nearest an n x n grid over its face toward the object. ``self_collision``: a
-    closing DoF also stops when its links touch other links of the hand. ``centre_on_object``
+    closing DoF also stops when its links touch other links of the hand. ``torsional_friction``
+    (m, default 0: point contacts): soft-finger contacts in the rating (see grasp_quality).
+    ``centre_on_object``
     (default on): a DoF that alone closes two opposing jaws (a gripper's one actuator) keeps
     closing after the first jaw touches, the hand moving sideways so that jaw stays put, until
     something else touches (the grasp's pose is then the centred one), as a gripper centres on

@@ -403,3 +403,27 @@ TEST(ContactWrenches, RejectsBadInput) {
     EXPECT_NE(std::string(e.what()).find("2 points and 1 normals"), std::string::npos) << e.what();
   }
 }
+
+// Two antipodal contacts on the unit sphere: point contacts leave the turn about their line
+// free (rank 5); soft-finger contacts (torsional_friction > 0) hold it, by both routines alike.
+TEST(GraspQuality, AntipodalSoftFingerContactsAreForceClosure) {
+  Points p(2, 3);
+  p << 0, 0, 1, 0, 0, -1;
+  const Points n = -p;
+  for (EpsilonMethod m : kMethods) {
+    QualityOptions o;
+    o.center = Vec3::Zero();
+    o.torque_scale = 1.0;
+    o.method = m;
+    EXPECT_FALSE(grasp_quality(p, n, o).force_closure);
+    o.torsional_friction = 0.2;
+    const QualityResult soft = grasp_quality(p, n, o);
+    EXPECT_TRUE(soft.force_closure);
+    EXPECT_EQ(soft.num_wrenches, 2 * (o.cone_edges + 2));
+    o.method = EpsilonMethod::Hull;
+    EXPECT_NEAR(soft.epsilon, grasp_quality(p, n, o).epsilon, kExact);
+  }
+  QualityOptions bad;
+  bad.torsional_friction = -1e-3;
+  EXPECT_THROW(check(bad), std::invalid_argument);
+}

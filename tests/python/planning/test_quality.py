@@ -357,3 +357,40 @@ def test_oversized_cone_is_refused_not_allocated():
     p = np.array([[1.0, 0, 0], [-1.0, 0, 0], [0, 1.0, 0], [0, -1.0, 0]])
     with pytest.raises(ValueError, match="cone_edges"):
         matgrasp.grasp_quality(p, -p, cone_edges=10**7, center=np.zeros(3))
+
+
+# ---- soft-finger contacts ---------------------------------------------------------------
+
+
+def test_soft_finger_wrenches_are_the_point_ones_and_two_torsion_generators_per_contact():
+    rng = np.random.default_rng(3)
+    p, n = random_grasp(rng, 5)
+    c, lam, t = np.array([0.1, -0.2, 0.05]), 0.7, 0.02
+    point = contact_wrenches(p, n, mu=0.5, cone_edges=8, center=c, torque_scale=lam)
+    soft = contact_wrenches(p, n, mu=0.5, cone_edges=8, center=c, torque_scale=lam, torsional_friction=t)
+    assert point.shape == (40, 6) and soft.shape == (50, 6)
+    np.testing.assert_array_equal(soft[:40], point)
+    for i in range(5):
+        for side, sign in enumerate((1.0, -1.0)):
+            expected = np.r_[n[i], lam * (np.cross(p[i] - c, n[i]) + sign * t * n[i])]
+            np.testing.assert_allclose(soft[40 + 2 * i + side], expected, atol=1e-15)
+    with pytest.raises(ValueError, match="torsional_friction"):
+        matgrasp.grasp_quality(p, n, torsional_friction=-0.01)
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_two_antipodal_soft_contacts_are_force_closure(method):
+    # Two point contacts on a line leave the turn about that line free (rank 5, above); a soft
+    # pad's moment about the normal holds it. Epsilon agrees with scipy's hull of the same
+    # wrenches and grows with the torsional coefficient (the generators [n; +-t n] of a smaller
+    # t are convex combinations of a larger t's, so the hull only grows).
+    p = np.array([[0.0, 0.0, 1.0], [0.0, 0.0, -1.0]])
+    eps = []
+    for t in (0.05, 0.2, 0.5):
+        r = quality(p, -p, mu=0.5, torsional_friction=t, method=method)
+        w = contact_wrenches(p, -p, mu=0.5, center=np.zeros(3), torque_scale=1.0, torsional_friction=t)
+        assert r.force_closure and r.num_wrenches == 20
+        assert r.epsilon == pytest.approx(scipy_quality(w)[0], abs=EXACT)
+        eps.append(r.epsilon)
+    assert 0 < eps[0] < eps[1] < eps[2]
+    assert not quality(p, -p, mu=0.5, torsional_friction=0.0, method=method).force_closure

@@ -29,6 +29,11 @@ struct QualityOptions {
   double mu = 0.5;
   // Edges m of the linearised friction cone (>= 3).
   int cone_edges = 8;
+  // Soft-finger contacts (metres, >= 0): each contact also resists a moment about its normal
+  // of up to torsional_friction times its normal force, as a soft pad pressed over an area
+  // does (the soft-finger model of Dex-Net and of MuJoCo's condim 4, whose torsional
+  // coefficient is this length). 0: point contacts with friction (GraspIt, Simox, the paper).
+  double torsional_friction = 0.0;
   // Torque reference point, metres: the object's centre of mass. Unset = centroid of the
   // contact points, which is only right when the contacts surround the centre of mass.
   std::optional<Vec3> center;
@@ -50,11 +55,14 @@ struct QualityResult {
   int num_wrenches = 0;
 };
 
-// Throws std::invalid_argument naming the field (mu, cone_edges 3..1024, center, torque_scale).
+// Throws std::invalid_argument naming the field (mu, cone_edges 3..1024, torsional_friction,
+// center, torque_scale).
 void check(const QualityOptions& options);
 
 // The m edge wrenches of each contact, rows i*m .. i*m+m-1 for contact i (also for mu = 0,
-// where the m rows coincide). points, normals: (N, 3); normals point into the object and are
+// where the m rows coincide); with torsional_friction t > 0, then two more per contact, rows
+// N*m + 2i and N*m + 2i + 1: the normal force with the moment +-t n about the normal,
+// [n; lambda ((p - c) x n +- t n)]. points, normals: (N, 3); normals point into the object and are
 // normalised here. Edge j: f = n + mu (cos t_j a + sin t_j b), t_j = 2 pi j / m, with the
 // tangent frame a = n x e_x / |n x e_x| (n x e_z when n is within 1e-6 of +-e_x), b = n x a.
 // Throws std::invalid_argument on non-finite input, shape mismatch, zero normals, mu < 0,
