@@ -1241,6 +1241,14 @@ class QualityOptions:
     @torque_scale.setter
     def torque_scale(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
         ...
+    @property
+    def torsional_friction(self) -> float:
+        """
+        soft-finger contacts: moment about the normal up to this times the normal force, metres; 0 = point contacts
+        """
+    @torsional_friction.setter
+    def torsional_friction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class QualityResult:
     """
     Epsilon and volume of a grasp wrench space.
