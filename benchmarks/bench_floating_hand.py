@@ -20,6 +20,13 @@ object's mass to 0.1 kg, friction 0.6 and torsional friction 0.02 m (MuJoCo cond
     PYTHONPATH=python .venv/bin/python benchmarks/bench_floating_hand.py [--objects mug box]
         [--friction 0.5 1.0] [--squeeze 0.15] [--per-object 40] [--non-fc 20] [--close planned|full]
         [--meshes ../shared/meshes/banana.obj ...] [--decomposition auto|vhacd|coacd] [--force-test]
+        [--physics-contacts] [--contact-distance 0.003] [--plan-torsional 0.02]
+
+--physics-contacts (with --force-test) also rates, for every drawn grasp that is not force
+closure, the simulator's own contacts after the squeeze (FloatingHandRig.closed_contacts) by the
+planner's measure, and counts how many of those held: whether the planner's label or its
+contact set is what misses. --contact-distance and --plan-torsional plan with a wider contact
+band and with soft-finger contacts (plan_grasps' contact_distance, torsional_friction).
 
 --close full drives every finger DoF toward its upper limit with the force limit instead of
 to the planned values, so each joint stops only where it meets the object (distal joints go on
