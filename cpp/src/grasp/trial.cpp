@@ -44,8 +44,9 @@ namespace {
 // Per DoF whether it closes opposing jaws: it alone moves its shapes (no other DoF moves any
 // of them: a gripper's one actuator, not a hand's spread or palm joint), and two of them lie
 // on different fingers (neither link above the other in the tree) whose motions, one coarse
-// step from open, point against each other. Two fingers a DoF closes side by side (ARMAR's
-// ring and little finger) move alike and are not jaws.
+// step from open, point against each other and bring them closer. Two fingers a DoF closes
+// side by side (ARMAR's ring and little finger) move alike and are not jaws, nor two a DoF
+// spreads apart.
 std::vector<char> jaw_dofs(const HandModel& hand, const HandCollision& setup, double step) {
   const int nd = static_cast<int>(setup.open.size());
   std::vector<int> parent(hand.links().size(), -1);
@@ -68,16 +69,19 @@ std::vector<char> jaw_dofs(const HandModel& hand, const HandCollision& setup, do
     const double dq = std::min(step / setup.lever[k], std::abs(setup.closed[k] - setup.open[k]));
     q[k] += setup.closed[k] > setup.open[k] ? dq : -dq;
     const LinkPoses moved = hand.link_poses(q);
-    std::vector<Vec3> velocity;
+    std::vector<Vec3> at, velocity;
     for (int s : ids) {
       const HandFclShape& sh = setup.shapes[s];
-      velocity.push_back(moved[sh.link] * sh.local * sh.inner - open[sh.link] * sh.local * sh.inner);
+      at.push_back(open[sh.link] * sh.local * sh.inner);
+      velocity.push_back(moved[sh.link] * sh.local * sh.inner - at.back());
     }
     for (size_t a = 0; a < ids.size() && !out[k]; ++a)
       for (size_t b = a + 1; b < ids.size(); ++b) {
         const int la = setup.shapes[ids[a]].link, lb = setup.shapes[ids[b]].link;
         if (above(la, lb) || above(lb, la)) continue;
-        if (velocity[a].dot(velocity[b]) < 0) {
+        const bool against = velocity[a].dot(velocity[b]) < 0;
+        const bool approaching = (velocity[a] - velocity[b]).dot(at[a] - at[b]) < 0;  // not a spread apart
+        if (against && approaching) {
           out[k] = 1;
           break;
         }
