@@ -173,13 +173,13 @@ def main(argv=None):
         extent = float(np.max(mesh.vertices.max(0) - mesh.vertices.min(0)))
         if extent > 0.3:
             mesh = matgrasp.load_mesh((np.asarray(mesh.vertices) * (0.12 / extent), np.asarray(mesh.faces)))
-        band = {} if args.contact_distance is None else dict(contact_distance=args.contact_distance)
+        planning = {} if args.contact_distance is None else dict(contact_distance=args.contact_distance)
         if args.plan_torsional is not None:
-            band["torsional_friction"] = args.plan_torsional
-        gs = matgrasp.plan_grasps(mesh, hand=args.hand, mu=args.plan_mu, seed=args.seed, patch_grid=args.patch_grid,
-                                  **band)
+            planning["torsional_friction"] = args.plan_torsional
+        prepared = matgrasp.prepare(mesh)  # planned on, and the reference of --physics-contacts' rating
+        gs = matgrasp.plan_grasps(prepared, hand=args.hand, mu=args.plan_mu, seed=args.seed,
+                                  patch_grid=args.patch_grid, **planning)
         fc, others = chosen_grasps(gs, args.per_object, args.non_fc, rng)
-        prepared = matgrasp.prepare(mesh)
         larger, smaller = epsilon_halves(gs, fc)
         for friction in frictions:
             obj = sim_object(mesh, name, friction=friction, decomposition=args.decomposition)

@@ -11,8 +11,6 @@ namespace matgrasp::detail {
 
 namespace {
 
-// Whether closing DoF k is blocked at these link poses: one of its shapes touches the object
-// (or crosses the support, with_support) or (self_collision) another shape of the hand.
 // Whether a shape DoF k moves touches another shape of the hand (with self_collision).
 bool self_blocked(const TrialScene& scene, int k, const LinkPoses& links, TrialWorkspace& w) {
   if (!scene.options.self_collision) return false;
@@ -35,6 +33,8 @@ bool self_blocked(const TrialScene& scene, int k, const LinkPoses& links, TrialW
   return false;
 }
 
+// Whether closing DoF k is blocked at these link poses: one of its shapes touches the object
+// (or crosses the support, with_support) or (self_collision) another shape of the hand.
 bool blocked(const TrialScene& scene, int k, const LinkPoses& links, const Eigen::Isometry3d& pose,
              TrialWorkspace& w, bool with_support) {
   const auto& ids = scene.setup.dof_shapes[k];

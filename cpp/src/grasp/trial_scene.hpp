@@ -61,8 +61,8 @@ struct TrialScene {
   // before: a distance query costs several collision queries, and most shapes of a closed
   // hand touch nothing).
   std::vector<std::shared_ptr<fcl::CollisionGeometryd>> grown = {};
-  // Per DoF whether it closes two opposing jaws: two of its shapes that move toward each
-  // other along nearly opposite directions as it closes from open (centre_on_object).
+  // Per DoF whether it closes two opposing jaws (centre_on_object; the rule: jaw_dofs in
+  // trial.cpp).
   std::vector<char> closes_jaws = {};
 };
 

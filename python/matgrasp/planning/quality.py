@@ -38,6 +38,8 @@ def contact_wrenches(
     torsional_friction: float = _Q.torsional_friction,
 ) -> np.ndarray:
     """(N * cone_edges, 6) float64 edge wrenches of N contacts; rows i*m .. i*m+m-1 are contact i.
+    With ``torsional_friction`` t > 0, two more rows per contact follow them, N*m + 2i and
+    N*m + 2i + 1: ``[n; lambda ((p - c) x n +- t n)]`` (N * (cone_edges + 2) rows in all).
 
     See :func:`grasp_quality` for the arguments.
     """
