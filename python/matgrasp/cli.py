@@ -327,7 +327,8 @@ def build_parser() -> argparse.ArgumentParser:
         sp.add_argument("--seed", type=int, default=0, help="random seed (surface samples, thinning)")
         sp.add_argument("--patch-grid", type=int, default=_P.trial.patch_grid, metavar="N",
                         help="flat fingertips and jaw pads touch at N x N points over the touching area "
-                             "(0: one point contact per shape; 3 lets a parallel jaw hold a box)")
+                             "(0: one point contact per shape; -1: the hand's own, 3 for a gripper whose one "
+                             "DoF closes two jaws, 0 for other hands)")
 
     sp = sub.add_parser("plan", parents=[common], formatter_class=_Formatter,
                         help="plan grasps of a mesh and save the GraspSet")

@@ -32,7 +32,9 @@ void expose_trial(py::module_& m) {
       .def_readwrite("gap_tolerance", &GraspTrialOptions::gap_tolerance, "metres")
       .def_readwrite("contact_distance", &GraspTrialOptions::contact_distance, "metres")
       .def_readwrite("cluster_radius", &GraspTrialOptions::cluster_radius, "metres")
-      .def_readwrite("patch_grid", &GraspTrialOptions::patch_grid, "0 = point contacts; n = n x n grid per touching box face")
+      .def_readwrite("patch_grid", &GraspTrialOptions::patch_grid,
+                     "0 = point contacts; n = n x n grid per touching flat face (box, mesh hull); -1 = the hand's own "
+                     "(3 for a gripper, 0 otherwise)")
       .def_readwrite("self_collision", &GraspTrialOptions::self_collision, "closing DoFs also stop at hand-hand contact")
       .def_readwrite("centre_on_object", &GraspTrialOptions::centre_on_object,
                      "a DoF closing two opposing jaws keeps closing after the first touches, the hand moving so "
@@ -47,6 +49,8 @@ void expose_trial(py::module_& m) {
                      "metres: the palm and base (no DoF moves them) are kept this much farther above the support than the fingers")
       .def_readwrite("threads", &GraspTrialOptions::threads);
   m.def("_check", py::overload_cast<const GraspTrialOptions&>(&check), py::arg("options"));
+  m.def("_resolved_patch_grid", &resolved_patch_grid, py::arg("hand"), py::arg("options"),
+        "the patch_grid a trial of this hand uses: options.patch_grid, or for -1 the hand's own");
 
   py::class_<GraspTrials>(m, "GraspTrials", "Grasp trials, one row per candidate (G rows, D hand DoFs).")
       .def_property_readonly("poses", &poses_of, "(G, 4, 4) hand base in the object frame after the retract")

@@ -39,8 +39,6 @@ bool TrialScene::place_near(int s, const LinkPoses& links, const Eigen::Isometry
   return obj.getAABB().overlap(box);
 }
 
-namespace {
-
 // Per DoF whether it closes opposing jaws: it alone moves its shapes (no other DoF moves any
 // of them: a gripper's one actuator, not a hand's spread or palm joint), and two of them lie
 // on different fingers (neither link above the other in the tree) whose motions, one coarse
@@ -90,7 +88,10 @@ std::vector<char> jaw_dofs(const HandModel& hand, const HandCollision& setup, do
   return out;
 }
 
-}  // namespace
+int patch_grid_for(const std::vector<char>& closes_jaws, const GraspTrialOptions& options) {
+  if (options.patch_grid >= 0) return options.patch_grid;
+  return std::find(closes_jaws.begin(), closes_jaws.end(), 1) != closes_jaws.end() ? kDefaultPatchGrid : 0;
+}
 
 TrialScene make_trial_scene(const PreparedObject& object, const HandModel& hand, const GraspTrialOptions& options) {
   TrialScene scene{object, hand, hand.collision(), options};
@@ -126,6 +127,7 @@ TrialScene make_trial_scene(const PreparedObject& object, const HandModel& hand,
     scene.grown.push_back(std::move(g));
   }
   scene.closes_jaws = jaw_dofs(hand, scene.setup, options.retract_step);
+  scene.patch_grid = patch_grid_for(scene.closes_jaws, options);
   return scene;
 }
 
@@ -400,6 +402,11 @@ GraspTrials assemble(const std::vector<Trial>& trials, int num_dofs) {
 }
 
 }  // namespace
+
+int resolved_patch_grid(const HandModel& hand, const GraspTrialOptions& options) {
+  check(options);
+  return detail::patch_grid_for(detail::jaw_dofs(hand, hand.collision(), options.retract_step), options);
+}
 
 GraspTrials try_grasps(const PreparedObject& object, const HandModel& hand, const Candidates& candidates,
                        const GraspTrialOptions& options) {

@@ -37,7 +37,8 @@ void check(const GraspTrialOptions& o) {
           "exceed gap_tolerance (a touching finger ends up to gap_tolerance away)", o.contact_distance);
   require(finite(o.cluster_radius) && o.cluster_radius >= 0, at, "cluster_radius", "be a length >= 0 in metres",
           o.cluster_radius);
-  require(o.patch_grid >= 0 && o.patch_grid <= 32, at, "patch_grid", "be in 0..32", o.patch_grid);
+  require(o.patch_grid >= -1 && o.patch_grid <= 32, at, "patch_grid", "be in 0..32 (-1: the hand's own)",
+          o.patch_grid);
   require(o.support_normal.allFinite() && (o.support_normal.isZero(0) || o.support_normal.norm() > 1e-9), at,
           "support_normal", "be finite: zero (no support) or a direction", o.support_normal.norm());
   require(finite(o.support_offset), at, "support_offset", "be finite, metres", o.support_offset);

@@ -64,7 +64,17 @@ struct TrialScene {
   // Per DoF whether it closes two opposing jaws (centre_on_object; the rule: jaw_dofs in
   // trial.cpp).
   std::vector<char> closes_jaws = {};
+  // options.patch_grid, or the hand's own where that is -1 (resolved_patch_grid).
+  int patch_grid = 0;
 };
+
+// Per DoF whether it closes two opposing jaws (the rule: trial.cpp); `step` is the coarse
+// step of the motion test, metres.
+std::vector<char> jaw_dofs(const HandModel& hand, const HandCollision& setup, double step);
+
+// options.patch_grid, or where that is -1 the hand's own: kDefaultPatchGrid where a DoF
+// closes jaws, else 0.
+int patch_grid_for(const std::vector<char>& closes_jaws, const GraspTrialOptions& options);
 
 // The scene of one try_grasps call: the support normal normalised.
 TrialScene make_trial_scene(const PreparedObject& object, const HandModel& hand, const GraspTrialOptions& options);

@@ -66,7 +66,7 @@ def add_execute_command(subparsers, parents=()) -> argparse.ArgumentParser:
     p.add_argument("--hand-config", default=None, metavar="PATH.toml",
                    help="hand file for a --hand URDF written to other conventions (docs/hands.md)")
     p.add_argument("--patch-grid", type=int, default=None, metavar="N",
-                   help="plan with N x N contact points per flat pad (the grippers need 3; default the planner's)")
+                   help="plan with N x N contact points per flat pad (default the hand's own: 3 for a gripper, 0 otherwise)")
     p.add_argument("--output", default=None, help="folder for the attempt records (JSON) and frames (PNG)")
     p.set_defaults(func=run_execute)
     return p
@@ -96,7 +96,7 @@ def run_execute(args, out=print) -> int:
     hand = getattr(args, "hand", ARMAR_HAND) or ARMAR_HAND
     if hand != ARMAR_HAND or getattr(args, "hand_config", None):
         return _run_floating(args, paths, out)
-    if getattr(args, "patch_grid", None):
+    if (getattr(args, "patch_grid", None) or 0) > 0:
         raise ValueError(f"--patch-grid: the {ARMAR_HAND} hand's fingertips are round; it applies to a floating --hand")
     saved = _saved_grasps(args, paths)
     output = Path(args.output) if args.output else None

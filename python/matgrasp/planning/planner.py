@@ -104,8 +104,10 @@ def plan_grasps(mesh: MeshLike, hand="armar3_right", r_n: float = _P.candidates.
     top_down_rolls: every seed also approached straight down against ``top_down`` (the
     table's up in the object frame; None: off) at that many hand rolls over a half turn (see
     candidate_grasps); top_down_tilt (radians, 0 = off): each also tilted by +- that angle
-    about the hand's +y. patch_grid n > 0: a touching box shape (a flat fingertip or jaw pad)
-    contacts the object at n x n points over the touching area, not one (see try_grasps).
+    about the hand's +y. patch_grid n > 0: a touching box shape or flat mesh face (a flat
+    fingertip or jaw pad) contacts the object at n x n points over the touching area, not one
+    (see try_grasps); 0: point contacts; -1 (default): 3 for a gripper (one DoF closing two
+    opposing jaws), 0 for other hands; ``info["parameters"]["patch_grid"]`` records the n used.
     contact_distance (m, default 1 mm): a hand shape this close to the object after closing
     touches it (see try_grasps). centre_on_object (default on): a gripper whose one DoF closes
     two opposing jaws centres on the object when one jaw touches first (see try_grasps).
@@ -160,7 +162,7 @@ def grasp_set(plan: _core.Plan, mesh: _core.TriangleMesh, hand: _core.HandModel,
                                         [float(x) for x in o.candidates.top_down]),
                            "top_down_rolls": int(o.candidates.top_down_rolls),
                            "top_down_tilt": float(o.candidates.top_down_tilt),
-                           "patch_grid": int(o.trial.patch_grid),
+                           "patch_grid": int(_core._resolved_patch_grid(hand, o.trial)),
                            "contact_distance": float(o.trial.contact_distance),
                            "centre_on_object": bool(o.trial.centre_on_object),
                            "torsional_friction": float(o.trial.quality.torsional_friction),

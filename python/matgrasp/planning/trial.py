@@ -86,8 +86,11 @@ def try_grasps(mesh: MeshLike, hand: _core.HandModel, candidates, mu: float = _T
     hand link may cross it (status "support_collision" when the hand cannot be placed clear of
     it); ``palm_clearance`` (m, default 0): the palm and base, which no DoF moves, are kept that
     much farther above the table than the fingers (a hand lowered by the arm's error stalls on
-    its palm, a finger only stops). ``patch_grid`` n > 0: a touching box shape also adds the
-    object points nearest an n x n grid over its face toward the object. ``self_collision``: a
+    its palm, a finger only stops). ``patch_grid`` n > 0: a touching box shape (or mesh hull,
+    on its flat face toward the object) also adds the object points nearest an n x n grid over
+    that face; 0: point contacts only; -1 (default): 3 for a gripper (a DoF that alone closes two
+    opposing jaws: flat pads, whose one point contact each is never force closure), 0 for any
+    other hand (round fingertips). ``self_collision``: a
     closing DoF also stops when its links touch other links of the hand. ``torsional_friction``
     (m, default 0: point contacts): soft-finger contacts in the rating (see grasp_quality).
     ``centre_on_object``

@@ -178,11 +178,14 @@ TEST(GraspTrial, SelfCollisionStopsFingers) {
 
 // A 4 cm cube between the jaws: approach -z through the centre, +y along the jaw faces, so the
 // jaws close along x. The open hand does not touch the cube (the palm ends 1 cm above it), so
-// there is no retract; the single DoF closes both jaws until they touch the x faces.
+// there is no retract; the single DoF closes both jaws until they touch the x faces. Point
+// contacts (patch_grid 0; a gripper's own default is patches: PatchGridDefaultsToTheHands).
 TEST(GraspTrial, ParallelJawOnCube) {
   const auto hand = load_hand("parallel_jaw", kHandsDir);
   const TriangleMesh cube = test::box(0.02, 0.02, 0.02);
-  const auto results = run_trials(cube, *hand, one_candidate(Vec3::Zero(), -Vec3::UnitZ(), Vec3::UnitY()));
+  GraspTrialOptions point;
+  point.patch_grid = 0;
+  const auto results = run_trials(cube, *hand, one_candidate(Vec3::Zero(), -Vec3::UnitZ(), Vec3::UnitY()), point);
   ASSERT_EQ(results.size(), 1u);
   const OneTrial& r = results[0];
   EXPECT_EQ(r.candidate, 0);
@@ -208,14 +211,43 @@ TEST(GraspTrial, ParallelJawOnCube) {
   EXPECT_EQ(r.epsilon, 0.0);
 }
 
+// patch_grid -1 (the default) is the hand's own: kDefaultPatchGrid for a gripper (one DoF
+// closing two opposing jaws), 0 for a hand with round fingertips. The parallel jaw on the cube
+// then touches each face at the cells of its 3 x 3 grid that lie on it (two rows of three:
+// the 50 mm tall pad reaches above the 40 mm cube, its top row 1.7 mm over the edge) besides
+// its nearest point, which resists the turn about the squeeze axis: force closure.
+TEST(GraspTrial, PatchGridDefaultsToTheHands) {
+  const auto jaw = load_hand("parallel_jaw", kHandsDir);
+  const auto armar = load_hand("armar3_right", kHandsDir);
+  const GraspTrialOptions o;
+  ASSERT_EQ(o.patch_grid, -1);
+  EXPECT_EQ(resolved_patch_grid(*jaw, o), kDefaultPatchGrid);
+  EXPECT_EQ(resolved_patch_grid(*armar, o), 0);
+  GraspTrialOptions two = o;
+  two.patch_grid = 2;
+  EXPECT_EQ(resolved_patch_grid(*armar, two), 2);
+  const TriangleMesh cube = test::box(0.02, 0.02, 0.02);
+  const OneTrial r = run_trials(cube, *jaw, one_candidate(Vec3::Zero(), -Vec3::UnitZ(), Vec3::UnitY()), o)[0];
+  EXPECT_EQ(r.status, GraspStatus::force_closure);
+  EXPECT_GT(r.epsilon, 0.0);
+  int plus = 0, minus = 0;
+  for (Eigen::Index i = 0; i < r.contacts.rows(); ++i) {
+    EXPECT_NEAR(std::abs(r.contacts(i, 0)), 0.02, 2e-4);
+    (r.contacts(i, 0) > 0 ? plus : minus) += 1;
+  }
+  EXPECT_GE(plus, 6);
+  EXPECT_GE(minus, 6);
+}
+
 // A 10 cm tall box: the open palm starts 2 cm deep in it, so the hand retracts and the
 // bisection leaves the palm touching the top face (gap under gap_tolerance), then the jaws
 // close. Three non-collinear frictional point contacts (palm pushing down, two opposed jaws)
-// span the wrench space: force closure.
+// span the wrench space: force closure (point contacts, patch_grid 0).
 TEST(GraspTrial, ParallelJawRetractsToTouchWithPalm) {
   const auto hand = load_hand("parallel_jaw", kHandsDir);
   const TriangleMesh box = test::box(0.02, 0.02, 0.05);
-  const GraspTrialOptions o;
+  GraspTrialOptions o;
+  o.patch_grid = 0;
   const OneTrial r = run_trials(box, *hand, one_candidate(Vec3::Zero(), -Vec3::UnitZ(), Vec3::UnitY()), o)[0];
   // Palm bottom 3 cm above the centre at the start, top face at 5 cm.
   EXPECT_GE(r.retract, 0.02);
@@ -308,7 +340,9 @@ TEST(GraspTrial, ArmarOnCylinder) {
 TEST(GraspTrial, StartInsideRetractsOut) {
   const auto hand = load_hand("parallel_jaw", kHandsDir);
   const TriangleMesh big = test::box(0.25, 0.25, 0.25);
-  const auto results = run_trials(big, *hand, one_candidate(Vec3::Zero(), -Vec3::UnitZ(), Vec3::UnitY()));
+  GraspTrialOptions point;  // one contact per fingertip
+  point.patch_grid = 0;
+  const auto results = run_trials(big, *hand, one_candidate(Vec3::Zero(), -Vec3::UnitZ(), Vec3::UnitY()), point);
   const OneTrial& r = results[0];
   // Fingertips 2 cm past the gcp: out of the cube after 0.25 + 0.02 m, give or take the gap.
   EXPECT_GE(r.retract, 0.27 - 1e-9);
@@ -383,7 +417,8 @@ TEST(GraspTrial, BadInputThrows) {
   EXPECT_THROW(run_trials(cube, *hand, good, with([](auto& o) { o.contact_distance = 1e-5; })),
                std::invalid_argument);
   EXPECT_THROW(run_trials(cube, *hand, good, with([](auto& o) { o.threads = -1; })), std::invalid_argument);
-  EXPECT_THROW(run_trials(cube, *hand, good, with([](auto& o) { o.patch_grid = -1; })), std::invalid_argument);
+  EXPECT_THROW(run_trials(cube, *hand, good, with([](auto& o) { o.patch_grid = -2; })), std::invalid_argument);
+  EXPECT_THROW(run_trials(cube, *hand, good, with([](auto& o) { o.patch_grid = 33; })), std::invalid_argument);
   Candidates c = good;
   c.orientations = -Vec3::UnitZ().transpose();
   EXPECT_THROW(run_trials(cube, *hand, c), std::invalid_argument);

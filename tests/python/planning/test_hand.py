@@ -191,14 +191,20 @@ def test_the_name_a_grasp_set_records_loads_the_same_hand():
 def test_patch_contacts_let_a_parallel_jaw_hold_a_box():
     # Each flat jaw touching a box face is one point contact without patches (no force closure
     # can come of two points); a 3 x 3 patch per touching pad resists torques about the
-    # squeeze axis, so jaw grasps across the box close.
+    # squeeze axis, so jaw grasps across the box close. Patches are a gripper's default; the
+    # record names the n used, and the same set comes of asking for 3.
     from matgrasp.cli import build_parser
     box = bundled_objects()["box"]
-    point = matgrasp.plan_grasps(box, hand="parallel_jaw", max_seeds=16, samples=5000)
-    patch = matgrasp.plan_grasps(box, hand="parallel_jaw", max_seeds=16, samples=5000, patch_grid=3)
+    point = matgrasp.plan_grasps(box, hand="parallel_jaw", max_seeds=16, samples=5000, patch_grid=0)
+    patch = matgrasp.plan_grasps(box, hand="parallel_jaw", max_seeds=16, samples=5000)
     assert point.force_closure.sum() == 0 and patch.force_closure.sum() >= 10
-    assert patch.info["parameters"]["patch_grid"] == 3
+    assert patch.info["parameters"]["patch_grid"] == 3 and point.info["parameters"]["patch_grid"] == 0
+    asked = matgrasp.plan_grasps(box, hand="parallel_jaw", max_seeds=16, samples=5000, patch_grid=3)
+    assert np.array_equal(asked.epsilon, patch.epsilon) and np.array_equal(asked.poses, patch.poses)
+    # a hand with round fingertips keeps point contacts
+    assert matgrasp.plan_grasps(box, max_seeds=2, samples=2000).info["parameters"]["patch_grid"] == 0
     assert build_parser().parse_args(["plan", "box.obj", "--patch-grid", "3"]).patch_grid == 3
+    assert build_parser().parse_args(["plan", "box.obj"]).patch_grid == -1
 
 
 def test_a_wider_contact_band_changes_the_contacts_not_the_closing():

@@ -340,6 +340,38 @@ def test_a_matgrasp_convention_urdf_with_meshes_needs_no_hand_file(tmp_path):
     np.testing.assert_allclose(np.asarray(hand.collision_shapes[0].vertices).max(axis=0), [0.005, 0.01, 0.05])
 
 
+
+def test_a_jaw_with_mesh_pads_gets_the_patch_contacts_of_box_pads(tmp_path):
+    # The bundled parallel jaw with each 10 x 20 x 50 mm pad given as an STL box instead of a
+    # <box>: a Franka-style gripper. Its one DoF closes two opposing jaws, so both hands plan
+    # with 3 x 3 patches by default, and a pad's hull face gets the grid the box face gets.
+    # Closed across the 60 mm box from above: the same pose, and the same 12 patch contacts
+    # (two rows of three per pad lie on the box) to the bit. Each pad adds one more, the
+    # nearest point FCL reports, which is arbitrary on a face-to-face touch (the box
+    # primitive's and the hull's may differ; not merged with a patch point, they stay). One point contact per pad is never
+    # force closure.
+    from matgrasp.resources import data_dir
+    write_stl(tmp_path / "pad.stl", box_corners((-0.005, -0.01, -0.025), (0.005, 0.01, 0.025)), BOX_FACES)
+    text = (data_dir() / "hands" / "parallel_jaw.urdf").read_text()
+    assert text.count('<box size="0.010 0.020 0.050"/>') == 2
+    urdf = tmp_path / "mesh_jaw.urdf"
+    urdf.write_text(text.replace('<box size="0.010 0.020 0.050"/>', '<mesh filename="pad.stl"/>'))
+    mesh_jaw, box_jaw = load_hand(urdf), load_hand("parallel_jaw")
+    assert [s.type.name for s in mesh_jaw.collision_shapes][1:] == ["mesh", "mesh"]
+    box = matgrasp.load_mesh(BOX_OBJ)
+    top = (np.array([[0.0, 0.0, 0.03]]), np.array([[0.0, 0.0, -1.0]]), np.array([[1.0, 0.0, 0.0]]))
+    a, b = matgrasp.try_grasps(box, mesh_jaw, top), matgrasp.try_grasps(box, box_jaw, top)
+    assert str(a.status[0]) == str(b.status[0]) == "force_closure"
+    np.testing.assert_array_equal(a.poses, b.poses)
+    pa, pb = a.contacts(0)[0], b.contacts(0)[0]
+    shared = [p for p in pa if np.min(np.linalg.norm(pb - p, axis=1)) < 1e-9]
+    assert len(pa) == len(pb) == 14 and len(shared) >= 12
+    assert np.allclose(np.abs(pa[:, 1]), 0.03) and np.allclose(np.abs(pb[:, 1]), 0.03)  # on the faces y = -+30 mm
+    point = matgrasp.try_grasps(box, mesh_jaw, top, patch_grid=0)
+    assert len(point.contacts(0)[0]) == 2 and str(point.status[0]) == "not_force_closure"
+    gs = matgrasp.plan_grasps(box, hand=mesh_jaw, max_seeds=16, samples=5000)
+    assert gs.info["parameters"]["patch_grid"] == 3 and gs.force_closure.sum() >= 10
+
 # --- every error names the key (or link) and the file ---------------------------------------
 
 def errors_of(urdf, config, **kw):

@@ -93,10 +93,12 @@ def test_stroke_and_rise(hand):
 def test_flat_pads_need_patch_contacts_for_force_closure():
     # the bundled box (10 x 6 x 4 cm): with one point contact per flat pad nothing is force
     # closure (two points cannot resist a turn about the line between them); with a 3 x 3
-    # patch per pad every grasp that closes on two faces is (measured: 32 of 32, 0 of 32)
+    # patch per pad (a gripper's default) every grasp that closes on two faces is (measured: 32
+    # of 32, 0 of 32)
     mesh = matgrasp.load_mesh(bundled_objects()["box"])
-    point = matgrasp.plan_grasps(mesh, hand="robotiq_2f85", samples=5000, max_seeds=16, seed=0)
-    patch = matgrasp.plan_grasps(mesh, hand="robotiq_2f85", samples=5000, max_seeds=16, seed=0, patch_grid=3)
+    point = matgrasp.plan_grasps(mesh, hand="robotiq_2f85", samples=5000, max_seeds=16, seed=0, patch_grid=0)
+    patch = matgrasp.plan_grasps(mesh, hand="robotiq_2f85", samples=5000, max_seeds=16, seed=0)
+    assert patch.info["parameters"]["patch_grid"] == 3
     assert len(point) == len(patch) >= 20
     assert point.force_closure.sum() == 0
     assert patch.force_closure.mean() >= 0.9

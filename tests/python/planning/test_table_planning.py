@@ -315,7 +315,7 @@ def test_robustness_trials_follow_the_plans_trial_rules():
     fc = gs.force_closure
     assert fc.sum() > 3
     assert with_robustness(gs, mesh, "parallel_jaw", shift=1e-7).robustness[fc].mean() > 0.95
-    point = matgrasp.plan_grasps(mesh, hand="parallel_jaw", seed=0, max_seeds=16)
+    point = matgrasp.plan_grasps(mesh, hand="parallel_jaw", seed=0, max_seeds=16, patch_grid=0)
     assert point.force_closure.sum() < fc.sum() / 2      # what point contacts would have made of them
 
 

@@ -53,9 +53,10 @@ def cylinder_y():
 ])
 def test_parallel_jaw_on_cube(cube, approach, orientation, axis):
     # Through the centre; the open hand clears the cube, so there is no retract. The jaws
-    # close along hand x = orientation x approach.
+    # close along hand x = orientation x approach. Point contacts (patch_grid=0; a gripper's
+    # default is patches, test_parallel_jaw_patches_on_cube).
     hand = matgrasp.load_hand("parallel_jaw")
-    r = matgrasp.try_grasps(cube, hand, one([0, 0, 0], approach, orientation))
+    r = matgrasp.try_grasps(cube, hand, one([0, 0, 0], approach, orientation), patch_grid=0)
     assert len(r) == 1 and r.poses.shape == (1, 4, 4) and r.joint_values.shape == (1, 1)
     assert r.retract[0] == pytest.approx(0.0, abs=1e-12)
     assert 0.025 - 2e-4 < r.joint_values[0, 0] <= 0.025  # jaws at 20 mm, gap < 0.2 mm
@@ -143,7 +144,7 @@ def test_serial_equals_parallel_on_bottle():
 @pytest.mark.parametrize("kwargs", [
     dict(mu=-1), dict(mu="a"), dict(cone_edges=2), dict(retract_step=0), dict(gap_tolerance=-1),
     dict(contact_distance=1e-5), dict(method="nope"), dict(threads=-1), dict(cluster_radius=np.nan),
-    dict(patch_grid=-1), dict(patch_grid=1.5),
+    dict(patch_grid=-2), dict(patch_grid=33), dict(patch_grid=1.5),
     dict(retract_step=1e-12),  # would be ~1e11 steps: refused, not a hang
     dict(cone_edges=10**6),  # would be 1e6 wrenches per contact
 ])

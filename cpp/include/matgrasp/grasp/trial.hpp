@@ -33,10 +33,15 @@ struct GraspTrialOptions {
   // Contacts (object-side points) closer than this are merged into one, metres.
   double cluster_radius = 0.003;
   // 0: one contact per touching shape (its nearest object point): point contacts, as Simox
-  // and GraspIt rate grasps. n > 0: a touching box also contributes the object points
-  // nearest to an n x n grid over its face toward the object, where within contact_distance:
-  // a flat jaw on a flat face becomes a patch of contacts (which resists torsion).
-  int patch_grid = 0;
+  // and GraspIt rate grasps. n > 0: a touching box, or the flat face of a mesh hull, also
+  // contributes the object points nearest to an n x n grid over its face toward the object,
+  // where within contact_distance: a flat jaw on a flat face becomes a patch of contacts
+  // (which resists torsion). -1 (default): the hand's own, kDefaultPatchGrid for a gripper (a
+  // DoF that closes two opposing jaws, centre_on_object's rule) and 0 for any other hand: a
+  // flat jaw's one point contact can never be force closure (the 2F-85 planned 0-10
+  // force-closure grasps of pybullet's random objects on a table with 0), while fingertips
+  // of multi-fingered hands are round (their grasps stay as planned with point contacts).
+  int patch_grid = -1;
   // A closing DoF also stops when a link it moves touches another link of the hand (adjacent
   // links, and pairs already touching when open, excepted). Off: fingers may pass through
   // each other, as in a contact-only simulation.
@@ -73,6 +78,14 @@ struct GraspTrialOptions {
 
 // Throws std::invalid_argument naming the field and its limits.
 void check(const GraspTrialOptions& options);
+
+// patch_grid's n for a gripper when options.patch_grid is -1 (docs/hands.md: 3 x 3 was
+// measured on the bundled grippers).
+inline constexpr int kDefaultPatchGrid = 3;
+
+// The patch_grid a trial of this hand with these options uses: options.patch_grid, or where
+// that is -1 the hand's own (kDefaultPatchGrid for a gripper, else 0).
+int resolved_patch_grid(const HandModel& hand, const GraspTrialOptions& options);
 
 enum class GraspStatus : std::int8_t {
   force_closure = 0,            // epsilon > 0
