@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -115,6 +116,48 @@ void check_utf8(const std::string& xml, const std::string& source) {
   }
 }
 
+// The numbers of a whitespace-separated attribute ("0.01 0.02 0.03"), or none if any token is
+// not a finite number.
+std::vector<double> numbers(const char* text) {
+  std::vector<double> out;
+  std::istringstream in(text ? text : "");
+  std::string token;
+  while (in >> token) {
+    char* end = nullptr;
+    const double v = std::strtod(token.c_str(), &end);
+    if (end == token.c_str() || *end != '\0' || !std::isfinite(v)) return {};
+    out.push_back(v);
+  }
+  return out;
+}
+
+// One <collision>'s geometry as urdfdom would read it, or why not: urdfdom drops a collision
+// element whose geometry it cannot parse (a box with two sizes, a cylinder without a length, a
+// <capsule>, a mesh scale of one number) with a log line only, and the link then has no shape:
+// plans would pass through that finger.
+std::string geometry_problem(const TiXmlElement& collision) {
+  const TiXmlElement* g = collision.FirstChildElement("geometry");
+  if (!g) return "collision without <geometry>";
+  const TiXmlElement* shape = g->FirstChildElement();
+  if (!shape) return "collision <geometry> is empty (box, cylinder, sphere or mesh expected)";
+  const std::string kind = shape->Value();
+  auto count_is = [&](const char* attribute, size_t n) {
+    const char* a = shape->Attribute(attribute);
+    return a && numbers(a).size() == n;
+  };
+  if (kind == "box") return count_is("size", 3) ? "" : "collision <box> needs size=\"x y z\" (three numbers)";
+  if (kind == "cylinder")
+    return count_is("radius", 1) && count_is("length", 1) ? "" : "collision <cylinder> needs a radius and a length";
+  if (kind == "sphere") return count_is("radius", 1) ? "" : "collision <sphere> needs a radius";
+  if (kind == "mesh") {
+    if (!shape->Attribute("filename")) return "collision <mesh> with no filename";
+    if (shape->Attribute("scale") && !count_is("scale", 3))
+      return "collision <mesh> scale must be three numbers (\"sx sy sz\")";
+    return "";
+  }
+  return "unsupported collision geometry <" + kind + "> (box, cylinder, sphere or mesh)";
+}
+
 XmlScan scan_xml(const std::string& xml, const std::string& source) {
   check_utf8(xml, source);
   TiXmlDocument doc;
@@ -133,10 +176,8 @@ XmlScan scan_xml(const std::string& xml, const std::string& source) {
   for (const TiXmlElement* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
     const char* link = l->Attribute("name");
     for (const TiXmlElement* c = l->FirstChildElement("collision"); c; c = c->NextSiblingElement("collision")) {
-      const TiXmlElement* g = c->FirstChildElement("geometry");
-      const TiXmlElement* mesh = g ? g->FirstChildElement("mesh") : nullptr;
-      if (mesh && !mesh->Attribute("filename"))
-        fail(source, "link '" + std::string(link ? link : "?") + "': collision <mesh> with no filename");
+      const std::string problem = geometry_problem(*c);
+      if (!problem.empty()) fail(source, "link '" + std::string(link ? link : "?") + "': " + problem);
     }
   }
   check_joint_graph(*robot, source);
@@ -347,8 +388,14 @@ struct HandModelBuilder {
                 "revolute, continuous or prismatic joint without <mimic>)");
   }
 
-  // A DoF value is only valid if every joint it drives stays inside that joint's limits.
+  // A DoF value is only valid if every joint it drives stays inside that joint's limits. A DoF
+  // whose own joint closes (+q) but whose mimics' limits leave it no room toward closed is
+  // refused, and so is a hand none of whose DoFs can close (a matgrasp-convention URDF whose
+  // joints close with -q): either would load and never close, every trial failing without a
+  // word. A DoF whose own joint has no room toward +q is a preshape DoF (the Barrett's spread)
+  // and is kept.
   void narrow_dof_limits() {
+    std::vector<std::string> narrowed_by(m.dofs_.size());
     for (const HandJoint& h : m.joints_) {
       if (h.type == JointType::Fixed || h.type == JointType::Continuous || !h.mimic) continue;
       HandDof& d = m.dofs_[h.dof];
@@ -361,6 +408,12 @@ struct HandModelBuilder {
       double hi = (h.upper - h.offset) / h.multiplier;
       if (lo > hi) std::swap(lo, hi);
       d.lower = std::max(d.lower, lo);
+      if (hi < d.upper) {
+        std::ostringstream o;
+        o << "joint '" << h.name << "' (a <mimic> of it, limits " << h.lower << " .. " << h.upper
+          << ") allows it only up to " << hi;
+        narrowed_by[h.dof] = o.str();
+      }
       d.upper = std::min(d.upper, hi);
       // Tolerate rounding in limits written as decimals (J1 = 2 x J0 with both in radians).
       if (d.lower > d.upper + 1e-12) {
@@ -371,6 +424,21 @@ struct HandModelBuilder {
       }
       d.upper = std::max(d.upper, d.lower);
     }
+    constexpr double kRoom = 1e-9;
+    bool any_closes = false;
+    for (size_t k = 0; k < m.dofs_.size(); ++k) {
+      const HandDof& d = m.dofs_[k];
+      any_closes = any_closes || d.upper > kRoom;
+      if (d.upper > kRoom || narrowed_by[k].empty() || !(m.joints_[d.joint].upper > kRoom)) continue;
+      std::ostringstream o;
+      o << "DoF '" << d.name << "' cannot close: q = 0 is open and +q closes, but " << narrowed_by[k]
+        << ", which leaves it " << d.lower << " .. " << d.upper << " (widen that joint's limits, or give "
+        << "the coupling's multiplier and offset the sign that closes it)";
+      fail(src, o.str());
+    }
+    if (!any_closes)
+      fail(src, "no DoF can close: q = 0 is open and +q closes, and no actuated joint has room above 0 (a URDF "
+                "whose joints close with -q or open elsewhere needs a hand file: docs/hands.md, joints.NAME.close, open)");
   }
 
   void find_frames() {

@@ -57,7 +57,11 @@ def load_hand(name_or_path: Union[str, os.PathLike], config=None, package_dirs=N
     # the name a GraspSet records (info["hand"]["name"]) is the URDF's robot name: it loads
     # the same bundled hand back
     name_or_path = _bundled_by_robot_name().get(name_or_path, name_or_path)
-    bundled = not ("/" in name_or_path or name_or_path.endswith(".urdf"))
+    # a bundled name, else a file: a URDF in the working folder may be named kg2.xml or KG2.URDF
+    bundled = not ("/" in name_or_path or name_or_path.endswith(".urdf") or
+                   (os.path.isfile(name_or_path) and name_or_path not in bundled_hands()))
+    if not bundled and "/" not in name_or_path:
+        name_or_path = os.path.join(".", name_or_path)  # the C++ loader takes it for a path, not a name
     path = str(HANDS_DIR / f"{name_or_path}.urdf") if bundled else name_or_path
     if bundled and config is None and (HANDS_DIR / f"{name_or_path}.toml").is_file():
         # a bundled hand in its own URDF's conventions comes with its hand file (allegro_right)

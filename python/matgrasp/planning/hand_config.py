@@ -289,6 +289,42 @@ def _parse_urdf(urdf: str):
     return root
 
 
+def _check_joint_values(root, urdf: str) -> None:
+    """Every number the rewrite reads from the URDF's joints, checked before it reads them, so a
+    bad value is a ValueError naming the file, the joint and the attribute (not Python's "could
+    not convert string to float"): origin xyz / rpy and axis xyz three numbers, limit lower <=
+    upper, mimic multiplier / offset numbers. The C++ loader refuses the same URDF without a
+    hand file; the rewrite must not turn it into a valid one (inverted limits sorted, say)."""
+    def numbers(text):
+        try:
+            values = [float(v) for v in text.split()]
+        except ValueError:
+            return None
+        return values if all(math.isfinite(v) for v in values) else None
+
+    for j in root.findall("joint"):
+        name = j.get("name")
+        at = f"{urdf}: joint '{name}'"
+        for tag, attrs, count in (("origin", ("xyz", "rpy"), 3), ("axis", ("xyz",), 3),
+                                  ("limit", ("lower", "upper"), 1), ("mimic", ("multiplier", "offset"), 1)):
+            el = j.find(tag)
+            for attr in attrs:
+                text = None if el is None else el.get(attr)
+                if text is None:
+                    continue
+                values = numbers(text)
+                if values is None or len(values) != count:
+                    need = "three numbers" if count == 3 else "a number"
+                    hint = " (a xacro expression: run xacro on the file first)" if "$" in text else ""
+                    raise ValueError(f'{at}: <{tag} {attr}="{text}"> must be {need}{hint}')
+        lim = j.find("limit")
+        if j.get("type") in ("revolute", "prismatic") and lim is not None:
+            lo, hi = float(lim.get("lower", "0")), float(lim.get("upper", "0"))
+            if lo > hi:
+                raise ValueError(f"{at}: limits must be finite with lower <= upper, got {lim.get('lower')} .. "
+                                 f"{lim.get('upper')}")
+
+
 def _limits(j) -> Tuple[float, float]:
     if j.get("type") == "continuous":
         return -math.pi, math.pi
@@ -312,6 +348,7 @@ def normalise_urdf(urdf: str, cfg: dict, source: str, package_dirs=None) -> Tupl
     _check_keys(couplings, tuple(couplings) if isinstance(couplings, Mapping) else (), "couplings", where)
 
     root = _parse_urdf(urdf)
+    _check_joint_values(root, urdf)
     links = [l.get("name") for l in root.findall("link")]
     joints = {j.get("name"): j for j in root.findall("joint")}
     urdf_name = Path(urdf).name

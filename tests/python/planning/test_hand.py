@@ -154,6 +154,34 @@ def urdf(body, gcp=True):
     ("missing", urdf(revolute("j0", "base", "l0") + revolute("j1", "l0", "l1", '<mimic joint="gone"/>')),
      "'j1' mimics 'gone', which does not exist"),
     ("nogcp", urdf(revolute("j0", "base", "l0"), gcp=False), "no 'gcp' link"),
+    # collision geometry urdfdom cannot read: it drops the element with a log line, and the link
+    # would load with no shape (plans passing through that finger)
+    ("box2", urdf(revolute("j", "base", "l") + '<link name="f"><collision><geometry><box size="0.01 0.02"/>'
+                  '</geometry></collision></link><joint name="x" type="fixed"><parent link="l"/><child link="f"/></joint>'),
+     "link 'f': collision <box> needs size=\"x y z\" (three numbers)"),
+    ("cyl", urdf(revolute("j", "base", "l") + '<link name="f"><collision><geometry><cylinder radius="0.01"/>'
+                 '</geometry></collision></link><joint name="x" type="fixed"><parent link="l"/><child link="f"/></joint>'),
+     "link 'f': collision <cylinder> needs a radius and a length"),
+    ("capsule", urdf(revolute("j", "base", "l") + '<link name="f"><collision><geometry><capsule radius="0.01" '
+                     'length="0.05"/></geometry></collision></link><joint name="x" type="fixed"><parent link="l"/>'
+                     '<child link="f"/></joint>'),
+     "link 'f': unsupported collision geometry <capsule> (box, cylinder, sphere or mesh)"),
+    ("scale1", urdf(revolute("j", "base", "l") + '<link name="f"><collision><geometry><mesh filename="f.obj" '
+                    'scale="0.001"/></geometry></collision></link><joint name="x" type="fixed"><parent link="l"/>'
+                    '<child link="f"/></joint>'),
+     "link 'f': collision <mesh> scale must be three numbers"),
+    # a DoF that would load and never close
+    ("mimicblocks", urdf(revolute("j0", "base", "l0") + '<link name="l1"/><joint name="j1" type="revolute">'
+                         '<parent link="base"/><child link="l1"/><axis xyz="0 1 0"/><limit lower="-1" upper="0" '
+                         'effort="1" velocity="1"/><mimic joint="j0"/></joint>'),
+     "DoF 'j0' cannot close: q = 0 is open and +q closes, but joint 'j1' (a <mimic> of it, limits -1 .. 0) "
+     "allows it only up to 0"),
+    ("minusq", urdf('<link name="l"/><joint name="j" type="revolute"><parent link="base"/><child link="l"/>'
+                    '<axis xyz="0 1 0"/><limit lower="-1" upper="0" effort="1" velocity="1"/></joint>'),
+     "no DoF can close: q = 0 is open and +q closes"),
+    ("nogeom", urdf(revolute("j", "base", "l") + '<link name="f"><collision><origin xyz="0 0 0"/></collision>'
+                    '</link><joint name="x" type="fixed"><parent link="l"/><child link="f"/></joint>'),
+     "link 'f': collision without <geometry>"),
 ])
 def test_bad_urdfs_raise_clear_errors(tmp_path, tag, text, message):
     path = tmp_path / f"{tag}.urdf"

@@ -490,3 +490,36 @@ def test_on_a_table_no_mesh_hull_of_a_planned_grasp_goes_below_it(gripper):
         float(np.min((gs.poses[g] @ T @ np.c_[np.asarray(s.vertices), np.ones(len(s.vertices))].T)[2]))
         for g in ok for s, T in zip(hand.collision_shapes, hand.shape_poses(gs.joint_values[g])))
     assert lowest >= -1e-9, lowest
+
+
+def test_a_urdf_in_the_working_folder_loads_whatever_its_extension(gripper, tmp_path, monkeypatch):
+    # "kg2.xml" or "TRI.URDF" given without a folder is that file, not a bundled hand's name.
+    urdf, toml = gripper
+    monkeypatch.chdir(urdf.parent)
+    for name in ("tri_gripper.xml", "TRI_GRIPPER.URDF"):
+        (urdf.parent / name).write_text(urdf.read_text())
+        hand = load_hand(name, config=toml)
+        assert hand.name == "tri_gripper" and hand.num_dofs == load_hand(urdf, config=toml).num_dofs
+
+
+@pytest.mark.parametrize("edit, message", [
+    (("<origin xyz=\"0.045 0.02 0.04\" rpy=\"0 0 0\"/>", "<origin xyz=\"${x} 0.02 0.04\"/>"),
+     "joint 'finger_a_joint': <origin xyz=\"${x} 0.02 0.04\"> must be three numbers (a xacro expression: "
+     "run xacro on the file first)"),
+    (("<origin xyz=\"0.045 0.02 0.04\" rpy=\"0 0 0\"/>", "<origin xyz=\"0.045 0.02 0.04\" rpy=\"0 0\"/>"),
+     "joint 'finger_a_joint': <origin rpy=\"0 0\"> must be three numbers"),
+    (("<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 1\"/>"), "joint 'finger_a_joint': <axis xyz=\"0 1\"> must be three numbers"),
+    (("<mimic joint=\"finger_a_joint\" multiplier=\"1\"", "<mimic joint=\"finger_a_joint\" multiplier=\"abc\""),
+     "joint 'finger_b_joint': <mimic multiplier=\"abc\"> must be a number"),
+    (("lower=\"-0.05\" upper=\"0.8\"", "lower=\"0.8\" upper=\"-0.05\""),
+     "joint 'thumb_joint': limits must be finite with lower <= upper, got 0.8 .. -0.05"),
+])
+def test_bad_urdf_values_name_the_file_joint_and_attribute(gripper, edit, message):
+    # with a hand file the URDF is rewritten in Python: its numbers are checked first, as the C++
+    # loader checks them without one (inverted limits are refused, not sorted into a range)
+    urdf, toml = gripper
+    old, new = edit
+    text = urdf.read_text()
+    assert old in text
+    urdf.write_text(text.replace(old, new, 1))
+    assert errors_of(urdf, toml) == f"{urdf}: {message}"
