@@ -121,7 +121,8 @@ def main(argv=None):
     ap.add_argument("--hand", default="armar3_right",
                     help="a bundled hand in matgrasp's conventions (armar3_right, barrett_bh8_282, robotiq_2f85, "
                          "parallel_jaw) or such a URDF path")
-    ap.add_argument("--patch-grid", type=int, default=0, help="plan with patch contacts (flat pads: 3)")
+    ap.add_argument("--patch-grid", type=int, default=-1,
+                    help="plan with N x N patch contacts (default -1: the hand's own, 3 for a gripper, else 0)")
     ap.add_argument("--plan-mu", type=float, default=PLANNER_MU,
                     help="the friction coefficient the planner's force-closure test assumes (default: its own, %(default)s)")
     ap.add_argument("--contact-distance", type=float, default=None, metavar="M",
@@ -156,7 +157,9 @@ def main(argv=None):
     contact = {} if args.torsional is None else dict(condim=4, torsional=args.torsional)
     settings = {f: PhysicsSettings(friction=f, **contact) for f in frictions}
     s0 = settings[frictions[0]]
-    print(f"hand {args.hand}, patch_grid {args.patch_grid}" +
+    used = matgrasp._core._resolved_patch_grid(matgrasp.load_hand(args.hand),
+                                               matgrasp.planning.trial.trial_options(patch_grid=args.patch_grid))
+    print(f"hand {args.hand}, patch_grid {used}" +
           (f", planned with torsional friction {args.plan_torsional:g} m" if args.plan_torsional is not None else "") +
           (f", contact band {args.contact_distance:g} m" if args.contact_distance is not None else "") + f"; close {args.close}, frictions {frictions} (planned at mu {args.plan_mu:g}), " +
           (f"pre-grasp {args.open_by:g} rad short, " if args.open_by is not None else "from open, ") +

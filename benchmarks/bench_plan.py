@@ -4,8 +4,8 @@
     python benchmarks/bench_plan.py [--hand armar3_right barrett_bh8_282 ...] [--size 0.12] [--bundled]
 
 Unitless meshes are scaled to a largest extent of --size metres; the YCB scans are in metres.
-The grippers with flat pads plan with patch contacts (patch_grid 3, as docs/hands.md says to);
---patch-grid overrides it for every hand. Prints per hand a Markdown table: candidates,
+Each hand plans with its own patch_grid (3 for the grippers' flat pads, 0 for round fingertips,
+the planner's default); --patch-grid overrides it for every hand. Prints per hand a Markdown table: candidates,
 force-closure grasps, best and median epsilon, per-stage times (wall) and the grasp test's
 candidates per second; then one summary row per hand: planning s per object (wall, median and
 largest, and the process's CPU s), force-closure grasps per second of planning.
@@ -22,16 +22,14 @@ from matgrasp.resources import bundled_objects
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 YCB = {"banana", "mug", "mustard_bottle", "power_drill"}
-#: Hands whose fingers end in flat pads: planned with patch contacts (docs/hands.md).
-FLAT_PADS = {"robotiq_2f85": 3, "parallel_jaw": 3}
-
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--meshes", default=str(ROOT.parent / "shared" / "meshes"))
     p.add_argument("--bundled", action="store_true", help="the bundled objects instead of --meshes")
     p.add_argument("--hand", nargs="+", default=["armar3_right"])
-    p.add_argument("--patch-grid", type=int, default=None, help="for every hand (default: 3 for flat pads, else 0)")
+    p.add_argument("--patch-grid", type=int, default=-1, help="for every hand (default -1: each hand's own, 3 for a "
+                   "gripper's flat pads, else 0)")
     p.add_argument("--size", type=float, default=0.12)
     p.add_argument("--quick", action="store_true", help="tiny inputs (seconds): a smoke test that the benchmark still runs, no figure")
     a = p.parse_args()
@@ -48,7 +46,7 @@ def main():
     summary = []
     for name in a.hand:
         hand = matgrasp.load_hand(name)
-        patch = FLAT_PADS.get(name, 0) if a.patch_grid is None else a.patch_grid
+        patch = int(matgrasp._core._resolved_patch_grid(hand, matgrasp.planning.trial.trial_options(patch_grid=a.patch_grid)))
         print(f"\n## {name} (patch_grid {patch})\n")
         print("| mesh | triangles | spheres | candidates (axis / rim) | force closure | best eps | median eps "
               "| MAT s | test s | total s | candidates/s |")

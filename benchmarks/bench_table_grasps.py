@@ -54,7 +54,8 @@ def main(argv=None):
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--hands", nargs="*", default=["armar3_right", "robotiq_2f85", "barrett_bh8_282"])
     ap.add_argument("--patch-grid", type=int, default=None,
-                    help="patch contacts for every hand but ARMAR's (default 3, as the grippers are run)")
+                    help="N x N patch contacts for every hand (default: each hand's own, 3 for a gripper, 0 "
+                         "for the others, as planning does)")
     ap.add_argument("--max-seeds", type=int, default=None,
                     help="seeds per table (default: plan_for_placement's, every seed where few grasps hold)")
     ap.add_argument("--names", nargs="*", default=None,
@@ -86,7 +87,9 @@ def main(argv=None):
     summary = []
     for hand_name in args.hands:
         hand = matgrasp.load_hand(hand_name)
-        grid = 0 if hand_name.startswith("armar3") else (3 if args.patch_grid is None else args.patch_grid)
+        # the hand's own patch_grid unless given: 3 for a gripper, 0 for a hand with round fingertips
+        grid = -1 if args.patch_grid is None else args.patch_grid
+        grid = int(matgrasp._core._resolved_patch_grid(hand, matgrasp.planning.trial.trial_options(patch_grid=grid)))
         print(f"\n{hand_name} (patch_grid {grid})\n| table | FC stopped on the table (tried) | FC lifted off it (tried) |")
         print("|---|---|---|")
         before, after, secs = [], [], [0.0, 0.0]

@@ -113,7 +113,8 @@ def main(argv=None):
     ap.add_argument("--hand", default=ARMAR_HAND,
                     help="another bundled hand or URDF: executed floating (matgrasp.execution.floating; no arm, "
                          "so --condition does not apply)")
-    ap.add_argument("--patch-grid", type=int, default=None, help="plan with patch contacts (the grippers: 3)")
+    ap.add_argument("--patch-grid", type=int, default=None,
+                    help="plan with N x N patch contacts (default: the hand's own, 3 for a gripper, else 0)")
     ap.add_argument("--quick", action="store_true", help="one bundled object, one drop, open loop (seconds): a smoke test")
     args = ap.parse_args(argv)
     if args.quick:

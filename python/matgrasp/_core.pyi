@@ -1389,7 +1389,7 @@ class GraspTrialOptions:
     @property
     def patch_grid(self) -> int:
         """
-        0 = point contacts; n = n x n grid per touching box face
+        0 = point contacts; n = n x n grid per touching flat face (box, mesh hull); -1 = the hand's own (3 for a gripper, 0 otherwise)
         """
     @patch_grid.setter
     def patch_grid(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -1650,6 +1650,10 @@ def _points_inside(mesh: TriangleMesh, points: typing.Annotated[numpy.typing.Arr
 def _refine_contour_pose(model: ContourModel, pose: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 4]"], views: list, iterations: typing.SupportsInt | typing.SupportsIndex, max_model_points: typing.SupportsInt | typing.SupportsIndex, damping: typing.SupportsFloat | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"], float, int, int]:
     """
     (pose (4, 4), rms px, inliers, iterations): matgrasp.perception.refine.refine_pose's loop
+    """
+def _resolved_patch_grid(hand: HandModel, options: GraspTrialOptions) -> int:
+    """
+    the patch_grid a trial of this hand uses: options.patch_grid, or for -1 the hand's own
     """
 def _sample_surface(mesh: TriangleMesh, count: typing.SupportsInt | typing.SupportsIndex, options: SamplingOptions) -> SurfaceSamples:
     ...
