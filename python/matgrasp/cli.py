@@ -169,7 +169,7 @@ def cmd_plan(args) -> int:
     out.parent.mkdir(parents=True, exist_ok=True)  # checked writable before the work
     print(f"saved {gs.save(out)}")
     from matgrasp.planning.diagnosis import why_no_grasp
-    why = why_no_grasp(gs, mesh)
+    why = why_no_grasp(gs, mesh, hand=_hand(args))  # the hand as loaded: a recorded URDF may need its hand file
     for line in why:
         print(f"failed: {line}" if line is why[0] else f"  {line}")
     return EXIT_FAILED if why else EXIT_OK
@@ -220,8 +220,15 @@ def cmd_export(args) -> int:
         raise ValueError("--frame names the object's frame in MoveIt messages (--format moveit); CSV rows and "
                          "GraspIt worlds are in the object frame itself")
     options = {}
-    if args.format != "csv" and args.hand:
-        options["hand"] = args.hand
+    if args.hand_config:
+        # as `plan` loads it: --hand (default: the URDF the set records) with this hand file
+        args.hand = args.hand or (gs.info.get("hand") or {}).get("source")
+        if not args.hand:
+            raise ValueError("--hand-config: the grasp set records no hand URDF; give it with --hand PATH.urdf")
+        options["hand"] = _hand(args)
+    elif args.hand:
+        options["hand"] = args.hand  # a set planned with a hand file says so if this loads without it
+    # else: the hand as the set records it (URDF and hand file), loaded where the format needs it
     if args.format == "moveit":
         options.update(frame=args.frame, ros=args.ros)
     if args.format == "graspit":
@@ -375,7 +382,11 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--grasp", type=int, default=None, metavar="N",
                     help="graspit with a .xml output: the index of the grasp to write (none: the best)")
     sp.add_argument("--hand", default=None,
-                    help="moveit / graspit: the hand (bundled name or URDF) when the set's recorded one does not load")
+                    help="the hand (bundled name or URDF) when the set's recorded one does not load (csv needs it "
+                         "only for a set planned with a hand file)")
+    sp.add_argument("--hand-config", default=None, metavar="PATH.toml",
+                    help="the hand file of a URDF written to other conventions (docs/hands.md), as for `plan`; "
+                         "default: the one the set records; without --hand, for the set's recorded URDF")
     sp.add_argument("--graspit-robot", default=None, metavar="PATH",
                     help="graspit: the robot file relative to $GRASPIT (none: models/robots/HAND/HAND.xml)")
     sp.add_argument("--graspit-object", default=None, metavar="PATH",

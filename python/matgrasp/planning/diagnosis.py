@@ -66,9 +66,10 @@ def why_no_grasp(grasp_set, mesh, hand: Optional[_core.HandModel] = None) -> Lis
                      "(Placement(base=...)), or a smaller hand")
     elif top == "no_contact":
         thin = float(np.min(extent))
-        lines.append(f"try: the fingers close without touching in {counts[top]} of {n} trials: at "
-                     f"{100 * thin:.1f} cm the object is "
-                     + ("smaller than this hand grasps well; " if palm is not None and thin < 0.25 * palm[1] else "")
+        small = palm is not None and thin < 0.25 * palm[1]
+        lines.append(f"try: the fingers close without touching in {counts[top]} of {n} trials"
+                     + (f": at {100 * thin:.1f} cm the object is smaller than this hand grasps well; " if small
+                        else "; ")
                      + "max_seeds=None (every candidate) or a smaller hand")
     elif top == "not_force_closure":
         lines.append(f"try: {counts[top]} of {n} grasps touch but do not resist every wrench: a higher friction "

@@ -6,9 +6,15 @@ docs/frames.md): CSV and MoveIt in metres with a quaternion (x, y, z, w), GraspI
 millimetres with a quaternion (w, x, y, z). Quaternions have w >= 0. By default only the
 force-closure grasps are written, best epsilon first (``export_order``); ``all=True`` writes
 every grasp, force-closure ones first, each ranked by epsilon. Each row, message or world
-names the grasp's index in the set. Files are written atomically (``matgrasp.fileio``): a
-failed export leaves the old file or none, never a part of one. Bad input raises ValueError
-naming the problem.
+names the grasp's index in the set.
+
+Joint values are written as the hand's URDF states them, under its joint names: for a hand
+loaded with a hand file (a URDF of other conventions, docs/hands.md) the planned DoF values
+(q = 0 open, +q closes) are mapped back with ``hand_description(hand).urdf_joint_values``; a
+hand in matgrasp's conventions (the bundled ones but allegro_right) maps 1:1.
+
+Files are written atomically (``matgrasp.fileio``): a failed export leaves the old file or
+none, never a part of one. Bad input raises ValueError naming the problem.
 """
 
 from __future__ import annotations
@@ -96,7 +102,7 @@ def approach_in_hand(grasp_set, g: int) -> np.ndarray:
 
 # --- CSV ---------------------------------------------------------------------------------------
 
-def csv_text(grasp_set, all: bool = False) -> str:  # noqa: A002
+def csv_text(grasp_set, all: bool = False, hand=None) -> str:  # noqa: A002
     """The CSV ``export_csv`` writes, as a string."""
     import csv
     import io
@@ -108,20 +114,26 @@ def csv_text(grasp_set, all: bool = False) -> str:  # noqa: A002
     out = io.StringIO()
     w = csv.writer(out, lineterminator="\n")
     w.writerow([*CSV_POSE_COLUMNS, *gs.dof_names, *CSV_QUALITY_COLUMNS])
+    # The hand is needed only to map DoF values to a hand file's URDF; a set planned without
+    # one maps 1:1 and exports without its hand loaded.
+    urdf = _urdf_values(gs, _hand_of(gs, hand) if hand is not None or _recorded_config(gs) else None)
     for g in export_order(gs, all):
-        w.writerow([int(g), *map(_num, pose_quaternion(gs.poses[g])), *map(_num, gs.joint_values[g]),
+        q = urdf(gs.joint_values[g])
+        w.writerow([int(g), *map(_num, pose_quaternion(gs.poses[g])), *(_num(q[n]) for n in gs.dof_names),
                     _num(gs.epsilon[g]), _num(gs.volume[g]), int(bool(gs.force_closure[g])), str(gs.status[g]),
                     _num(gs.robustness[g])])
     return out.getvalue()
 
 
-def export_csv(grasp_set, path, all: bool = False) -> str:  # noqa: A002
+def export_csv(grasp_set, path, all: bool = False, hand=None) -> str:  # noqa: A002
     """Write one row per grasp to ``path`` (.csv): index (in the set), x y z (m) and qx qy qz
-    qw of the hand base in the object frame, one column per DoF (radians or metres, named by
-    ``dof_names``), epsilon, volume (nan where not computed), force_closure (1/0), status,
+    qw of the hand base in the object frame, one column per DoF (named by ``dof_names``, the
+    URDF's actuated joints; the URDF's joint value in radians or metres, see the module's
+    docstring), epsilon, volume (nan where not computed), force_closure (1/0), status,
     robustness (nan where not computed). Floats are written so they read back exactly.
+    ``hand``: as in ``moveit_grasps``; loaded only for a set planned with a hand file.
     Returns the path."""
-    return export_grasps(grasp_set, path, "csv", all=all)[0]
+    return export_grasps(grasp_set, path, "csv", all=all, hand=hand)[0]
 
 
 # --- ROS / MoveIt ------------------------------------------------------------------------------
@@ -137,7 +149,12 @@ def moveit_grasps(grasp_set, all: bool = False, frame: str = "object", hand=None
     the object's frame in the planning scene. pre_grasp_posture: the hand open, as the set's
     ``approach_joint_values`` where it has them, else ``hand.open_preshape()`` (q = 0 for the
     bundled hands); grasp_posture: the planned joint values; both reached in
-    ``ExecutionOptions.close_time`` seconds. pre_grasp_approach: the
+    ``ExecutionOptions.close_time`` seconds. Both postures name the URDF's joints with the
+    URDF's values: a hand in matgrasp's conventions its DoFs (MoveIt sets their ``<mimic>``
+    joints); a hand loaded with a hand file every movable joint of its URDF, because a joint
+    the hand file holds open or couples is a free joint to MoveIt and must be commanded, and
+    listing a ``<mimic>`` joint is harmless (MoveIt sets it from its leader; its pick-and-place
+    tutorial lists both finger joints of the panda). pre_grasp_approach: the
     approach direction in the hand base frame (header frame = the hand's root link),
     ``pregrasp_distance`` (default ``ExecutionOptions.pregrasp_distance``) desired and
     ``min_distance`` (default the shortest of ``ExecutionOptions.pregrasp_fallbacks``, the
@@ -148,7 +165,9 @@ def moveit_grasps(grasp_set, all: bool = False, frame: str = "object", hand=None
     always lifts that far). grasp_quality: epsilon. max_contact_force: newtons, <= 0 leaves it
     to MoveIt (disabled). allowed_touch_objects: default ``[frame]`` (the collision object
     usually shares the object frame's name). ros: 1 (durations as secs/nsecs) or 2
-    (sec/nanosec). hand: the HandModel (default: loaded from the set's ``info["hand"]["source"]``).
+    (sec/nanosec). hand: the HandModel (default: loaded as the set records it,
+    ``info["hand"]["source"]`` with its hand file ``info["hand"]["config"]`` where it has one;
+    a name or URDF path is loaded without a hand file).
     """
     from matgrasp.execution.sequence import ExecutionOptions  # the execution's numbers, read not repeated
 
@@ -187,6 +206,8 @@ def moveit_grasps(grasp_set, all: bool = False, frame: str = "object", hand=None
     approach_q = getattr(gs, "approach_joint_values", None)
     if approach_q is None or np.shape(approach_q) != np.shape(gs.joint_values):
         approach_q = np.tile(hand.open_preshape(), (len(gs), 1))
+    urdf = _urdf_values(gs, hand)
+    names = _posture_joints(gs, hand)
     messages = []
     for g in export_order(gs, all):
         p = pose_quaternion(gs.poses[g])
@@ -197,8 +218,8 @@ def moveit_grasps(grasp_set, all: bool = False, frame: str = "object", hand=None
             up_frame, up = base, -a
         messages.append({
             "id": f"grasp_{int(g)}",
-            "pre_grasp_posture": _posture(gs.dof_names, [float(v) for v in approach_q[g]], duration),
-            "grasp_posture": _posture(gs.dof_names, [float(v) for v in gs.joint_values[g]], duration),
+            "pre_grasp_posture": _posture(names, _at(urdf(approach_q[g]), names), duration),
+            "grasp_posture": _posture(names, _at(urdf(gs.joint_values[g]), names), duration),
             "grasp_pose": {"header": {"frame_id": frame},
                            "pose": {"position": dict(zip("xyz", map(float, p[:3]))),
                                     "orientation": dict(zip("xyzw", map(float, p[3:])))}},
@@ -243,6 +264,12 @@ def graspit_world(grasp_set, g: int, hand=None, robot_file: Optional[str] = None
     origin (world = object frame), the hand as the robot at the grasp's pose, in GraspIt's
     units: ``<fullTransform>(w x y z)[x y z]</fullTransform>`` with the translation in
     millimetres, ``<dofValues>`` in the set's DoF order (radians; prismatic DoFs in mm).
+    GraspIt's dofValues are in its robot model's own DoF coordinates, and matgrasp writes no
+    such model: the one a user has is made from the hand's URDF (urdf2graspit, or by hand),
+    whose joints read the URDF's values, so each DoF is written as its URDF joint's value
+    (``hand_description(hand).urdf_joint_values`` for a hand file's hand, 1:1 otherwise), not
+    matgrasp's normalised q; joints a hand file holds open are named, with their values, in
+    the world's comment.
     robot_file / object_file: the paths GraspIt resolves against $GRASPIT (defaults
     ``models/robots/<hand name>/<hand name>.xml`` and ``models/objects/<mesh stem>.xml``); a
     GraspIt robot model of the hand with the same DoF order and base frame is needed to open it."""
@@ -259,13 +286,14 @@ def graspit_world(grasp_set, g: int, hand=None, robot_file: Optional[str] = None
         src = (gs.info.get("object") or {}).get("source") or "object"
         object_file = f"models/objects/{pathlib.Path(str(src)).stem}.xml"
     prismatic = _prismatic_dofs(hand)
-    dofs = [v * 1000.0 if p else v for v, p in zip(map(float, gs.joint_values[g]), prismatic)]
+    urdf = _urdf_values(gs, hand)(gs.joint_values[g])
+    dofs = [urdf[n] * 1000.0 if p else urdf[n] for n, p in zip(gs.dof_names, prismatic)]
     p = pose_quaternion(gs.poses[g])
     t_mm, q = p[:3] * 1000.0, p[3:]
     transform = (f"({q[3]:+.15f} {q[0]:+.15f} {q[1]:+.15f} {q[2]:+.15f})"
                  f"[{t_mm[0]:+.9f} {t_mm[1]:+.9f} {t_mm[2]:+.9f}]")
     comment = (f"matgrasp {_version()}: grasp {int(g)} of {len(gs)}, {gs.status[g]}, epsilon "
-               f"{float(gs.epsilon[g]):.6g}; dofs {' '.join(gs.dof_names)}")
+               f"{float(gs.epsilon[g]):.6g}; dofs {' '.join(gs.dof_names)}" + _held_note(hand))
     return "\n".join([
         '<?xml version="1.0" ?>',
         "<world>",
@@ -310,9 +338,10 @@ def export_texts(grasp_set, path, format: str, all: bool = False, make_folders: 
         raise ValueError(f"format: expected one of {', '.join(FORMATS)}, got {format!r}")
     gs = _checked(grasp_set)
     if format == "csv":
-        if options:
-            raise ValueError(f"CSV export takes no options, got {', '.join(sorted(options))}")
-        return {_file_path(path, (".csv",), "CSV", make_folders): csv_text(gs, all)}
+        unknown = set(options) - {"hand"}
+        if unknown:
+            raise ValueError(f"CSV export takes no options but hand, got {', '.join(sorted(unknown))}")
+        return {_file_path(path, (".csv",), "CSV", make_folders): csv_text(gs, all, hand=options.get("hand"))}
     if format == "moveit":
         out = _file_path(path, (".yaml", ".yml"), "YAML", make_folders)
         return {out: moveit_text(gs, all, **options)}
@@ -359,23 +388,78 @@ def _checked(grasp_set):
     return grasp_set._check()
 
 
+def _recorded_config(gs) -> Optional[str]:
+    """The hand file the set's hand was loaded with (a path, or "config dict"); None without."""
+    return (gs.info.get("hand") or {}).get("config") or None
+
+
 def _hand_of(gs, hand):
     """The hand the set was planned with: ``hand`` (checked against the set) or the URDF its
-    provenance names."""
-    from matgrasp.planning.hand import load_hand
+    provenance names, loaded with the hand file it records."""
+    from matgrasp.planning.hand import hand_description, load_hand
+    config = _recorded_config(gs)
     if hand is None:
         src = (gs.info.get("hand") or {}).get("source")
         if not src:
             raise ValueError("the grasp set records no hand (info['hand']['source']): pass hand= (--hand)")
+        if config == "config dict":
+            raise ValueError(f"the grasp set's hand {src} was loaded with a hand file given as a dict, which the set "
+                             "does not record: pass hand= (a HandModel loaded with it; --hand-config PATH.toml)")
         try:
-            hand = load_hand(src)
+            hand = load_hand(src, config=config)
         except (ValueError, OSError) as e:
-            raise ValueError(f"the grasp set's hand {src} does not load ({e}): pass hand= (--hand)") from None
+            with_file = f" with its hand file {config}" if config else ""
+            raise ValueError(f"the grasp set's hand {src}{with_file} does not load ({e}): pass hand= "
+                             "(--hand, --hand-config)") from None
     elif isinstance(hand, (str, os.PathLike)):
-        hand = load_hand(hand)
+        try:
+            hand = load_hand(hand)
+        except (ValueError, OSError) as e:
+            if not config:
+                raise
+            raise ValueError(f"{e} (the grasp set was planned with the hand file {config}: pass a hand loaded with "
+                             "it, load_hand(urdf, config=...) or --hand-config)") from None
     if list(hand.dof_names) != list(gs.dof_names):
         raise ValueError(f"hand {hand.name!r}: its DoFs {list(hand.dof_names)} are not the set's {list(gs.dof_names)}")
+    if config and hand_description(hand) is None:
+        # the set's values are that file's normalised DoFs: written 1:1 they would be wrong on the robot
+        raise ValueError(f"hand {hand.name!r} was loaded without a hand file, but the grasp set was planned with "
+                         f"the hand file {config}: load it with load_hand(urdf, config=...) (--hand-config)")
     return hand
+
+
+def _urdf_values(gs, hand):
+    """A function of a (num_dofs,) row of the set's DoF values giving {URDF joint: URDF value}:
+    through the hand's description where it was loaded with a hand file, else 1:1."""
+    from matgrasp.planning.hand import hand_description
+    d = None if hand is None else hand_description(hand)
+    if d is None:
+        return lambda q: {n: float(v) for n, v in zip(gs.dof_names, q)}
+    return lambda q: {n: float(v) for n, v in d.urdf_joint_values(np.asarray(q, dtype=float)).items()}
+
+
+def _posture_joints(gs, hand) -> List[str]:
+    """The joints a MoveIt posture names: the DoFs, or with a hand file every movable URDF
+    joint, in the URDF's order (see ``moveit_grasps``)."""
+    from matgrasp.planning.hand import hand_description
+    d = hand_description(hand)
+    if d is None:
+        return list(gs.dof_names)
+    order = [j.name for j in hand.joints]
+    return sorted(d.joints, key=lambda n: (order.index(n) if n in order else len(order), n))
+
+
+def _held_note(hand) -> str:
+    """'; held open by the hand file: j = v ...' for the joints a hand file holds ('' if none)."""
+    from matgrasp.planning.hand import hand_description
+    d = hand_description(hand)
+    held = [] if d is None else [j for j in d.joints.values() if j.leader is None and j.close == 0]
+    return ("; held open by the hand file (URDF values): " + " ".join(f"{j.name}={j.open:.12g}" for j in held)
+            if held else "")
+
+
+def _at(values: Dict[str, float], names) -> List[float]:
+    return [float(values[n]) for n in names]
 
 
 def _prismatic_dofs(hand) -> List[bool]:
