@@ -314,7 +314,7 @@ def _check_joint_values(root, urdf: str) -> None:
                     continue
                 values = numbers(text)
                 if values is None or len(values) != count:
-                    need = "three numbers" if count == 3 else "a number"
+                    need = "three numbers" if count == 3 else "a finite number"
                     hint = " (a xacro expression: run xacro on the file first)" if "$" in text else ""
                     raise ValueError(f'{at}: <{tag} {attr}="{text}"> must be {need}{hint}')
         lim = j.find("limit")
@@ -408,6 +408,10 @@ def normalise_urdf(urdf: str, cfg: dict, source: str, package_dirs=None) -> Tupl
                                   f"({'upper' if close > 0 else 'lower'} = {hi if close > 0 else lo!r}) when open")
         else:
             up, down = hi - open_, open_ - lo
+            if hi - lo <= 0:
+                raise ValueError(f"{urdf}: joint '{name}': its limits {lo!r} .. {hi!r} leave it no motion (a "
+                                 f"revolute or prismatic joint needs <limit lower=... upper=...>; URDF reads a "
+                                 f"missing one as 0), or hold it with {key}.close = 0")
             if abs(up - down) <= 1e-9 * max(1.0, up + down):
                 raise ValueError(f"{where.config}: {key}.close: needed: the joint's limits {lo!r} .. {hi!r} in {urdf} "
                                  f"are symmetric about its open value {open_!r}, so its closing direction "

@@ -510,9 +510,14 @@ def test_a_urdf_in_the_working_folder_loads_whatever_its_extension(gripper, tmp_
      "joint 'finger_a_joint': <origin rpy=\"0 0\"> must be three numbers"),
     (("<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 1\"/>"), "joint 'finger_a_joint': <axis xyz=\"0 1\"> must be three numbers"),
     (("<mimic joint=\"finger_a_joint\" multiplier=\"1\"", "<mimic joint=\"finger_a_joint\" multiplier=\"abc\""),
-     "joint 'finger_b_joint': <mimic multiplier=\"abc\"> must be a number"),
+     "joint 'finger_b_joint': <mimic multiplier=\"abc\"> must be a finite number"),
     (("lower=\"-0.05\" upper=\"0.8\"", "lower=\"0.8\" upper=\"-0.05\""),
      "joint 'thumb_joint': limits must be finite with lower <= upper, got 0.8 .. -0.05"),
+    (("lower=\"-0.05\" upper=\"0.8\"", "lower=\"-inf\" upper=\"0.8\""),
+     "joint 'thumb_joint': <limit lower=\"-inf\"> must be a finite number"),
+    (("<limit lower=\"-0.8\" upper=\"0.05\"", "<limit"),
+     "joint 'finger_a_joint': its limits 0.0 .. 0.0 leave it no motion (a revolute or prismatic joint needs "
+     "<limit lower=... upper=...>; URDF reads a missing one as 0), or hold it with joints.finger_a_joint.close = 0"),
 ])
 def test_bad_urdf_values_name_the_file_joint_and_attribute(gripper, edit, message):
     # with a hand file the URDF is rewritten in Python: its numbers are checked first, as the C++
