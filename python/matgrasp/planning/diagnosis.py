@@ -18,12 +18,16 @@ def hand_size(hand: _core.HandModel) -> np.ndarray:
     corners = np.array([[sx, sy, sz] for sx in (-0.5, 0.5) for sy in (-0.5, 0.5) for sz in (-0.5, 0.5)])
     pts = []
     for pose, shape in zip(hand.shape_poses(hand.open_preshape()), hand.collision_shapes):
+        R, t = np.asarray(pose)[:3, :3], np.asarray(pose)[:3, 3]
+        if shape.type.name == "mesh":  # its hull's own vertices: a mesh's frame need not be its centre
+            pts.append(np.asarray(shape.vertices, dtype=float) @ R.T + t)
+            continue
         size = np.asarray(shape.size, dtype=float)
         if shape.type.name == "cylinder":  # (radius, length): its bounding box
             size = np.array([2 * size[0], 2 * size[0], size[1]])
         elif shape.type.name == "sphere":
             size = np.full(3, 2 * size[0])
-        pts.append((corners * size) @ np.asarray(pose)[:3, :3].T + np.asarray(pose)[:3, 3])
+        pts.append((corners * size) @ R.T + t)
     return np.ptp(np.vstack(pts), axis=0)
 
 

@@ -528,3 +528,20 @@ def test_bad_urdf_values_name_the_file_joint_and_attribute(gripper, edit, messag
     assert old in text
     urdf.write_text(text.replace(old, new, 1))
     assert errors_of(urdf, toml) == f"{urdf}: {message}"
+
+
+def test_hand_size_of_an_off_centre_mesh_is_its_hull(tmp_path):
+    # A pad mesh written from its corner (0..10 x 0..20 x 0..50 mm) with the collision origin
+    # moved back by half of it is the bundled jaw's pad exactly: the no-grasp hint's hand size
+    # must be the same, 120 x 40 x 90 mm (it took the mesh's extents about its frame's origin).
+    from matgrasp.planning.diagnosis import hand_size
+    from matgrasp.resources import data_dir
+    write_stl(tmp_path / "pad.stl", box_corners((0, 0, 0), (0.01, 0.02, 0.05)), BOX_FACES)
+    text = (data_dir() / "hands" / "parallel_jaw.urdf").read_text()
+    for old, new in (('<origin xyz="0.005 0 0.025" rpy="0 0 0"/>', '<origin xyz="0 -0.01 0" rpy="0 0 0"/>'),
+                     ('<origin xyz="-0.005 0 0.025" rpy="0 0 0"/>', '<origin xyz="-0.01 -0.01 0" rpy="0 0 0"/>')):
+        assert text.count(old) == 1
+        text = text.replace(old, new)
+    (tmp_path / "jaw.urdf").write_text(text.replace('<box size="0.010 0.020 0.050"/>', '<mesh filename="pad.stl"/>'))
+    np.testing.assert_allclose(hand_size(load_hand(tmp_path / "jaw.urdf")), [0.12, 0.04, 0.09], atol=1e-12)
+    np.testing.assert_allclose(hand_size(load_hand("parallel_jaw")), [0.12, 0.04, 0.09], atol=1e-12)
