@@ -20,6 +20,7 @@ pushed over or away on the way in, as on the robot.
 from __future__ import annotations
 
 import dataclasses
+from pathlib import Path
 from typing import Any, Optional
 
 import numpy as np
@@ -27,11 +28,12 @@ import numpy as np
 from matgrasp.resources import data_dir
 from matgrasp.sim._mujoco import mujoco
 from matgrasp.planning.hand import SQUEEZE, closing_targets
-from matgrasp.sim.hand_mjcf import hand_actuators, hand_parts, parts_touching, to_xml
+from matgrasp.sim.hand_mjcf import hand_actuators, hand_parts, parts_touching, to_xml, use_planner_hulls
 from matgrasp.sim.objects import SimObject
 from matgrasp.sim.physics import (ROBOT_CONAFFINITY, ROBOT_CONTYPE, VISUAL_XML, WORLD_CONAFFINITY, WORLD_CONTYPE,
                                   PhysicsSettings)
-from matgrasp.sim.urdf_mjcf import GeomStyle, build_body_tree, matrix_quat, mimic_equalities, read_urdf
+from matgrasp.sim.urdf_mjcf import (RESERVED_BODY_NAMES, GeomStyle, body_names, build_body_tree, matrix_quat,
+                                   mimic_equalities, read_urdf)
 
 
 @dataclasses.dataclass
@@ -81,7 +83,19 @@ class FloatingHandRig:
         self.obj = obj
         self.dofs = [j.name for j in self.urdf.actuated_joints()]
         assets = _Assets()
-        hand_body = build_body_tree(self.urdf, assets.el, GeomStyle(ROBOT_CONTYPE, ROBOT_CONAFFINITY))
+        # the rig's own bodies keep their names; a hand link named as one of them (or "world",
+        # MuJoCo's) gets another body name (body_names)
+        reserved = RESERVED_BODY_NAMES + ("hand_mocap", "object")
+        self._body_of_link = body_names(self.urdf, reserved=reserved)
+        root = self._body_of_link[self.urdf.root]
+        hand_body = build_body_tree(self.urdf, assets.el, GeomStyle(ROBOT_CONTYPE, ROBOT_CONAFFINITY),
+                                    reserved=reserved)
+        # The base is the rig's handle, welded to the mocap body: it weighs the rig's 0.3 kg
+        # whatever the URDF's root link says (MuJoCo takes one <inertial> per body; the root's
+        # mass only sets how softly the weld holds, and the rig's numbers were measured with
+        # 0.3 kg), so a hand behaves the same with or without a root <inertial>.
+        for urdf_inertial in hand_body.findall("inertial"):
+            hand_body.remove(urdf_inertial)
         hand_body.insert(0, _el("freejoint", name="hand_free"))
         hand_body.insert(1, _el("inertial", pos="0 0 0.03", mass="0.3", diaginertia="4e-4 4e-4 4e-4"))
         obj_assets, obj_body, self.assets = obj.mjcf("object")
@@ -106,7 +120,7 @@ class FloatingHandRig:
 {to_xml([hand_body])}
 {obj_body}
 </worldbody>
-<equality><weld name="hand_weld" body1="hand_mocap" body2="{self.urdf.root}" solref="0.01 1"/>{to_xml(mimic_equalities(self.urdf))}</equality>
+<equality><weld name="hand_weld" body1="hand_mocap" body2="{root}" solref="0.01 1"/>{to_xml(mimic_equalities(self.urdf))}</equality>
 <actuator>{to_xml(hand_actuators(self.urdf, self.dofs, settings, max_effort=max_effort))}</actuator>
 </mujoco>"""
         self.xml = xml
@@ -114,13 +128,13 @@ class FloatingHandRig:
         self.data = mujoco.MjData(self.model)
         m = self.model
         self._obj_body = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "object")
-        self._hand_body = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, self.urdf.root)
+        self._hand_body = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, root)
         self._obj_qadr = m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "object_free")]
         self._hand_qadr = m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, "hand_free")]
         self._dof_qadr = np.array([m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, d)] for d in self.dofs])
         parts = hand_parts(self.urdf)
-        self._body_finger = {b: parts.get(mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, b) or "", "palm")
-                             for b in range(1, m.nbody) if b != self._obj_body}
+        self._body_finger = {mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, body): parts[link]
+                             for link, body in self._body_of_link.items()}
         self.mass = float(m.body_subtreemass[self._obj_body])
         self._renderer: Any = None                   # mujoco.Renderer of ``picture`` (made on first use)
         self._renderer_key: Optional[tuple] = None   # its (height, width)
@@ -421,29 +435,51 @@ def _hand_urdf(hand):
     hand by name, or a HandModel loaded with a hand file (load_hand(path, config=...)); a hand
     with a hand file (a bundled one such as allegro_right, or the HandModel's) is simulated as
     load_hand rewrites it (held joints fixed, +q closing, mesh paths resolved), so the rig's
-    DoFs are the planner's."""
+    DoFs are the planner's. Mesh collisions are simulated as the planner's convex hulls
+    (``use_planner_hulls``), so a hand given by its URDF alone is loaded with load_hand for them."""
     import os
     import tempfile
     from matgrasp.planning.hand import hand_description, load_hand
     if isinstance(hand, (str, os.PathLike)):
         hand = os.fspath(hand)
-        if hand.endswith(".urdf"):
-            return read_urdf(hand), None
-        if not (data_dir() / "hands" / f"{hand}.toml").is_file():
-            return read_urdf(data_dir() / "hands" / f"{hand}.urdf"), None
-        name, description = hand, hand_description(load_hand(hand))
+        if hand.endswith(".urdf") or not (data_dir() / "hands" / f"{hand}.toml").is_file():
+            source = Path(hand if hand.endswith(".urdf") else data_dir() / "hands" / f"{hand}.urdf")
+            urdf = read_urdf(source)
+            meshes = [str(g.mesh) for link in urdf.links.values() for g in link.collisions if g.kind == "mesh"]
+            if meshes:
+                here = source.resolve().parent   # load_hand's default package_dirs, given so package:// resolves
+                try:
+                    model = load_hand(source, package_dirs=[here, here.parent, here.parent.parent])
+                except ValueError as e:
+                    unreadable = [m for m in meshes if Path(m).suffix.lower() not in MUJOCO_MESH_FORMATS]
+                    if unreadable:
+                        raise ValueError(f"FloatingHandRig: {source}: MuJoCo cannot read {unreadable[0]}, and the "
+                                         f"planner's hull of it needs the hand to load ({e}); give the HandModel "
+                                         "(load_hand(path, config=...)) instead") from None
+                    # MuJoCo reads these files and collides each by its convex hull, the planner's shape
+                    return urdf, None
+                use_planner_hulls(urdf, model)
+            return urdf, None
+        name, model = hand, load_hand(hand)
+        description = hand_description(model)
         assert description is not None   # a bundled hand with a hand file is loaded with it
     else:
         description = hand_description(hand)
         if description is None:
             raise ValueError(f"FloatingHandRig: hand {getattr(hand, 'name', hand)!r} was loaded without a hand file; "
                              "give its URDF path or bundled name instead")
-        name = hand.name
+        name, model = hand.name, hand
     with tempfile.TemporaryDirectory() as folder:
         path = os.path.join(folder, f"{name}.urdf")
         with open(path, "w") as f:
             f.write(description.normalised_urdf)
-        return read_urdf(path), description.max_effort
+        urdf = read_urdf(path)
+    use_planner_hulls(urdf, model)
+    return urdf, description.max_effort
+
+
+#: Mesh files MuJoCo reads itself (its mesh decoders); the planner reads any format assimp does.
+MUJOCO_MESH_FORMATS = (".stl", ".obj", ".msh")
 
 
 def _outcome(rise, slip, closing_shift, touching, end_touch, min_rise, max_slip):

@@ -7,7 +7,8 @@ prismatic joint becomes a hinge or slide of that body about its axis with its li
 joint leaves the body welded to its parent; a ``<mimic>`` joint becomes a joint equality
 ``q = offset + multiplier q_master`` (MuJoCo's ``polycoef``). Collision boxes, cylinders,
 spheres and meshes become geoms; a link without geometry gets a tiny inertia so MuJoCo accepts
-it as a moving body.
+it as a moving body. A body is named as its link, except a link named as a body MuJoCo keeps for
+itself (``world``, the root of many Gazebo and MoveIt descriptions): ``body_names``.
 """
 
 from __future__ import annotations
@@ -32,6 +33,9 @@ class UrdfGeom:
     mesh: Optional[str] = None      # absolute path for kind == "mesh"
     scale: Tuple[float, float, float] = (1.0, 1.0, 1.0)
     rgba: Optional[Tuple[float, float, float, float]] = None
+    # mesh: (vertices (V, 3), faces (F, 3)) simulated instead of the file, scaled, in the geom's
+    # frame (the planner's convex hull: FloatingHandRig, hand_mjcf.use_planner_hulls); None: the file
+    hull: Optional[Tuple[np.ndarray, np.ndarray]] = None
 
 
 @dataclasses.dataclass
@@ -239,6 +243,27 @@ def _place(el: ET.Element, xyz, rpy) -> None:
         el.set("quat", fmt(matrix_quat(rpy_matrix(rpy))))
 
 
+#: Body names MuJoCo reserves: its world body is "world" ("repeated name 'world' in body" for a
+#: URDF link of that name).
+RESERVED_BODY_NAMES = ("world",)
+
+
+def body_names(model: UrdfModel, prefix: str = "", reserved=RESERVED_BODY_NAMES) -> Dict[str, str]:
+    """{link: MJCF body name}: ``prefix`` + the link's name, or, for a name in ``reserved``,
+    that name + ``_link`` (+ ``_`` until it is no other link's)."""
+    taken = {prefix + n for n in model.links} | set(reserved)
+    out = {}
+    for link in model.links:
+        name = prefix + link
+        if name in reserved:
+            name += "_link"
+            while name in taken:
+                name += "_"
+            taken.add(name)
+        out[link] = name
+    return out
+
+
 @dataclasses.dataclass
 class GeomStyle:
     """Contact filter and look of the generated geoms (MuJoCo's contype / conaffinity bits)."""
@@ -251,12 +276,14 @@ class GeomStyle:
 
 def build_body_tree(model: UrdfModel, assets: ET.Element, style: GeomStyle = GeomStyle(),
                     root: Optional[str] = None, prefix: str = "", joint_damping: float = 0.1,
-                    joint_armature: float = 0.001) -> ET.Element:
-    """The MJCF ``<body>`` of ``root`` (default: the URDF root link) with its subtree. Mesh
-    files are added to ``assets``. The root body gets no joint: the caller places it (fixed,
-    free or welded). Collision geometry is used for both contact and looks."""
+                    joint_armature: float = 0.001, reserved=RESERVED_BODY_NAMES) -> ET.Element:
+    """The MJCF ``<body>`` of ``root`` (default: the URDF root link) with its subtree, bodies
+    named by ``body_names(model, prefix, reserved)``. Meshes are added to ``assets``: a geom's
+    ``hull`` as vertex and face data, else its file. The root body gets no joint: the caller
+    places it (fixed, free or welded). Collision geometry is used for both contact and looks."""
     root = root or model.root
-    meshes: Dict[Tuple[str, Tuple[float, ...]], str] = {}
+    names = body_names(model, prefix, reserved)
+    meshes: Dict[Tuple[str, Tuple[float, ...], bool], str] = {}
 
     def add_geoms(body: ET.Element, link: UrdfLink) -> None:
         geoms = link.collisions or []
@@ -271,10 +298,14 @@ def build_body_tree(model: UrdfModel, assets: ET.Element, style: GeomStyle = Geo
                 el.set("type", "sphere"); el.set("size", fmt(g.size))
             else:
                 assert g.mesh is not None, g  # _geom sets the path of every mesh
-                key = (g.mesh, tuple(g.scale))
+                key = (g.mesh, tuple(g.scale), g.hull is not None)
                 if key not in meshes:
                     meshes[key] = f"{prefix}mesh{len(meshes)}"
-                    ET.SubElement(assets, "mesh", name=meshes[key], file=g.mesh, scale=fmt(g.scale))
+                    if g.hull is None:
+                        ET.SubElement(assets, "mesh", name=meshes[key], file=g.mesh, scale=fmt(g.scale))
+                    else:  # already scaled
+                        ET.SubElement(assets, "mesh", name=meshes[key], vertex=fmt(g.hull[0]),
+                                      face=" ".join(str(int(i)) for i in np.ravel(g.hull[1])))
                 el.set("type", "mesh"); el.set("mesh", meshes[key])
             el.set("contype", str(style.contype)); el.set("conaffinity", str(style.conaffinity))
             el.set("rgba", fmt(g.rgba if g.rgba is not None else style.rgba))
@@ -288,7 +319,7 @@ def build_body_tree(model: UrdfModel, assets: ET.Element, style: GeomStyle = Geo
                 inertial.set("fullinertia", fmt([max(i[0], 1e-8), max(i[1], 1e-8), max(i[2], 1e-8), i[3], i[4], i[5]]))
 
     def build(link_name: str, joint: Optional[UrdfJoint]) -> ET.Element:
-        body = ET.Element("body", name=prefix + link_name)
+        body = ET.Element("body", name=names[link_name])
         if joint is not None:
             _place(body, joint.xyz, joint.rpy)
             if joint.type in ("revolute", "continuous", "prismatic"):
@@ -328,4 +359,4 @@ def mimic_equalities(model: UrdfModel, prefix: str = "", solref: str = "0.005 1"
 
 
 __all__ = ["UrdfModel", "UrdfLink", "UrdfJoint", "UrdfGeom", "GeomStyle", "read_urdf", "rpy_matrix",
-           "matrix_quat", "build_body_tree", "mimic_equalities", "fmt"]
+           "matrix_quat", "build_body_tree", "body_names", "RESERVED_BODY_NAMES", "mimic_equalities", "fmt"]

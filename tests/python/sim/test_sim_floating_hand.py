@@ -128,12 +128,19 @@ def test_mjcf_frames_match_the_hand_model(box_rig):
         np.testing.assert_allclose(np.linalg.solve(base, T), hand.frame_pose(frame, dofs), atol=1e-6)
 
 
-def test_hand_parts_by_finger_name_or_by_the_tree():
-    from matgrasp.sim.hand_mjcf import hand_parts
+def test_hand_parts_by_the_tree():
+    from matgrasp.sim.floating_hand import _hand_urdf
+    from matgrasp.sim.hand_mjcf import finger_of, hand_parts
     hands = data_dir() / "hands"
     armar = hand_parts(read_urdf(hands / "armar3_right.urdf"))
     assert {"thumb", "index", "middle", "ring", "pinky", "palm"} == set(armar.values())
-    # hands without finger names: one part per branch of the tree that carries shapes
+    # the tree gives ARMAR-IIIb's parts as its link names do: finger_plate, which palm_flexion
+    # turns and the four fingers leave, is the palm; each finger is labelled by its name
+    assert armar == {link: finger_of(link) for link in armar}
+    # hands without finger names: one part per branch of the tree that moves, named by its first link
+    allegro = hand_parts(_hand_urdf("allegro_right")[0])   # as the rig simulates it: abductions held
+    assert set(allegro.values()) == {"palm", "link_0", "link_4", "link_8", "link_12"}
+    assert allegro["link_3_tip"] == allegro["link_0"] == "link_0" and allegro["link_15_tip"] == "link_12"
     barrett = hand_parts(read_urdf(hands / "barrett_bh8_282.urdf"))
     assert set(barrett.values()) == {"palm", "f1_knuckle", "f2_knuckle", "f3_knuckle"}
     assert barrett["f3_distal"] == "f3_knuckle" and barrett["hand_base"] == "palm" and barrett["gcp"] == "palm"
