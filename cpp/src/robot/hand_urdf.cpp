@@ -388,14 +388,17 @@ struct HandModelBuilder {
                 "revolute, continuous or prismatic joint without <mimic>)");
   }
 
-  // A DoF value is only valid if every joint it drives stays inside that joint's limits. A DoF
-  // whose own joint closes (+q) but whose mimics' limits leave it no room toward closed is
-  // refused, and so is a hand none of whose DoFs can close (a matgrasp-convention URDF whose
-  // joints close with -q): either would load and never close, every trial failing without a
-  // word. A DoF whose own joint has no room toward +q is a preshape DoF (the Barrett's spread)
-  // and is kept.
+  // A DoF value is only valid if every joint it drives stays inside that joint's limits, except
+  // where a mimic's own limits hold its DoF at open: limits that admit the open value (0) but no
+  // room toward closed, for a DoF that closes, are ignored, as ROS's tools ignore a mimic joint's
+  // limits (the official Robotiq 2F-85 description gives its inner fingers 0 .. 0.8757 rad with
+  // multiplier -1 of a finger joint closing 0 .. 0.8: narrowed, the gripper could not close).
+  // Limits no DoF value near open satisfies are still an error.
+  // A hand none of whose DoFs can close (a matgrasp-convention URDF whose joints close with -q)
+  // is refused: it would load and every trial fail without a word. A DoF whose own joint has no
+  // room toward +q is a preshape DoF (the Barrett's spread) and is kept.
   void narrow_dof_limits() {
-    std::vector<std::string> narrowed_by(m.dofs_.size());
+    constexpr double kRoom = 1e-9;
     for (const HandJoint& h : m.joints_) {
       if (h.type == JointType::Fixed || h.type == JointType::Continuous || !h.mimic) continue;
       HandDof& d = m.dofs_[h.dof];
@@ -407,13 +410,8 @@ struct HandModelBuilder {
       double lo = (h.lower - h.offset) / h.multiplier;
       double hi = (h.upper - h.offset) / h.multiplier;
       if (lo > hi) std::swap(lo, hi);
+      if (d.upper > kRoom && lo <= kRoom && std::abs(hi) <= kRoom) continue;  // holds it open: ignored
       d.lower = std::max(d.lower, lo);
-      if (hi < d.upper) {
-        std::ostringstream o;
-        o << "joint '" << h.name << "' (a <mimic> of it, limits " << h.lower << " .. " << h.upper
-          << ") allows it only up to " << hi;
-        narrowed_by[h.dof] = o.str();
-      }
       d.upper = std::min(d.upper, hi);
       // Tolerate rounding in limits written as decimals (J1 = 2 x J0 with both in radians).
       if (d.lower > d.upper + 1e-12) {
@@ -424,18 +422,8 @@ struct HandModelBuilder {
       }
       d.upper = std::max(d.upper, d.lower);
     }
-    constexpr double kRoom = 1e-9;
-    bool any_closes = false;
-    for (size_t k = 0; k < m.dofs_.size(); ++k) {
-      const HandDof& d = m.dofs_[k];
-      any_closes = any_closes || d.upper > kRoom;
-      if (d.upper > kRoom || narrowed_by[k].empty() || !(m.joints_[d.joint].upper > kRoom)) continue;
-      std::ostringstream o;
-      o << "DoF '" << d.name << "' cannot close: q = 0 is open and +q closes, but " << narrowed_by[k]
-        << ", which leaves it " << d.lower << " .. " << d.upper << " (widen that joint's limits, or give "
-        << "the coupling's multiplier and offset the sign that closes it)";
-      fail(src, o.str());
-    }
+    const bool any_closes =
+        std::any_of(m.dofs_.begin(), m.dofs_.end(), [&](const HandDof& d) { return d.upper > kRoom; });
     if (!any_closes)
       fail(src, "no DoF can close: q = 0 is open and +q closes, and no actuated joint has room above 0 (a URDF "
                 "whose joints close with -q or open elsewhere needs a hand file: docs/hands.md, joints.NAME.close, open)");

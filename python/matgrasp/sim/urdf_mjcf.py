@@ -327,7 +327,7 @@ def build_body_tree(model: UrdfModel, assets: ET.Element, style: GeomStyle = Geo
                                    type="slide" if joint.type == "prismatic" else "hinge",
                                    axis=fmt(joint.axis), damping=fmt([joint_damping]),
                                    armature=fmt([joint_armature]))
-                if joint.type != "continuous":
+                if joint.type != "continuous" and not mimic_limits_ignored(model, joint):
                     el.set("range", fmt([joint.lower, joint.upper])); el.set("limited", "true")
             elif joint.type != "fixed":
                 raise ValueError(f"URDF {model.name}: joint {joint.name} of type {joint.type} is not supported")
@@ -347,6 +347,21 @@ def build_body_tree(model: UrdfModel, assets: ET.Element, style: GeomStyle = Geo
     return build(root, None)
 
 
+def mimic_limits_ignored(model: UrdfModel, joint: UrdfJoint) -> bool:
+    """Whether a mimic joint's own limits hold the closing it mimics at open (its leader an
+    actuated joint, q = 0 open and +q closing; the limits admit 0 but nothing above): the
+    planner's loader ignores them then (hand_urdf.cpp, narrow_dof_limits), as ROS's tools ignore a mimic joint's limits (the
+    official Robotiq 2F-85 description: inner fingers 0 .. 0.8757 rad at multiplier -1), and so
+    does the rig, leaving the joint unlimited, held to its leader by its equality."""
+    if joint.mimic is None or joint.multiplier == 0:
+        return False
+    lead = next((j for j in model.joints if j.name == joint.mimic), None)
+    if lead is None or lead.mimic is not None:
+        return False
+    lo, hi = sorted(((joint.lower - joint.offset) / joint.multiplier, (joint.upper - joint.offset) / joint.multiplier))
+    return lead.upper > 1e-9 and lo <= 1e-9 and abs(hi) <= 1e-9
+
+
 def mimic_equalities(model: UrdfModel, prefix: str = "", solref: str = "0.005 1") -> List[ET.Element]:
     """One ``<joint>`` equality per mimic joint: q = offset + multiplier q_master."""
     out = []
@@ -359,4 +374,4 @@ def mimic_equalities(model: UrdfModel, prefix: str = "", solref: str = "0.005 1"
 
 
 __all__ = ["UrdfModel", "UrdfLink", "UrdfJoint", "UrdfGeom", "GeomStyle", "read_urdf", "rpy_matrix",
-           "matrix_quat", "build_body_tree", "body_names", "RESERVED_BODY_NAMES", "mimic_equalities", "fmt"]
+           "matrix_quat", "build_body_tree", "body_names", "RESERVED_BODY_NAMES", "mimic_equalities", "mimic_limits_ignored", "fmt"]

@@ -170,12 +170,8 @@ def urdf(body, gcp=True):
                     'scale="0.001"/></geometry></collision></link><joint name="x" type="fixed"><parent link="l"/>'
                     '<child link="f"/></joint>'),
      "link 'f': collision <mesh> scale must be three numbers"),
-    # a DoF that would load and never close
-    ("mimicblocks", urdf(revolute("j0", "base", "l0") + '<link name="l1"/><joint name="j1" type="revolute">'
-                         '<parent link="base"/><child link="l1"/><axis xyz="0 1 0"/><limit lower="-1" upper="0" '
-                         'effort="1" velocity="1"/><mimic joint="j0"/></joint>'),
-     "DoF 'j0' cannot close: q = 0 is open and +q closes, but joint 'j1' (a <mimic> of it, limits -1 .. 0) "
-     "allows it only up to 0"),
+    # a hand that would load and never close (a mimic whose limits contradict its leader's
+    # closing is not that: test_the_official_2f85_mimic_limits_are_ignored_as_ros_ignores_them)
     ("minusq", urdf('<link name="l"/><joint name="j" type="revolute"><parent link="base"/><child link="l"/>'
                     '<axis xyz="0 1 0"/><limit lower="-1" upper="0" effort="1" velocity="1"/></joint>'),
      "no DoF can close: q = 0 is open and +q closes"),

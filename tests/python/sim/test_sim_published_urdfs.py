@@ -273,3 +273,35 @@ def test_a_leap_style_pinch_that_lifts_the_bottle_is_held(tmp_path):
         assert r.rise >= 0.08 and r.slip < 0.01             # it came up with the hand, barely moving in it
         assert r.fingers_in_contact == ("mcp_joint", "mcp_joint_2")
         assert r.held and r.reason == "held"
+
+
+def test_the_official_2f85_mimic_limits_are_ignored_as_ros_ignores_them(tmp_path):
+    # ros-industrial's Robotiq 2F-85 description gives each inner finger joint limits 0 .. 0.8757
+    # with <mimic multiplier="-1"> of finger_joint (0 .. 0.8): kept, they would leave the gripper
+    # no room to close. ROS's tools ignore a mimic joint's limits; the loader and the rig do too
+    # (the rig leaves those joints unlimited, held by their equality). The bundled 2F-85 writes
+    # the limits the motion needs (-0.8757 .. 0): both plan the same grasps to the bit and hold
+    # the same in physics.
+    from matgrasp.resources import data_dir
+    text = (data_dir() / "hands" / "robotiq_2f85.urdf").read_text()
+    assert text.count('<limit lower="-0.8757" upper="0" effort="1" velocity="1"/>') == 2
+    (tmp_path / "official.urdf").write_text(text.replace('<limit lower="-0.8757" upper="0" effort="1" velocity="1"/>',
+                                                         '<limit lower="0" upper="0.8757" effort="1" velocity="1"/>'))
+    official, bundled = matgrasp.load_hand(tmp_path / "official.urdf"), matgrasp.load_hand("robotiq_2f85")
+    np.testing.assert_array_equal(official.upper_limits, bundled.upper_limits)   # 0.8: it closes
+    mesh = matgrasp.load_mesh(bundled_objects()["box"])
+    a = matgrasp.plan_grasps(mesh, hand=official, seed=0, max_seeds=4, samples=3000)
+    b = matgrasp.plan_grasps(mesh, hand=bundled, seed=0, max_seeds=4, samples=3000)
+    assert np.array_equal(a.poses, b.poses) and np.array_equal(a.epsilon, b.epsilon) and a.force_closure.sum() >= 3
+    box = sim_object(mesh, "box")
+    rig_a, rig_b = FloatingHandRig(box, hand=str(tmp_path / "official.urdf")), FloatingHandRig(box, hand="robotiq_2f85")
+    inner = [j for j in read_urdf(tmp_path / "official.urdf").joints if j.name.endswith("inner_finger_joint")]
+    assert len(inner) == 2
+    for j in inner:
+        jid = mujoco.mj_name2id(rig_a.model, mujoco.mjtObj.mjOBJ_JOINT, j.name)
+        assert jid >= 0 and not rig_a.model.jnt_limited[jid]
+    for g in a.best(2):
+        ra = rig_a.trial(a.poses[g], a.joint_values[g], shake=False)
+        rb = rig_b.trial(b.poses[g], b.joint_values[g], shake=False)
+        assert ra.held and rb.held
+        assert abs(ra.rise - rb.rise) < 2e-3 and abs(ra.slip - rb.slip) < 2e-3   # the limits were not reached
