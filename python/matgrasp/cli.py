@@ -128,7 +128,8 @@ def _hand(args):
         config = getattr(args, "hand_config", None)
         if config and not (args.hand.endswith(".urdf") or "/" in args.hand):
             raise ValueError(f"--hand-config describes a URDF file: give --hand PATH.urdf, not {args.hand!r}")
-        args._hand_model = load_hand(args.hand, config=config or None)
+        args._hand_model = load_hand(args.hand, config=config or None,
+                                     package_dirs=getattr(args, "package_dirs", None))
     return args._hand_model
 
 
@@ -322,6 +323,9 @@ def build_parser() -> argparse.ArgumentParser:
         sp.add_argument("--hand-config", default=None, metavar="PATH.toml",
                         help="hand file for a --hand URDF written to other conventions: grasp frame, "
                              "closing direction and open value per joint, couplings (docs/hands.md)")
+        sp.add_argument("--package-dirs", nargs="+", default=None, metavar="DIR",
+                        help="folders holding the packages a --hand URDF's package:// meshes name (default: "
+                             "beside the URDF, its parent and grandparent, then $ROS_PACKAGE_PATH)")
         sp.add_argument("--r-n", type=float, default=_P.candidates.symmetry.r_n, help="neighbourhood radius r_N, metres")
         sp.add_argument("--k", type=float, default=_P.candidates.symmetry.filter.k,
                         help="radius filter: keep spheres with r >= k r_max, k in [0, 1]")

@@ -67,8 +67,9 @@ std::string resolve_mesh_file(const std::string& filename, const std::string& me
   if (filename.empty()) fail(source, link, "collision <mesh> with no filename");
   if (starts_with(filename, "package://"))
     fail(source, link, "collision mesh '" + filename +
-                           "' is a package:// path: load the hand with matgrasp.load_hand(urdf, "
-                           "package_dirs=[...]) so the package can be found");
+                           "' is a package:// path the loader was not told where to find: give the "
+                           "folder that holds the package (matgrasp.load_hand(urdf, package_dirs=[...]), "
+                           "--package-dirs DIR on the command line, or $ROS_PACKAGE_PATH)");
   std::string path = starts_with(filename, "file://") ? filename.substr(7) : filename;
   fs::path p(path);
   if (p.is_relative()) p = (mesh_dir.empty() ? fs::current_path() : fs::path(mesh_dir)) / p;

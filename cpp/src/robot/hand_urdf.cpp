@@ -434,7 +434,9 @@ struct HandModelBuilder {
     m.tcp_ = m.link_index("tcp");
     if (m.gcp_ < 0)
       fail(src, "no 'gcp' link: a hand model needs a grasp centre point frame named 'gcp' "
-                "(a fixed link whose z axis is the approach direction)");
+                "(a fixed link whose z axis is the approach direction); a URDF written to other conventions "
+                "names its grasp frame in a hand file instead (load_hand(urdf, config=FILE.toml), "
+                "--hand-config FILE.toml on the command line: docs/hands.md)");
   }
 
   HandModel build(const urdf::ModelInterface& model) {

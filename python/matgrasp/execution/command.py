@@ -65,6 +65,9 @@ def add_execute_command(subparsers, parents=()) -> argparse.ArgumentParser:
                         "(no arm, so no IK, calibration error or servo: matgrasp.execution.floating)")
     p.add_argument("--hand-config", default=None, metavar="PATH.toml",
                    help="hand file for a --hand URDF written to other conventions (docs/hands.md)")
+    p.add_argument("--package-dirs", nargs="+", default=None, metavar="DIR",
+                   help="folders holding the packages a --hand URDF's package:// meshes name (default: beside "
+                        "the URDF, its parent and grandparent, then $ROS_PACKAGE_PATH)")
     p.add_argument("--patch-grid", type=int, default=None, metavar="N",
                    help="plan with N x N contact points per flat pad (default the hand's own: 3 for a gripper, 0 otherwise)")
     p.add_argument("--output", default=None, help="folder for the attempt records (JSON) and frames (PNG)")
@@ -168,9 +171,11 @@ def _run_floating(args, paths, out) -> int:
     if args.condition != "servo_error":
         raise ValueError(f"--condition {args.condition}: the conditions are the arm's; a floating --hand is exact")
     if args.hand.endswith(".urdf") or "/" in args.hand:
-        hand = load_hand(args.hand, config=getattr(args, "hand_config", None) or None)
-        # the rig reads a URDF in matgrasp's conventions itself, one with a hand file as loaded
-        hand_ref = hand if getattr(args, "hand_config", None) else args.hand
+        dirs = getattr(args, "package_dirs", None)
+        hand = load_hand(args.hand, config=getattr(args, "hand_config", None) or None, package_dirs=dirs)
+        # the rig reads a URDF in matgrasp's conventions itself, one with a hand file or told
+        # where its packages are as loaded
+        hand_ref = hand if getattr(args, "hand_config", None) or dirs else args.hand
     elif getattr(args, "hand_config", None):
         raise ValueError(f"--hand-config describes a URDF file: give --hand PATH.urdf, not {args.hand!r}")
     else:

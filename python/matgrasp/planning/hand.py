@@ -42,8 +42,8 @@ def load_hand(name_or_path: Union[str, os.PathLike], config=None, package_dirs=N
     and ``open``, ``couplings``, ``squeeze``. The URDF is rewritten in memory so that q = 0 is
     open and +q closes, with every link frame where the URDF puts it; ``hand_description(hand)``
     maps the hand's DoF values back to the URDF's joint values. ``package_dirs`` (a folder or
-    a list; default: the URDF's folder, its parent and grandparent) resolves ``package://``
-    and relative mesh paths.
+    a list; default: the URDF's folder, its parent and grandparent, then ``$ROS_PACKAGE_PATH``)
+    resolves ``package://`` and relative mesh paths, with a hand file or without.
 
     The returned HandModel is immutable: ``dof_names``, ``lower_limits``/``upper_limits``
     (num_dofs,), ``link_poses(dofs)`` (L, 4, 4), ``frame_pose(name, dofs)`` (4, 4),
@@ -66,6 +66,8 @@ def load_hand(name_or_path: Union[str, os.PathLike], config=None, package_dirs=N
     if bundled and config is None and (HANDS_DIR / f"{name_or_path}.toml").is_file():
         # a bundled hand in its own URDF's conventions comes with its hand file (allegro_right)
         config = str(HANDS_DIR / f"{name_or_path}.toml")
+    if config is None and package_dirs is None and not bundled and _has_package_paths(path):
+        package_dirs = _default_dirs(path)  # as with a hand file: beside it, up, ROS_PACKAGE_PATH
     if config is not None or package_dirs is not None:
         from matgrasp.planning import hand_config
         if config is None:
@@ -91,6 +93,20 @@ def hand_description(hand: HandModel):
 # HandModels are immutable C++ objects without room for Python data: their descriptions live
 # here, as long as the hand does.
 _DESCRIPTIONS: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
+
+
+def _has_package_paths(path: str) -> bool:
+    """Whether the URDF file names a mesh by package:// (read as text: the loaders parse it)."""
+    try:
+        with open(path, "rb") as f:
+            return b"package://" in f.read()
+    except OSError:
+        return False  # the loader names the problem
+
+
+def _default_dirs(path: str):
+    from matgrasp.planning import hand_config
+    return hand_config._default_package_dirs(Path(path).resolve().parent)
 
 
 def _load_resolving_meshes(path: str, package_dirs) -> HandModel:

@@ -253,8 +253,10 @@ def _resolve_mesh(filename: str, link: str, urdf_dir: Path, package_dirs: Sequen
 
 def _default_package_dirs(urdf_dir: Path) -> List[Path]:
     # "beside the URDF", and the package layouts <pkg>/urdf/x.urdf + <pkg>/meshes/... that
-    # package:// paths usually assume
+    # package:// paths usually assume; then ROS's own search path, where a URDF written by
+    # xacro outside its package finds it
     dirs = [urdf_dir, urdf_dir.parent, urdf_dir.parent.parent]
+    dirs += [Path(d).resolve() for d in os.environ.get("ROS_PACKAGE_PATH", "").split(os.pathsep) if d]
     return list(dict.fromkeys(dirs))
 
 

@@ -545,3 +545,45 @@ def test_hand_size_of_an_off_centre_mesh_is_its_hull(tmp_path):
     (tmp_path / "jaw.urdf").write_text(text.replace('<box size="0.010 0.020 0.050"/>', '<mesh filename="pad.stl"/>'))
     np.testing.assert_allclose(hand_size(load_hand(tmp_path / "jaw.urdf")), [0.12, 0.04, 0.09], atol=1e-12)
     np.testing.assert_allclose(hand_size(load_hand("parallel_jaw")), [0.12, 0.04, 0.09], atol=1e-12)
+
+
+def test_package_paths_resolve_without_a_hand_file_and_through_ros_package_path(tmp_path, monkeypatch):
+    # A matgrasp-convention URDF (a gcp link, +q closing) whose jaw mesh is a package:// path:
+    # found without a hand file in the package layout beside the URDF (as with one), through
+    # $ROS_PACKAGE_PATH where the URDF was written elsewhere (xacro's output), and through
+    # --package-dirs on the command line.
+    pkg = tmp_path / "src" / "own_jaw"
+    (pkg / "meshes").mkdir(parents=True)
+    (pkg / "urdf").mkdir()
+    write_obj(pkg / "meshes" / "jaw.obj", box_corners((-0.005, -0.01, 0), (0.005, 0.01, 0.05)), BOX_FACES)
+    text = """<robot name="own"><link name="base"/><link name="gcp"/><link name="jaw">
+      <collision><geometry><mesh filename="package://own_jaw/meshes/jaw.obj"/></geometry></collision></link>
+      <joint name="g" type="fixed"><parent link="base"/><child link="gcp"/><origin xyz="0 0 0.07"/></joint>
+      <joint name="j" type="prismatic"><parent link="base"/><child link="jaw"/><axis xyz="-1 0 0"/>
+      <limit lower="0" upper="0.04" effort="1" velocity="1"/></joint></robot>"""
+    (pkg / "urdf" / "own.urdf").write_text(text)
+    mesh_file = str(pkg / "meshes" / "jaw.obj")
+    assert [s.mesh_file for s in load_hand(pkg / "urdf" / "own.urdf").collision_shapes] == [mesh_file]
+    elsewhere = tmp_path / "build" / "own.urdf"
+    elsewhere.parent.mkdir()
+    elsewhere.write_text(text)
+    monkeypatch.delenv("ROS_PACKAGE_PATH", raising=False)
+    with pytest.raises(ValueError, match="collision mesh 'package://own_jaw/meshes/jaw.obj' not found"):
+        load_hand(elsewhere)
+    monkeypatch.setenv("ROS_PACKAGE_PATH", str(tmp_path / "src"))
+    assert [s.mesh_file for s in load_hand(elsewhere).collision_shapes] == [mesh_file]
+    monkeypatch.delenv("ROS_PACKAGE_PATH")
+    out = tmp_path / "box.json"
+    r = subprocess.run([sys.executable, "-m", "matgrasp.cli", "plan", str(BOX_OBJ), "--hand", str(elsewhere),
+                        "--package-dirs", str(tmp_path / "src"), "--samples", "3000", "--max-seeds", "2", "--quiet",
+                        "-o", str(out)], capture_output=True, text=True)
+    assert r.returncode in (0, 1), r.stderr
+    assert matgrasp.GraspSet.load(out).info["hand"]["name"] == "own"
+
+
+def test_a_urdf_without_gcp_is_told_about_hand_files(tmp_path):
+    (tmp_path / "pub.urdf").write_text("""<robot name="pub"><link name="base"/><link name="f"/>
+      <joint name="j" type="revolute"><parent link="base"/><child link="f"/><axis xyz="0 1 0"/>
+      <limit lower="0" upper="1" effort="1" velocity="1"/></joint></robot>""")
+    message = errors_of(tmp_path / "pub.urdf", None)
+    assert "no 'gcp' link" in message and "--hand-config FILE.toml" in message and "config=FILE.toml" in message
