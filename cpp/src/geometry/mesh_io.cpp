@@ -24,6 +24,9 @@ namespace {
 struct RawMesh {
   std::vector<Vec3> vertices;
   std::vector<std::array<std::int64_t, 3>> faces;
+  // Polygons of more than three corners: the first of their faces (a fan) and the corners,
+  // re-triangulated once every vertex is known (OBJ may list faces before vertices).
+  std::vector<std::pair<size_t, std::vector<std::int64_t>>> polygons;
 };
 
 // Three coordinates from a stream. iostream's >> refuses "nan" and "inf", which would read as
@@ -50,9 +53,63 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
-// Polygons become triangle fans.
+// Polygons become triangle fans here; concave ones are re-triangulated by ear_clip in
+// from_raw, once their vertices are known.
 void add_polygon(RawMesh& raw, const std::vector<std::int64_t>& poly) {
+  if (poly.size() > 3) raw.polygons.emplace_back(raw.faces.size(), poly);
   for (size_t k = 1; k + 1 < poly.size(); ++k) raw.faces.push_back({poly[0], poly[k], poly[k + 1]});
+}
+
+// The triangles of a concave planar polygon by ear clipping in its plane (Newell's normal), in
+// the polygon's winding; empty for a convex polygon (its fan is right, and keeps every mesh of
+// quads and convex n-gons as it was), a degenerate one, or one crossing itself (no ear left):
+// those keep their fan. A fan of a concave polygon covers its notch and its triangles cross
+// (an L-shaped OBJ end face: the loader then alpha-wrapped a clean prism of 20 faces into
+// 13,644).
+std::vector<std::array<std::int64_t, 3>> ear_clip(const std::vector<Vec3>& v, const std::vector<std::int64_t>& poly) {
+  const size_t n = poly.size();
+  Vec3 normal = Vec3::Zero();
+  for (size_t i = 0; i < n; ++i) {
+    const Vec3& a = v[poly[i]];
+    const Vec3& b = v[poly[(i + 1) % n]];
+    normal += Vec3((a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()), (a.x() - b.x()) * (a.y() + b.y()));
+  }
+  if (!(normal.norm() > 0)) return {};
+  normal.normalize();
+  const Vec3 u = normal.unitOrthogonal(), w = normal.cross(u);
+  std::vector<Eigen::Vector2d> p(n);
+  for (size_t i = 0; i < n; ++i) p[i] = Eigen::Vector2d(v[poly[i]].dot(u), v[poly[i]].dot(w));
+  auto cross = [&](size_t a, size_t b, size_t c) {
+    return (p[b] - p[a]).x() * (p[c] - p[a]).y() - (p[b] - p[a]).y() * (p[c] - p[a]).x();
+  };
+  bool convex = true;
+  for (size_t i = 0; i < n && convex; ++i) convex = cross(i, (i + 1) % n, (i + 2) % n) >= 0;
+  if (convex) return {};
+  std::vector<size_t> left(n);
+  for (size_t i = 0; i < n; ++i) left[i] = i;
+  std::vector<std::array<std::int64_t, 3>> out;
+  while (left.size() > 3) {
+    bool clipped = false;
+    for (size_t k = 0; k < left.size() && !clipped; ++k) {
+      const size_t a = left[(k + left.size() - 1) % left.size()], b = left[k], c = left[(k + 1) % left.size()];
+      if (!(cross(a, b, c) > 0)) continue;  // a reflex (or flat) corner is no ear
+      bool empty = true;
+      for (size_t q : left) {
+        if (q == a || q == b || q == c) continue;
+        if (cross(a, b, q) >= 0 && cross(b, c, q) >= 0 && cross(c, a, q) >= 0) {
+          empty = false;
+          break;
+        }
+      }
+      if (!empty) continue;
+      out.push_back({poly[a], poly[b], poly[c]});
+      left.erase(left.begin() + static_cast<std::ptrdiff_t>(k));
+      clipped = true;
+    }
+    if (!clipped) return {};
+  }
+  out.push_back({poly[left[0]], poly[left[1]], poly[left[2]]});
+  return out;
 }
 
 // OBJ and OFF are read here rather than through assimp, which re-indexes them and so loses
@@ -150,7 +207,8 @@ RawMesh read_off(std::istream& in, const std::string& path) {
 
 // STL is read here too: the format is simple, and assimp 5.2 leaks on every STL import
 // (found by fuzzing under LeakSanitizer). Binary when the size matches 84 + 50 n bytes for the
-// count in the header, ASCII otherwise. Every triangle comes with its own three vertices; the
+// count in the header, ASCII when it reads as ASCII ("solid ... facet"), else binary with the
+// bytes past its n triangles ignored (some exporters pad the file; other readers accept it). Every triangle comes with its own three vertices; the
 // repair welds them.
 RawMesh read_stl(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -163,10 +221,16 @@ RawMesh read_stl(const std::string& path) {
     raw.vertices.insert(raw.vertices.end(), {a, b, c});
     raw.faces.push_back({base, base + 1, base + 2});
   };
+  auto reads_as_ascii = [&bytes] {
+    std::istringstream text(bytes.substr(0, 4096));
+    std::string first;
+    return (text >> first) && first == "solid" && bytes.find("facet") != std::string::npos;
+  };
   if (bytes.size() >= 84) {
     std::uint32_t n = 0;
     std::memcpy(&n, bytes.data() + 80, 4);
-    if (bytes.size() == 84 + 50 * static_cast<std::uint64_t>(n)) {
+    const std::uint64_t need = 84 + 50 * static_cast<std::uint64_t>(n);
+    if (bytes.size() == need || (n > 0 && bytes.size() > need && !reads_as_ascii())) {
       raw.vertices.reserve(3 * static_cast<size_t>(n));
       for (std::uint32_t t = 0; t < n; ++t) {
         float v[12];
@@ -380,8 +444,15 @@ RawMesh read_ply(const std::string& path) {
   return raw;
 }
 
-TriangleMesh from_raw(const RawMesh& raw, const MeshOptions& options, const std::string& path) {
+TriangleMesh from_raw(RawMesh raw, const MeshOptions& options, const std::string& path) {
   if (raw.vertices.empty() || raw.faces.empty()) throw MeshError("'" + path + "': no triangles in the file");
+  const auto nv = static_cast<std::int64_t>(raw.vertices.size());
+  for (const auto& [first, poly] : raw.polygons) {
+    // out-of-range corners are make_mesh's to name
+    if (std::any_of(poly.begin(), poly.end(), [&](std::int64_t i) { return i < 0 || i >= nv; })) continue;
+    const auto triangles = ear_clip(raw.vertices, poly);
+    if (triangles.size() == poly.size() - 2) std::copy(triangles.begin(), triangles.end(), raw.faces.begin() + static_cast<std::ptrdiff_t>(first));
+  }
   Points v(static_cast<Eigen::Index>(raw.vertices.size()), 3);
   for (size_t i = 0; i < raw.vertices.size(); ++i) v.row(i) = raw.vertices[i].transpose();
   LongFaces f(static_cast<Eigen::Index>(raw.faces.size()), 3);
@@ -411,6 +482,10 @@ TriangleMesh load_mesh(const std::string& path, const MeshOptions& options) {
   Assimp::Importer importer;
   // Points and lines are dropped: only triangles describe a solid.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  // The object's frame is the file's coordinates, as for every other format: assimp would turn a
+  // COLLADA Z_UP file about x into its own Y-up (the grasps then not in the file's frame). The
+  // hand meshes do the same (hand_mesh.cpp).
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene = importer.ReadFile(
       path, aiProcess_Triangulate | aiProcess_SortByPType |
                 aiProcess_PreTransformVertices);

@@ -153,6 +153,56 @@ def test_every_supported_format_round_trips_a_box(tmp_path, fmt):
     r = matgrasp.validate_mesh(m)
     assert r.closed and r.outward
     assert r.volume == pytest.approx(3.0, rel=1e-6)  # float32 storage in PLY/glTF/DAE
+    # in the file's own frame: a COLLADA Z_UP file is not turned into assimp's Y-up
+    np.testing.assert_allclose(r.bbox_min, V.min(0), atol=1e-6)
+    np.testing.assert_allclose(r.bbox_max, V.max(0), atol=1e-6)
+
+
+# An L-shaped prism, 60 x 60 mm with a 30 x 30 mm notch, 30 mm tall: each end face one concave
+# hexagon (the notch's corner is reflex), the sides quads. A fan from the first corner covers the
+# notch and its triangles cross; ear clipping gives the solid exactly (2.7e-5 m^3), unrepaired.
+L_OUTLINE = [(0, 0), (0.06, 0), (0.06, 0.03), (0.03, 0.03), (0.03, 0.06), (0, 0.06)]
+
+
+def l_prism():
+    V = [(x, y, 0.0) for x, y in L_OUTLINE] + [(x, y, 0.03) for x, y in L_OUTLINE]
+    bottom, top = [5, 4, 3, 2, 1, 0], [6, 7, 8, 9, 10, 11]
+    sides = [[i, (i + 1) % 6, (i + 1) % 6 + 6, i + 6] for i in range(6)]
+    return np.array(V), [bottom, top] + sides
+
+
+@pytest.mark.parametrize("fmt", ["obj", "off", "ply"])
+def test_concave_polygons_are_ear_clipped_not_fanned(tmp_path, fmt):
+    V, polys = l_prism()
+    p = tmp_path / f"l.{fmt}"
+    verts = "".join("%.17g %.17g %.17g\n" % tuple(v) for v in V)
+    if fmt == "obj":
+        p.write_text("".join("v %.17g %.17g %.17g\n" % tuple(v) for v in V) +
+                     "".join("f " + " ".join(str(i + 1) for i in poly) + "\n" for poly in polys))
+    elif fmt == "off":
+        p.write_text(f"OFF\n{len(V)} {len(polys)} 0\n" + verts +
+                     "".join(f"{len(poly)} " + " ".join(map(str, poly)) + "\n" for poly in polys))
+    else:
+        p.write_text(f"ply\nformat ascii 1.0\nelement vertex {len(V)}\nproperty double x\nproperty double y\n"
+                     f"property double z\nelement face {len(polys)}\nproperty list uchar int vertex_indices\n"
+                     "end_header\n" + verts +
+                     "".join(f"{len(poly)} " + " ".join(map(str, poly)) + "\n" for poly in polys))
+    m = matgrasp.load_mesh(p)
+    assert len(m.faces) == 2 * 4 + 6 * 2 and m.report.repair_method == ""
+    r = matgrasp.validate_mesh(m)
+    assert r.closed and r.manifold and r.outward
+    assert r.volume == pytest.approx(0.06 * 0.06 * 0.03 - 0.03 * 0.03 * 0.03, rel=1e-12)
+
+
+def test_a_binary_stl_padded_past_its_triangles_loads(tmp_path):
+    # some exporters write bytes after the n triangles the header counts; other readers take them
+    import struct
+    V, F = shapes.box()
+    body = b"".join(struct.pack("<12fH", 0, 0, 0, *V[a], *V[b], *V[c], 0) for a, b, c in F)
+    p = tmp_path / "padded.stl"
+    p.write_bytes(b"binary STL".ljust(80, b" ") + struct.pack("<I", len(F)) + body + b"\0" * 7)
+    r = matgrasp.validate_mesh(matgrasp.load_mesh(p))
+    assert r.closed and r.volume == pytest.approx(3.0, rel=1e-6)
 
 
 # --- bad input: a clear MeshError naming the source and the problem, never a crash ---------
