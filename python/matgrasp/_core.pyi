@@ -540,12 +540,15 @@ class SymmetryClass:
       plane_rim : between the thresholds: the rim of a symmetry plane
     
       plane_inside : rho_N > plane_threshold: inside a plane, no candidate
+    
+      point : the neighbourhood spreads less than point_spread r_N: the medial axis is a point, the object a ball there; approached from every side (beyond the paper)
     """
     __members__: typing.ClassVar[dict[str, SymmetryClass]]
     axis: typing.ClassVar[SymmetryClass]
     filtered: typing.ClassVar[SymmetryClass]
     plane_inside: typing.ClassVar[SymmetryClass]
     plane_rim: typing.ClassVar[SymmetryClass]
+    point: typing.ClassVar[SymmetryClass]
     too_few: typing.ClassVar[SymmetryClass]
     @typing.overload
     def __eq__(self, other: SymmetryClass) -> bool:
@@ -629,6 +632,14 @@ class LocalSymmetryOptions:
         ...
     @plane_threshold.setter
     def plane_threshold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def point_spread(self) -> float:
+        """
+        a neighbourhood spreading less than this fraction of r_N is a point (a ball); 0 = off
+        """
+    @point_spread.setter
+    def point_spread(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def r_n(self) -> float:
@@ -1128,12 +1139,12 @@ class Candidates:
     @property
     def class_codes(self) -> typing.Annotated[numpy.typing.NDArray[numpy.int8], "[m, 1]"]:
         """
-        (M,) int8 SymmetryClass: axis or plane_rim
+        (M,) int8 SymmetryClass: axis, plane_rim or point
         """
     @property
     def classes(self) -> typing.Any:
         """
-        (M,) class names: axis or plane_rim
+        (M,) class names: axis, plane_rim or point
         """
     @property
     def orientations(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 3]"]:

@@ -134,10 +134,11 @@ def _hand(args):
 
 
 def _plan(mesh, args, progress, ma=None):
-    from matgrasp.planning.planner import run_planner
+    from matgrasp.planning.planner import _P, run_planner
     return run_planner(mesh, hand=_hand(args), r_n=args.r_n, k=args.k, mu=args.mu, seed=args.seed,
                        samples=args.samples, max_seeds=args.max_seeds or None, patch_grid=args.patch_grid,
-                       progress=progress, medial_axis=ma)
+                       min_extent=getattr(args, "min_extent", _P.min_extent),
+                       max_extent=getattr(args, "max_extent", _P.max_extent), progress=progress, medial_axis=ma)
 
 
 SUMMARY_HEADER = (f"{'object':<12}{'spheres':>8}{'candidates':>12}{'tried':>7}{'closure':>9}{'best eps':>9}"
@@ -326,6 +327,10 @@ def build_parser() -> argparse.ArgumentParser:
         sp.add_argument("--package-dirs", nargs="+", default=None, metavar="DIR",
                         help="folders holding the packages a --hand URDF's package:// meshes name (default: "
                              "beside the URDF, its parent and grandparent, then $ROS_PACKAGE_PATH)")
+        sp.add_argument("--min-extent", type=float, default=_P.min_extent, metavar="M",
+                        help="refuse objects smaller than this (m): a unit mistake, or an object too small for the hand")
+        sp.add_argument("--max-extent", type=float, default=_P.max_extent, metavar="M",
+                        help="refuse objects larger than this (m; 0: no limit)")
         sp.add_argument("--r-n", type=float, default=_P.candidates.symmetry.r_n, help="neighbourhood radius r_N, metres")
         sp.add_argument("--k", type=float, default=_P.candidates.symmetry.filter.k,
                         help="radius filter: keep spheres with r >= k r_max, k in [0, 1]")

@@ -26,10 +26,10 @@ void expose_candidates(py::module_& m) {
       .def_readonly("targets", &Candidates::targets, "(M, 3) target points (sphere centres), metres")
       .def_readonly("approaches", &Candidates::approaches, "(M, 3) unit vectors from the hand toward the object")
       .def_readonly("orientations", &Candidates::orientations, "(M, 3) unit vectors: the hand's +y axis")
-      .def_readonly("class_codes", &Candidates::classes, "(M,) int8 SymmetryClass: axis or plane_rim")
+      .def_readonly("class_codes", &Candidates::classes, "(M,) int8 SymmetryClass: axis, plane_rim or point")
       .def_property_readonly("classes", [](const Candidates& c) {
              return bind::names_of(c.classes, [](std::int8_t k) { return to_string(static_cast<SymmetryClass>(k)); });
-           }, "(M,) class names: axis or plane_rim")
+           }, "(M,) class names: axis, plane_rim or point")
       .def_readonly("sphere_index", &Candidates::sphere_index, "(M,) seed sphere in the MedialAxis")
       .def_readonly("rho", &Candidates::rho, "(M,) rho_N of the seed sphere")
       .def_readonly("unthinned", &Candidates::unthinned,

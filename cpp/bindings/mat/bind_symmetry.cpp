@@ -9,7 +9,10 @@ void expose_symmetry(py::module_& m) {
       .value("too_few", SymmetryClass::too_few, "fewer than min_neighbours filtered spheres within r_N")
       .value("axis", SymmetryClass::axis, "rho_N <= axis_threshold: a local symmetry axis")
       .value("plane_rim", SymmetryClass::plane_rim, "between the thresholds: the rim of a symmetry plane")
-      .value("plane_inside", SymmetryClass::plane_inside, "rho_N > plane_threshold: inside a plane, no candidate");
+      .value("plane_inside", SymmetryClass::plane_inside, "rho_N > plane_threshold: inside a plane, no candidate")
+      .value("point", SymmetryClass::point,
+             "the neighbourhood spreads less than point_spread r_N: the medial axis is a point, the object a ball "
+             "there; approached from every side (beyond the paper)");
 
   py::class_<SphereFilterOptions>(m, "SphereFilterOptions")
       .def(py::init<>())
@@ -22,6 +25,8 @@ void expose_symmetry(py::module_& m) {
       .def_readwrite("r_n", &LocalSymmetryOptions::r_n, "neighbourhood radius, metres")
       .def_readwrite("axis_threshold", &LocalSymmetryOptions::axis_threshold)
       .def_readwrite("plane_threshold", &LocalSymmetryOptions::plane_threshold)
+      .def_readwrite("point_spread", &LocalSymmetryOptions::point_spread,
+                     "a neighbourhood spreading less than this fraction of r_N is a point (a ball); 0 = off")
       .def_readwrite("min_neighbours", &LocalSymmetryOptions::min_neighbours)
       .def_readwrite("threads", &LocalSymmetryOptions::threads);
   m.def("_check", py::overload_cast<const SphereFilterOptions&>(&check), py::arg("options"));

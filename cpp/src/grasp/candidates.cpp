@@ -13,7 +13,14 @@ namespace matgrasp {
 
 namespace {
 
-// Seed spheres (axis or rim class), thinned to one per cube of `cell`, ties broken by rank.
+// Unit-free directions of the 12 vertices of an icosahedron: the approaches to a point sphere.
+constexpr double kPhi = 1.6180339887498949;
+const std::array<Vec3, 12> kPointDirections = {
+    Vec3(0, 1, kPhi), Vec3(0, -1, kPhi), Vec3(0, 1, -kPhi), Vec3(0, -1, -kPhi),
+    Vec3(1, kPhi, 0), Vec3(-1, kPhi, 0), Vec3(1, -kPhi, 0), Vec3(-1, -kPhi, 0),
+    Vec3(kPhi, 0, 1), Vec3(-kPhi, 0, 1), Vec3(kPhi, 0, -1), Vec3(-kPhi, 0, -1)};
+
+// Seed spheres (axis, rim or point class), thinned to one per cube of `cell`, ties broken by rank.
 std::vector<std::int32_t> thin_out(const MedialAxis& ma, const std::vector<std::int32_t>& seeds,
                                    const std::vector<std::uint64_t>& rank, double cell) {
   if (cell <= 0) return seeds;
@@ -50,7 +57,7 @@ Candidates candidate_grasps(const MedialAxis& ma, const LocalSymmetry& sym, cons
   if (a.r_n != b.r_n || a.filter.k != b.filter.k ||
       a.filter.min_object_angle != b.filter.min_object_angle || a.filter.max_diameter != b.filter.max_diameter ||
       a.axis_threshold != b.axis_threshold || a.plane_threshold != b.plane_threshold ||
-      a.min_neighbours != b.min_neighbours) {
+      a.point_spread != b.point_spread || a.min_neighbours != b.min_neighbours) {
     std::ostringstream s;
     s << "candidate_grasps: the symmetry was computed with r_n = " << a.r_n << ", k = " << a.filter.k
       << ", min_object_angle = " << a.filter.min_object_angle << " but the candidates ask for r_n = " << b.r_n
@@ -62,7 +69,8 @@ Candidates candidate_grasps(const MedialAxis& ma, const LocalSymmetry& sym, cons
   std::vector<std::int32_t> seeds;
   for (Eigen::Index i = 0; i < ma.size(); ++i) {
     const auto c = static_cast<SymmetryClass>(sym.classes[i]);
-    if (c == SymmetryClass::axis || c == SymmetryClass::plane_rim) seeds.push_back(static_cast<std::int32_t>(i));
+    if (c == SymmetryClass::axis || c == SymmetryClass::plane_rim || c == SymmetryClass::point)
+      seeds.push_back(static_cast<std::int32_t>(i));
   }
   std::vector<std::uint64_t> rank(seeds.size());
   {
@@ -73,13 +81,38 @@ Candidates candidate_grasps(const MedialAxis& ma, const LocalSymmetry& sym, cons
   const bool has_top_down = o.top_down.norm() > 0;
   // What the loop below adds per seed, by its class (counted without building them).
   auto per_seed = [&](std::int32_t i) -> Eigen::Index {
-    const bool axis = static_cast<SymmetryClass>(sym.classes[i]) == SymmetryClass::axis;
-    const int n = axis ? o.axis_directions : (o.plane_normal_approaches ? 3 : 1);
+    const auto c = static_cast<SymmetryClass>(sym.classes[i]);
+    const int n = c == SymmetryClass::axis    ? o.axis_directions
+                  : c == SymmetryClass::point ? 2 * static_cast<int>(kPointDirections.size())
+                                              : (o.plane_normal_approaches ? 3 : 1);
     const int per_roll = o.top_down_tilt > 0 ? 3 : 1;
     return twins * (n + (has_top_down ? o.top_down_rolls * per_roll : 0));
   };
   Eigen::Index unthinned = 0;
   for (std::int32_t i : seeds) unthinned += per_seed(i);
+  {
+    // Point seeds approach from every side already: one per cube of r_N (a ball's medial axis
+    // is a cluster a fraction of a millimetre wide, whose hundreds of spheres would each give
+    // the same 48 trials).
+    std::vector<std::int32_t> points, others;
+    std::vector<std::uint64_t> point_rank, other_rank;
+    for (size_t j = 0; j < seeds.size(); ++j) {
+      const bool point = static_cast<SymmetryClass>(sym.classes[seeds[j]]) == SymmetryClass::point;
+      (point ? points : others).push_back(seeds[j]);
+      (point ? point_rank : other_rank).push_back(rank[j]);
+    }
+    if (!points.empty()) {
+      std::vector<std::pair<std::int32_t, std::uint64_t>> drawn(seeds.size());  // each seed's rank as drawn
+      for (size_t j = 0; j < seeds.size(); ++j) drawn[j] = {seeds[j], rank[j]};
+      points = thin_out(ma, points, point_rank, o.symmetry.r_n);
+      seeds = others;
+      seeds.insert(seeds.end(), points.begin(), points.end());
+      std::sort(seeds.begin(), seeds.end());
+      rank.clear();
+      for (std::int32_t s : seeds)
+        rank.push_back(std::lower_bound(drawn.begin(), drawn.end(), std::make_pair(s, std::uint64_t{0}))->second);
+    }
+  }
   seeds = thin_out(ma, seeds, rank, o.spread);
   if (o.max_seeds > 0 && static_cast<int>(seeds.size()) > o.max_seeds) {
     // The smallest cube (growing in 25 % steps from 1/1000 of the extent) that leaves at most
@@ -108,7 +141,18 @@ Candidates candidate_grasps(const MedialAxis& ma, const LocalSymmetry& sym, cons
   const Vec3 up = has_top_down ? Vec3(o.top_down.normalized()) : Vec3::UnitZ();
   for (std::int32_t i : seeds) {
     const Vec3 e1 = sym.e1.row(i).transpose(), e2 = sym.e2.row(i).transpose();
-    if (static_cast<SymmetryClass>(sym.classes[i]) == SymmetryClass::axis) {
+    if (static_cast<SymmetryClass>(sym.classes[i]) == SymmetryClass::point) {
+      // A ball: from every side, toward its centre (the 12 directions of an icosahedron's
+      // vertices), at two hand rolls a quarter turn apart.
+      for (const Vec3& d : kPointDirections) {
+        const Vec3 a = -d.normalized();
+        Vec3 y = e1 - e1.dot(a) * a;
+        if (y.norm() < 1e-6) y = a.unitOrthogonal();
+        y.normalize();
+        add(i, a, y);
+        add(i, a, a.cross(y));
+      }
+    } else if (static_cast<SymmetryClass>(sym.classes[i]) == SymmetryClass::axis) {
       // Around the axis: the fingers wrap it, so the hand's finger-spread axis (+y) lies
       // along e1 and the approach runs perpendicular to it.
       const Vec3 u = e2, v = e1.cross(e2).normalized();

@@ -27,11 +27,12 @@ std::string scale_problem(const MeshReport& report, const PlannerOptions& o) {
   std::ostringstream s;
   s.precision(4);
   s << "the object is " << extent << " m across (largest extent), " << (small ? "below " : "above ")
-    << (small ? o.min_extent : o.max_extent) << " m: far outside a hand's scale, so the "
-    << (small ? "unit given is probably too small (a file in metres loaded as mm?). Load it with the right units= "
-                "or target_size=0.15 (command line: --units m or --target-size 0.15)"
-              : "file is probably in millimetres or centimetres. Load it with units='mm' / 'cm' or target_size=0.15 "
-                "(command line: --units mm or --target-size 0.15)");
+    << (small ? o.min_extent : o.max_extent) << " m: far outside a hand's scale. If the file's unit is not the one "
+    << "it was loaded with, "
+    << (small ? "load it with the right units= or target_size=0.15 (command line: --units, --target-size 0.15); if "
+                "the object is that small, plan it with a hand that small and min_extent= (--min-extent) below it"
+              : "load it with units='mm' / 'cm' or target_size=0.15 (command line: --units mm, --target-size 0.15); "
+                "if it is that large, plan it with max_extent= (--max-extent) above it");
   return s.str();
 }
 

@@ -17,6 +17,7 @@ const char* to_string(SymmetryClass c) {
     case SymmetryClass::axis: return "axis";
     case SymmetryClass::plane_rim: return "plane_rim";
     case SymmetryClass::plane_inside: return "plane_inside";
+    case SymmetryClass::point: return "point";
   }
   return "unknown";
 }
@@ -37,6 +38,8 @@ void check(const LocalSymmetryOptions& o) {
   require(o.r_n > 0 && detail::finite(o.r_n), "local_symmetry", "r_n", "be a positive length in metres", o.r_n);
   require(o.axis_threshold >= 0 && o.axis_threshold <= 1, "local_symmetry", "axis_threshold", "lie in [0, 1]",
           o.axis_threshold);
+  require(o.point_spread >= 0 && o.point_spread <= 1, "local_symmetry", "point_spread", "lie in [0, 1] (0 = off)",
+          o.point_spread);
   require(o.plane_threshold >= o.axis_threshold && o.plane_threshold <= 1, "local_symmetry", "plane_threshold",
           "lie in [axis_threshold, 1]", o.plane_threshold);
   require(o.min_neighbours >= 2, "local_symmetry", "min_neighbours", "be >= 2", o.min_neighbours);
@@ -106,8 +109,10 @@ LocalSymmetry local_symmetry(const MedialAxis& ma, const LocalSymmetryOptions& o
       out.e1.row(i) = eig.eigenvectors().col(2).transpose();
       out.e2.row(i) = eig.eigenvectors().col(1).transpose();
       out.e3.row(i) = eig.eigenvectors().col(0).transpose();
-      if (!(lambda[2] > 0)) {
-        out.classes[i] = static_cast<std::int8_t>(SymmetryClass::too_few);  // all at one point
+      if (!(lambda[2] > 0) || std::sqrt(lambda[2]) < o.point_spread * o.r_n) {
+        // all at (or about) one point: a ball
+        out.classes[i] = static_cast<std::int8_t>(o.point_spread > 0 ? SymmetryClass::point : SymmetryClass::too_few);
+        if (lambda[2] > 0) out.rho[i] = std::max(0.0, lambda[1]) / lambda[2];
         continue;
       }
       const double rho = std::max(0.0, lambda[1]) / lambda[2];

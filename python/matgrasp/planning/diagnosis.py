@@ -43,7 +43,8 @@ def why_no_grasp(grasp_set, mesh, hand: Optional[_core.HandModel] = None) -> Lis
     counts = collections.Counter(map(str, grasp_set.status))
     n = max(1, len(grasp_set))
     lines = [f"no force-closure grasp among {len(grasp_set):,} tried: " +
-             ", ".join(f"{k} {c:,}" for k, c in counts.most_common())]
+             ", ".join(f"{k} {c:,}" for k, c in counts.most_common()) if len(grasp_set) else
+             "no grasp tried: the candidate stage gave none"]
     extent = np.ptp(v, axis=0)
     support = (grasp_set.info.get("parameters") or {}).get("support")
     try:

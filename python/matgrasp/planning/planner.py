@@ -77,7 +77,8 @@ def run_planner(mesh: MeshLike, hand="armar3_right", r_n: float = _P.candidates.
         s = plan.seconds
         # the axis / rim breakdown counts the tried candidates, so it stands beside them
         print(f"medial axis: {c['spheres']} spheres in {s.medial_axis:.2f} s; candidates: "
-              f"{c['candidates_all']:,}, {c['tried']} tried ({c['axis_candidates']} axis, {c['rim_candidates']} rim; "
+              f"{c['candidates_all']:,}, {c['tried']} tried ({c['axis_candidates']} axis, {c['rim_candidates']} rim"
+              + (f", {c['point_candidates']} point" if c['point_candidates'] else "") + "; "
               f"max_seeds {options.get('max_seeds', _P.candidates.max_seeds)}) in "
               f"{s.candidates:.2f} s; trials: {c['force_closure']} force closure in {s.trials:.2f} s")
     return plan, gs
@@ -172,7 +173,8 @@ def grasp_set(plan: _core.Plan, mesh: _core.TriangleMesh, hand: _core.HandModel,
                        "tried": len(cands),
                        "force_closure": int(np.sum(trials.force_closure)),
                        "axis_candidates": int(np.sum(classes == "axis")),
-                       "rim_candidates": int(np.sum(classes == "plane_rim"))},
+                       "rim_candidates": int(np.sum(classes == "plane_rim")),
+                       "point_candidates": int(np.sum(classes == "point"))},
             "seconds": {"medial_axis": plan.seconds.medial_axis, "candidates": plan.seconds.candidates,
                         "trials": plan.seconds.trials, "total": seconds},
         },

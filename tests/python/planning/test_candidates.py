@@ -191,3 +191,46 @@ def test_bad_parameters_raise(figurine_ma):
         matgrasp.candidate_grasps(figurine_ma, axis_directions=10**9)  # memory, not a hang
     with pytest.raises(TypeError):
         matgrasp.candidate_grasps("not a medial axis")
+
+
+def bumpy_ball(radius=0.033, bump=0.04):
+    """A 66 mm ball, smooth or with bumps of +-bump of its radius (an apple, an orange)."""
+    V, F = shapes.sphere(radius, 64)
+    d = V / np.linalg.norm(V, axis=1, keepdims=True)
+    return V * (1 + bump * np.sin(5 * d[:, 0]) * np.cos(4 * d[:, 1]) + 0.75 * bump * d[:, 2])[:, None], F
+
+
+@pytest.mark.parametrize("bump", [0.0, 0.04])
+def test_a_ball_is_a_point_approached_from_every_side(bump):
+    # A ball's medial axis is a cluster a fraction of a millimetre wide: every neighbourhood
+    # spreads far less than point_spread r_N (0.009 and 0.031 r_N measured), so the paper's
+    # classes, which gave it no candidate at all, give way to "point". One seed per r_N cube
+    # is approached from the 12 icosahedron directions toward it, at two rolls, each flipped.
+    V, F = bumpy_ball(bump=bump)
+    mesh = matgrasp.load_mesh((V, F))
+    ma = matgrasp.medial_axis(mesh, seed=0)
+    sym = matgrasp.local_symmetry(ma)
+    assert np.all(sym.classes[sym.passed] == "point")
+    assert not np.any(np.isin(matgrasp.local_symmetry(ma, point_spread=0.0).classes, ["point", "axis", "plane_rim"]))
+    c = matgrasp.candidate_grasps(ma, symmetry=sym)
+    assert len(c) == 48 and np.all(c.classes == "point")
+    a = c.approaches / np.linalg.norm(c.approaches, axis=1, keepdims=True)
+    directions = np.unique(np.round(a, 9), axis=0)
+    assert len(directions) == 12
+    # the icosahedron's vertices: each direction's nearest others are 63.4 deg away
+    cos = directions @ directions.T
+    np.testing.assert_allclose(np.sort(cos, axis=1)[:, -2], 1 / np.sqrt(5), atol=1e-9)
+    np.testing.assert_allclose(np.einsum("ij,ij->i", a, c.orientations), 0, atol=1e-9)   # rolls across the approach
+    # toward the ball's centre: the targets lie at it (to the cluster's width)
+    assert np.max(np.linalg.norm(c.targets - np.asarray(ma.centers)[sym.passed].mean(0), axis=1)) < 1e-3
+    gs = matgrasp.plan_grasps(mesh, samples=5000, threads=1)
+    assert gs.force_closure.sum() >= 24
+
+
+def test_no_bundled_object_has_a_point_at_the_default_r_n():
+    # point_spread 0.05 r_N lies below every bundled object's neighbourhoods (0.07 r_N or more):
+    # their candidates are the paper's as before
+    from matgrasp.resources import bundled_objects
+    for name, path in bundled_objects().items():
+        sym = matgrasp.local_symmetry(matgrasp.medial_axis(matgrasp.load_mesh(path), seed=0))
+        assert not np.any(sym.classes == "point"), name

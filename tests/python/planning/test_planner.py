@@ -44,7 +44,9 @@ def test_plan_info_counts_and_times_each_quantity_once(bottle_plan):
     # One key per quantity: "tried" is the candidates tested (one row each), "candidates_all"
     # what the symmetry gave before thinning to 16 seeds; the stage times add up to the total.
     c, s = bottle_plan.info["counts"], bottle_plan.info["seconds"]
-    assert set(c) == {"spheres", "candidates_all", "tried", "force_closure", "axis_candidates", "rim_candidates"}
+    assert set(c) == {"spheres", "candidates_all", "tried", "force_closure", "axis_candidates", "rim_candidates",
+                      "point_candidates"}
+    assert c["point_candidates"] == 0  # the bottle has no ball-like part
     assert c["tried"] == len(bottle_plan) == c["axis_candidates"] + c["rim_candidates"] < c["candidates_all"]
     assert c["force_closure"] == int(bottle_plan.force_closure.sum())
     assert set(s) == {"medial_axis", "candidates", "trials", "total"}

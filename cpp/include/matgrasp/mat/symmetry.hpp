@@ -21,6 +21,11 @@ enum class SymmetryClass : std::int8_t {
   axis = 2,          // rho_N <= axis_threshold: a local symmetry axis
   plane_rim = 3,     // axis_threshold < rho_N <= plane_threshold
   plane_inside = 4,  // rho_N > plane_threshold: no candidate
+  // Beyond the paper: the filtered spheres within r_N all lie within point_spread r_N of their
+  // mean (the largest principal spread): the medial axis is a point there, the object a ball
+  // around it (a ball, an apple, an orange). The paper's classes give such an object no
+  // candidate at all; a point sphere is approached from every side (candidate_grasps).
+  point = 5,
 };
 
 struct LocalSymmetryOptions {
@@ -28,6 +33,11 @@ struct LocalSymmetryOptions {
   double r_n = 0.01;            // neighbourhood radius, metres (paper also 0.03)
   double axis_threshold = 0.01;
   double plane_threshold = 0.4;
+  // A neighbourhood whose largest principal spread (the square root of lambda1) is below this
+  // fraction of r_N is a point (SymmetryClass::point). Measured at r_N = 1 cm: a 66 mm ball's
+  // neighbourhoods spread 0.009 r_N, a bumpy one's 0.031; an ellipsoid's 0.25, and every
+  // bundled object's 0.07 or more (axes about 0.5, plane rims 0.3-0.6).
+  double point_spread = 0.05;
   // The original accepted 2 spheres; a PCA of 2 points always says "axis" (rho = 0), so the
   // default asks for 3.
   int min_neighbours = 3;
