@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 
 import matgrasp
+from mesh_files import write_dae
 from matgrasp.planning.hand import SQUEEZE, hand_description, load_hand
 
 pin = pytest.importorskip("pinocchio")
@@ -44,23 +45,6 @@ def write_stl(path, V, F):
 def write_obj(path, V, F):
     path.write_text("".join(f"v {x} {y} {z}\n" for x, y, z in V) + "".join(f"f {a + 1} {b + 1} {c + 1}\n" for a, b, c in F))
 
-
-def write_dae(path, V, F):
-    """COLLADA as exporters write it for ROS (Z up, metres)."""
-    pos = " ".join(str(v) for v in np.asarray(V).ravel())
-    idx = " ".join(str(i) for i in np.asarray(F).ravel())
-    path.write_text(f"""<?xml version="1.0" encoding="utf-8"?>
-<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
-<asset><unit name="meter" meter="1"/><up_axis>Z_UP</up_axis></asset>
-<library_geometries><geometry id="g"><mesh>
-<source id="p"><float_array id="pa" count="{len(V) * 3}">{pos}</float_array>
-<technique_common><accessor source="#pa" count="{len(V)}" stride="3"><param name="X" type="float"/>
-<param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common></source>
-<vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
-<triangles count="{len(F)}"><input semantic="VERTEX" source="#v" offset="0"/><p>{idx}</p></triangles>
-</mesh></geometry></library_geometries>
-<library_visual_scenes><visual_scene id="s"><node id="n"><instance_geometry url="#g"/></node></visual_scene></library_visual_scenes>
-<scene><instance_visual_scene url="#s"/></scene></COLLADA>""")
 
 
 # --- a three-finger gripper in ROS package style ---------------------------------------------

@@ -5,6 +5,7 @@ import pytest
 
 import matgrasp
 import shapes
+from mesh_files import write_dae
 from conftest import shared_mesh_paths
 
 
@@ -135,20 +136,7 @@ def test_every_supported_format_round_trips_a_box(tmp_path, fmt):
         }
         p.write_text(json.dumps(doc))
     elif fmt == "dae":
-        pos = " ".join("%.17g" % x for x in V.ravel())
-        idx = " ".join(str(i) for i in F.ravel())
-        p.write_text(f"""<?xml version="1.0" encoding="utf-8"?>
-<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
-<asset><unit name="meter" meter="1"/><up_axis>Z_UP</up_axis></asset>
-<library_geometries><geometry id="g"><mesh>
-<source id="p"><float_array id="pa" count="24">{pos}</float_array>
-<technique_common><accessor source="#pa" count="8" stride="3"><param name="X" type="float"/>
-<param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common></source>
-<vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
-<triangles count="12"><input semantic="VERTEX" source="#v" offset="0"/><p>{idx}</p></triangles>
-</mesh></geometry></library_geometries>
-<library_visual_scenes><visual_scene id="s"><node id="n"><instance_geometry url="#g"/></node></visual_scene></library_visual_scenes>
-<scene><instance_visual_scene url="#s"/></scene></COLLADA>""")
+        write_dae(p, V, F)
     m = matgrasp.load_mesh(p)
     r = matgrasp.validate_mesh(m)
     assert r.closed and r.outward

@@ -18,6 +18,7 @@ from matgrasp.sim import FloatingHandRig, sim_object
 from matgrasp.sim._mujoco import mujoco
 from matgrasp.sim.hand_mjcf import hand_parts
 from matgrasp.sim.urdf_mjcf import read_urdf
+from mesh_files import write_dae
 
 BOX = '<box size="0.01 0.02 0.06"/>'
 ROOT_INERTIAL = ('<inertial><origin xyz="0 0 0.005"/><mass value="0.5"/>'
@@ -110,23 +111,6 @@ def box_mesh(lo, hi):
     f = np.array([[0, 1, 3], [0, 3, 2], [4, 6, 7], [4, 7, 5], [0, 4, 5], [0, 5, 1],
                   [2, 3, 7], [2, 7, 6], [0, 2, 6], [0, 6, 4], [1, 5, 7], [1, 7, 3]])
     return v, f
-
-
-def write_dae(path, v, f, meter):
-    pos = " ".join(repr(float(x)) for x in v.ravel())
-    idx = " ".join(str(int(i)) for i in f.ravel())
-    path.write_text(f"""<?xml version="1.0" encoding="utf-8"?>
-<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
-<asset><unit name="millimetre" meter="{meter}"/><up_axis>Z_UP</up_axis></asset>
-<library_geometries><geometry id="g"><mesh>
-<source id="p"><float_array id="pa" count="{v.size}">{pos}</float_array>
-<technique_common><accessor source="#pa" count="{len(v)}" stride="3"><param name="X" type="float"/>
-<param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common></source>
-<vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
-<triangles count="{len(f)}"><input semantic="VERTEX" source="#v" offset="0"/><p>{idx}</p></triangles>
-</mesh></geometry></library_geometries>
-<library_visual_scenes><visual_scene id="s"><node id="n"><instance_geometry url="#g"/></node></visual_scene>
-</library_visual_scenes><scene><instance_visual_scene url="#s"/></scene></COLLADA>""")
 
 
 def write_ply(path, v, f):
