@@ -68,7 +68,7 @@ def test_wrong_units_message_names_options_execute_has():
     lines = []
     args = parser().parse_args(["execute", "bottle", "--units", "mm", "--trials", "1"])
     args.mesh = str(bundled_objects()["bottle"])
-    with pytest.raises(matgrasp.MeshError, match="--units m or --target-size") as e:
+    with pytest.raises(matgrasp.MeshError, match="command line: --units, --target-size 0.15") as e:
         run_execute(args, out=lines.append)
     fixed = parser().parse_args(["execute", args.mesh, "--units", "mm", "--target-size", "0.2"])
     assert fixed.target_size == 0.2 and fixed.units == "mm"
