@@ -28,7 +28,7 @@ std::string scale_problem(const MeshReport& report, const PlannerOptions& o) {
   s.precision(4);
   s << "the object is " << extent << " m across (largest extent), " << (small ? "below " : "above ")
     << (small ? o.min_extent : o.max_extent) << " m: far outside a hand's scale. If the file's unit is not the one "
-    << "it was loaded with, "
+    << "it was loaded with" << (small ? "" : " (a file in millimetres or centimetres read as metres?)") << ", "
     << (small ? "load it with the right units= or target_size=0.15 (command line: --units, --target-size 0.15); if "
                 "the object is that small, plan it with a hand that small and min_extent= (--min-extent) below it"
               : "load it with units='mm' / 'cm' or target_size=0.15 (command line: --units mm, --target-size 0.15); "
