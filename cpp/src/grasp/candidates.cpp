@@ -94,23 +94,20 @@ Candidates candidate_grasps(const MedialAxis& ma, const LocalSymmetry& sym, cons
     // Point seeds approach from every side already: one per cube of r_N (a ball's medial axis
     // is a cluster a fraction of a millimetre wide, whose hundreds of spheres would each give
     // the same 48 trials).
-    std::vector<std::int32_t> points, others;
-    std::vector<std::uint64_t> point_rank, other_rank;
-    for (size_t j = 0; j < seeds.size(); ++j) {
-      const bool point = static_cast<SymmetryClass>(sym.classes[seeds[j]]) == SymmetryClass::point;
-      (point ? points : others).push_back(seeds[j]);
-      (point ? point_rank : other_rank).push_back(rank[j]);
-    }
+    auto is_point = [&](std::int32_t i) { return static_cast<SymmetryClass>(sym.classes[i]) == SymmetryClass::point; };
+    std::vector<std::int32_t> points;
+    std::vector<std::uint64_t> point_rank;
+    for (size_t j = 0; j < seeds.size(); ++j)
+      if (is_point(seeds[j])) points.push_back(seeds[j]), point_rank.push_back(rank[j]);
     if (!points.empty()) {
-      std::vector<std::pair<std::int32_t, std::uint64_t>> drawn(seeds.size());  // each seed's rank as drawn
-      for (size_t j = 0; j < seeds.size(); ++j) drawn[j] = {seeds[j], rank[j]};
-      points = thin_out(ma, points, point_rank, o.symmetry.r_n);
-      seeds = others;
-      seeds.insert(seeds.end(), points.begin(), points.end());
-      std::sort(seeds.begin(), seeds.end());
-      rank.clear();
-      for (std::int32_t s : seeds)
-        rank.push_back(std::lower_bound(drawn.begin(), drawn.end(), std::make_pair(s, std::uint64_t{0}))->second);
+      const std::vector<std::int32_t> kept = thin_out(ma, points, point_rank, o.symmetry.r_n);  // sorted
+      std::vector<std::int32_t> s;
+      std::vector<std::uint64_t> r;
+      for (size_t j = 0; j < seeds.size(); ++j)
+        if (!is_point(seeds[j]) || std::binary_search(kept.begin(), kept.end(), seeds[j]))
+          s.push_back(seeds[j]), r.push_back(rank[j]);
+      seeds = std::move(s);
+      rank = std::move(r);
     }
   }
   seeds = thin_out(ma, seeds, rank, o.spread);

@@ -67,7 +67,7 @@ def load_hand(name_or_path: Union[str, os.PathLike], config=None, package_dirs=N
         # a bundled hand in its own URDF's conventions comes with its hand file (allegro_right)
         config = str(HANDS_DIR / f"{name_or_path}.toml")
     if config is None and package_dirs is None and not bundled and _has_package_paths(path):
-        package_dirs = _default_dirs(path)  # as with a hand file: beside it, up, ROS_PACKAGE_PATH
+        return _load_resolving_meshes(path, None)  # the default dirs, as with a hand file
     if config is not None or package_dirs is not None:
         from matgrasp.planning import hand_config
         if config is None:
@@ -102,11 +102,6 @@ def _has_package_paths(path: str) -> bool:
             return b"package://" in f.read()
     except OSError:
         return False  # the loader names the problem
-
-
-def _default_dirs(path: str):
-    from matgrasp.planning import hand_config
-    return hand_config._default_package_dirs(Path(path).resolve().parent)
 
 
 def _load_resolving_meshes(path: str, package_dirs) -> HandModel:
